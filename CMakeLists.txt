@@ -1,0 +1,36 @@
+# dbugsim: a 2D robot simulator built like a small game engine, reference implementation
+# of D-Bug0. Targets: engine (core, no robot code), game (robot, brains, scenarios),
+# dbugsim (headless CLI) and the tests.
+cmake_minimum_required(VERSION 3.25)
+project(dbugsim VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+# The binary lands at build/dbugsim, where the README and tools expect it.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+option(DBUGSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+
+find_package(box2d 2.4 REQUIRED)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(muparser 2.3 REQUIRED)
+find_package(CLI11 2.1 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+add_subdirectory(engine)
+add_subdirectory(game)
+
+if(DBUGSIM_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

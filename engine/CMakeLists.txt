@@ -1,0 +1,8 @@
+# The game-engine core: entities, the fixed tick loop and the Box2D physics world.
+# Box2D is a PRIVATE dependency: nothing outside engine/src sees its types.
+add_library(engine STATIC
+  src/physics_world.cpp
+  src/tick_loop.cpp
+)
+target_include_directories(engine PUBLIC include PRIVATE src)
+target_link_libraries(engine PRIVATE box2d::box2d)

@@ -1,0 +1,144 @@
+// The physics world: every body is a Box2D body with one fixture. Box2D provides bodies,
+// broad-phase queries and contacts; it never integrates anything the caller cares about:
+// scripted bodies are posed by their scripts and sensor bodies by their owners, in double
+// precision, and Box2D gets float copies of those poses.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <variant>
+#include <vector>
+
+#include "engine/entity.h"
+#include "engine/math.h"
+
+namespace engine {
+
+/// A circle centred on the body's origin.
+struct CircleShape {
+  double radius = 0.0;
+};
+
+/// The shapes a body can have. Polygons join here as a second alternative.
+using Shape = std::variant<CircleShape>;
+
+/// How a body moves and what it reports.
+enum class BodyKind {
+  Scripted,  ///< Box2D kinematic body, posed each tick from a script (an obstacle)
+  Sensor,    ///< Box2D dynamic body with a sensor fixture, posed by its owner (a robot)
+};
+
+/// Everything needed to create a body; start from DefaultBodyDef().
+struct BodyDef {
+  BodyKind kind = BodyKind::Scripted;
+  Shape shape = CircleShape{1.0};
+  Pose2 pose;
+  std::uint16_t category = 0x0001;  ///< Box2D category bits of the fixture
+  std::uint16_t mask = 0xFFFF;      ///< categories this body makes contacts with
+  Entity owner;                     ///< the entity this body belongs to, reported back in events
+};
+
+/// A body definition with defaults: a scripted unit circle at the origin.
+inline BodyDef DefaultBodyDef() { return {}; }
+
+/// Names one body of a PhysicsWorld (index + generation).
+struct BodyId {
+  std::uint32_t index = UINT32_MAX;
+  std::uint32_t generation = 0;
+
+  friend constexpr bool operator==(BodyId a, BodyId b) = default;
+  friend constexpr auto operator<=>(BodyId a, BodyId b) = default;
+};
+
+/// A contact between two bodies that began or ended during the last Step.
+struct ContactEvent {
+  BodyId a;  ///< the body with the lower index
+  BodyId b;
+  Entity ownerA;
+  Entity ownerB;
+  bool begin = true;  ///< true: began touching; false: stopped touching
+};
+
+/// How distance to a shape is measured.
+enum class DistanceMode {
+  Centre,   ///< from the query point to the shape's core (a circle's centre; spec 2's d_obs)
+  Surface,  ///< from the query disc's surface to the shape's surface (negative when overlapping)
+};
+
+/// A nearest-body query around a point (or a disc of pointRadius, for Surface distances).
+struct NearestQuery {
+  Vec2 point;
+  double pointRadius = 0.0;
+  double range = INFINITY;  ///< only bodies whose surface comes within range of point count
+  std::uint16_t mask = 0xFFFF;
+  DistanceMode mode = DistanceMode::Centre;
+  std::optional<BodyId> exclude;  ///< a body to ignore (the querying robot's own)
+};
+
+/// The answer to a NearestQuery.
+struct NearestHit {
+  BodyId body;
+  Entity owner;
+  double distance = 0.0;  ///< as chosen by the query's mode
+  double bearing = 0.0;   ///< world-frame direction from the point to closestPoint, (-pi, pi]
+  Vec2 closestPoint;      ///< nearest point of the shape's core (Centre) or surface (Surface)
+};
+
+/// Distance from a point (or a disc of pointRadius) to a shape posed at pose, by mode.
+/// The one geometry routine behind QueryNearest; planners' predictions use it too.
+NearestHit MeasureShape(Vec2 point, double pointRadius, const Shape& shape, const Pose2& pose,
+                        DistanceMode mode);
+
+/// Bodies, poses, queries and contacts over Box2D.
+class PhysicsWorld {
+ public:
+  PhysicsWorld();
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  /// Creates a body with one fixture; bodies are created in call order (determinism).
+  BodyId CreateBody(const BodyDef& def);
+
+  /// Destroys a body; not during Step.
+  void DestroyBody(BodyId body);
+
+  /// True if the id names a live body.
+  bool Valid(BodyId body) const;
+
+  /// Poses a body. velocity is what an observer of the body would measure; Box2D stores it
+  /// (GetVelocity) but it never moves the body: the next pose comes from the caller.
+  void SetPose(BodyId body, const Pose2& pose, Vec2 velocity = {});
+
+  /// The double-precision pose last given to SetPose (or CreateBody).
+  Pose2 GetPose(BodyId body) const;
+
+  /// The body's linear velocity as held by Box2D (float precision).
+  Vec2 GetVelocity(BodyId body) const;
+
+  /// The body's shape.
+  const Shape& GetShape(BodyId body) const;
+
+  /// The entity the body belongs to.
+  Entity Owner(BodyId body) const;
+
+  /// Updates contacts for the current poses; events are available until the next Step.
+  void Step(double dt);
+
+  /// Contacts that began or ended in the last Step, sorted (ends first, then by body index).
+  std::span<const ContactEvent> StepEvents() const;
+
+  /// Bodies currently touching body, in ascending index.
+  std::vector<BodyId> Touching(BodyId body) const;
+
+  /// The nearest body to a point, ties to the lower body index; nullopt if none in range.
+  std::optional<NearestHit> QueryNearest(const NearestQuery& query) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+};
+
+}  // namespace engine

@@ -1,0 +1,249 @@
+// The physics world over Box2D 2.4: the only file that includes <box2d/box2d.h>.
+#include "engine/physics_world.h"
+
+#include <box2d/box2d.h>
+
+#include <algorithm>
+#include <cfloat>
+#include <set>
+#include <utility>
+
+#include "engine/assert.h"
+
+namespace engine {
+
+namespace {
+
+b2Vec2 ToB2(Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
+
+double BoundingRadius(const Shape& shape) {
+  return std::visit([](const CircleShape& circle) { return circle.radius; }, shape);
+}
+
+// Box2D keeps float coordinates; clamp so an infinite range still makes a valid box.
+float ClampToFloat(double value) {
+  constexpr double kLimit = 1e30;
+  return static_cast<float>(std::clamp(value, -kLimit, kLimit));
+}
+
+}  // namespace
+
+NearestHit MeasureShape(Vec2 point, double pointRadius, const Shape& shape, const Pose2& pose,
+                        DistanceMode mode) {
+  return std::visit(
+      [&](const CircleShape& circle) {
+        const Vec2 centre = pose.Position();
+        const Vec2 offset = centre - point;
+        const double centreDistance = Length(offset);
+        NearestHit hit;
+        hit.bearing = std::atan2(offset.y, offset.x);
+        if (mode == DistanceMode::Centre) {
+          hit.distance = centreDistance;
+          hit.closestPoint = centre;
+        } else {
+          hit.distance = centreDistance - circle.radius - pointRadius;
+          const Vec2 toward = centreDistance > 0.0 ? (1.0 / centreDistance) * offset : Vec2{1, 0};
+          hit.closestPoint = centre - circle.radius * toward;
+        }
+        return hit;
+      },
+      shape);
+}
+
+struct PhysicsWorld::Impl final : b2ContactListener {
+  struct Record {
+    b2Body* body = nullptr;
+    Pose2 pose;
+    Shape shape;
+    Entity owner;
+    std::uint32_t generation = 0;
+    bool moving = false;  // has a velocity, so Box2D's solver would displace it
+  };
+
+  b2World world{b2Vec2(0.0f, 0.0f)};
+  std::vector<Record> records;
+  std::vector<std::uint32_t> freeSlots;
+  std::vector<ContactEvent> events;
+  std::set<std::pair<std::uint32_t, std::uint32_t>> touching;  // (lower, higher) index
+
+  Impl() { world.SetContactListener(this); }
+
+  BodyId IdOf(std::uint32_t index) const { return {index, records[index].generation}; }
+
+  static std::uint32_t IndexOf(b2Fixture* fixture) {
+    return static_cast<std::uint32_t>(fixture->GetBody()->GetUserData().pointer);
+  }
+
+  void Report(b2Contact* contact, bool begin) {
+    std::uint32_t a = IndexOf(contact->GetFixtureA());
+    std::uint32_t b = IndexOf(contact->GetFixtureB());
+    if (a > b) std::swap(a, b);
+    if (begin) {
+      touching.insert({a, b});
+    } else {
+      touching.erase({a, b});
+    }
+    events.push_back({IdOf(a), IdOf(b), records[a].owner, records[b].owner, begin});
+  }
+
+  void BeginContact(b2Contact* contact) override { Report(contact, true); }
+  void EndContact(b2Contact* contact) override { Report(contact, false); }
+
+  const Record& At(BodyId id) const {
+    ENGINE_ASSERT(id.index < records.size() && records[id.index].body != nullptr &&
+                  records[id.index].generation == id.generation);
+    return records[id.index];
+  }
+  Record& At(BodyId id) { return const_cast<Record&>(std::as_const(*this).At(id)); }
+};
+
+PhysicsWorld::PhysicsWorld() : m_impl(std::make_unique<Impl>()) {}
+PhysicsWorld::~PhysicsWorld() = default;
+
+BodyId PhysicsWorld::CreateBody(const BodyDef& def) {
+  auto& impl = *m_impl;
+  std::uint32_t index;
+  if (!impl.freeSlots.empty()) {
+    index = impl.freeSlots.back();
+    impl.freeSlots.pop_back();
+  } else {
+    index = static_cast<std::uint32_t>(impl.records.size());
+    impl.records.emplace_back();
+  }
+
+  b2BodyDef bodyDef;
+  bodyDef.type = def.kind == BodyKind::Scripted ? b2_kinematicBody : b2_dynamicBody;
+  bodyDef.position = ToB2(def.pose.Position());
+  bodyDef.angle = static_cast<float>(def.pose.theta);
+  // A sleeping body's contacts are not updated, and SetTransform does not wake it.
+  bodyDef.allowSleep = false;
+  bodyDef.userData.pointer = index;
+  b2Body* body = impl.world.CreateBody(&bodyDef);
+
+  b2CircleShape circle;
+  std::visit([&](const CircleShape& c) { circle.m_radius = static_cast<float>(c.radius); },
+             def.shape);
+  b2FixtureDef fixtureDef;
+  fixtureDef.shape = &circle;
+  fixtureDef.isSensor = def.kind == BodyKind::Sensor;
+  fixtureDef.filter.categoryBits = def.category;
+  fixtureDef.filter.maskBits = def.mask;
+  body->CreateFixture(&fixtureDef);
+
+  auto& record = impl.records[index];
+  record.body = body;
+  record.pose = def.pose;
+  record.shape = def.shape;
+  record.owner = def.owner;
+  record.moving = false;
+  return impl.IdOf(index);
+}
+
+void PhysicsWorld::DestroyBody(BodyId id) {
+  auto& impl = *m_impl;
+  auto& record = impl.At(id);
+  // Box2D does not call EndContact for contacts destroyed with a body: drop them here.
+  std::erase_if(impl.touching, [&](const auto& pair) {
+    return pair.first == id.index || pair.second == id.index;
+  });
+  impl.world.DestroyBody(record.body);
+  record.body = nullptr;
+  ++record.generation;
+  impl.freeSlots.push_back(id.index);
+}
+
+bool PhysicsWorld::Valid(BodyId id) const {
+  const auto& records = m_impl->records;
+  return id.index < records.size() && records[id.index].body != nullptr &&
+         records[id.index].generation == id.generation;
+}
+
+void PhysicsWorld::SetPose(BodyId id, const Pose2& pose, Vec2 velocity) {
+  auto& record = m_impl->At(id);
+  record.pose = pose;
+  record.body->SetTransform(ToB2(pose.Position()), static_cast<float>(pose.theta));
+  record.body->SetLinearVelocity(ToB2(velocity));
+  record.moving = velocity.x != 0.0 || velocity.y != 0.0;
+}
+
+Pose2 PhysicsWorld::GetPose(BodyId id) const { return m_impl->At(id).pose; }
+
+Vec2 PhysicsWorld::GetVelocity(BodyId id) const {
+  const b2Vec2 v = m_impl->At(id).body->GetLinearVelocity();
+  return {v.x, v.y};
+}
+
+const Shape& PhysicsWorld::GetShape(BodyId id) const { return m_impl->At(id).shape; }
+
+Entity PhysicsWorld::Owner(BodyId id) const { return m_impl->At(id).owner; }
+
+void PhysicsWorld::Step(double dt) {
+  auto& impl = *m_impl;
+  impl.events.clear();
+  // No joints and no solver response (robots are sensors): one iteration each is enough.
+  impl.world.Step(static_cast<float>(dt), 1, 1);
+  // Contacts were found at the poses we set; the solver then moved bodies by their velocity.
+  // Put them back: their next pose comes from their script or owner, not from Box2D.
+  for (auto& record : impl.records) {
+    if (record.body != nullptr && record.moving) {
+      record.body->SetTransform(ToB2(record.pose.Position()),
+                                static_cast<float>(record.pose.theta));
+    }
+  }
+  std::sort(impl.events.begin(), impl.events.end(), [](const auto& l, const auto& r) {
+    return std::tuple(l.begin, l.a, l.b) < std::tuple(r.begin, r.a, r.b);
+  });
+}
+
+std::span<const ContactEvent> PhysicsWorld::StepEvents() const { return m_impl->events; }
+
+std::vector<BodyId> PhysicsWorld::Touching(BodyId id) const {
+  std::vector<BodyId> result;
+  for (const auto& [a, b] : m_impl->touching) {
+    if (a == id.index) result.push_back(m_impl->IdOf(b));
+    if (b == id.index) result.push_back(m_impl->IdOf(a));
+  }
+  std::sort(result.begin(), result.end());
+  return result;
+}
+
+std::optional<NearestHit> PhysicsWorld::QueryNearest(const NearestQuery& query) const {
+  struct Collector final : b2QueryCallback {
+    std::vector<std::uint32_t> candidates;
+    std::uint16_t mask = 0;
+    bool ReportFixture(b2Fixture* fixture) override {
+      if ((fixture->GetFilterData().categoryBits & mask) != 0) {
+        candidates.push_back(Impl::IndexOf(fixture));
+      }
+      return true;
+    }
+  } collector;
+  collector.mask = query.mask;
+
+  const double reach = query.range;
+  b2AABB box;
+  box.lowerBound = {ClampToFloat(query.point.x - reach), ClampToFloat(query.point.y - reach)};
+  box.upperBound = {ClampToFloat(query.point.x + reach), ClampToFloat(query.point.y + reach)};
+  m_impl->world.QueryAABB(&collector, box);
+  // The tree reports in its own order; sort so ties resolve to the lower index every run.
+  std::sort(collector.candidates.begin(), collector.candidates.end());
+
+  std::optional<NearestHit> best;
+  for (const std::uint32_t index : collector.candidates) {
+    const auto& record = m_impl->records[index];
+    const BodyId id = m_impl->IdOf(index);
+    if (query.exclude && *query.exclude == id) continue;
+    NearestHit hit =
+        MeasureShape(query.point, query.pointRadius, record.shape, record.pose, query.mode);
+    const double gap = Distance(query.point, record.pose.Position()) - BoundingRadius(record.shape);
+    if (gap > query.range) continue;
+    if (!best || hit.distance < best->distance) {
+      hit.body = id;
+      hit.owner = record.owner;
+      best = hit;
+    }
+  }
+  return best;
+}
+
+}  // namespace engine

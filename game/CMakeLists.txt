@@ -1,0 +1,17 @@
+# The robot side: kinematics, sensing, brains, scenarios, metrics and the CLI.
+add_library(game STATIC
+  src/brain.cpp
+  src/bug0.cpp
+  src/kinematics.cpp
+  src/metrics.cpp
+  src/scenario.cpp
+  src/simulation.cpp
+  src/trajectory.cpp
+)
+target_include_directories(game PUBLIC include PRIVATE src)
+target_link_libraries(game PUBLIC engine PRIVATE yaml-cpp muparser::muparser)
+target_compile_definitions(game PRIVATE DBUGSIM_VERSION="${PROJECT_VERSION}")
+
+add_executable(dbugsim cli/main.cpp cli/report.cpp)
+target_link_libraries(dbugsim PRIVATE game CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_definitions(dbugsim PRIVATE DBUGSIM_VERSION="${PROJECT_VERSION}")

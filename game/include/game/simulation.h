@@ -1,0 +1,112 @@
+// One run of a scenario: the entity registry, the physics world and the tick loop's systems.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "engine/entity.h"
+#include "engine/physics_world.h"
+#include "engine/registry.h"
+#include "engine/tick_loop.h"
+#include "game/brain.h"
+#include "game/metrics.h"
+#include "game/scenario.h"
+
+namespace game {
+
+/// A robot to put in the world.
+struct RobotSetup {
+  RobotSpec robot;
+  GoalSpec goal;
+  std::unique_ptr<Brain> brain;
+};
+
+/// A robot's state as the systems see it (a component).
+struct RobotState {
+  RobotSpec spec;
+  GoalSpec goal;
+  engine::Pose2 pose;
+  Perception nearest;      ///< what it sensed at the start of the last tick
+  BrainDecision decision;  ///< what its brain decided in the last tick
+  WheelSpeeds wheels;      ///< wheel speeds of that decision
+  bool finished = false;   ///< reached the goal; no longer driven
+  engine::BodyId body;
+};
+
+/// A scripted obstacle (a component); index is its place in the scenario, from 0.
+struct ObstacleState {
+  std::size_t index = 0;
+  Trajectory motion;
+  engine::Vec2 position;
+  engine::BodyId body;
+};
+
+/// Runs a scenario tick by tick. Systems, in order (spec 1, 2):
+/// sensing -> brains -> kinematics -> trajectories -> physics -> contacts -> metrics.
+/// A tick takes the world from the state at t to the state at t + dt: robots sense and decide
+/// on the state at t, then robots and obstacles move to t + dt together and contacts, metrics
+/// and goal checks are made on that new state.
+class Simulation {
+ public:
+  /// Builds the world at t = 0 with the scenario's obstacles and the given robots.
+  Simulation(const Scenario& scenario, std::vector<RobotSetup> robots);
+
+  /// Advances one tick. Does nothing once Done().
+  void Tick();
+
+  /// True when every robot has reached its goal or the scenario's time limit is reached.
+  bool Done() const;
+
+  /// Ticks until Done().
+  void Run();
+
+  /// Time of the current state, s.
+  double Time() const { return m_loop.Time(); }
+
+  /// Ticks run so far.
+  std::uint64_t TickCount() const { return m_loop.TickCount(); }
+
+  /// The robots, in the order they were given.
+  const std::vector<engine::Entity>& Robots() const { return m_robots; }
+
+  /// A robot's state.
+  const RobotState& Robot(engine::Entity robot);
+
+  /// A robot's metrics so far.
+  const RunMetrics& Metrics(engine::Entity robot);
+
+  /// Obstacle positions of the current state, in scenario order.
+  std::vector<engine::Vec2> ObstaclePositions();
+
+  /// The physics world (for queries and contacts).
+  const engine::PhysicsWorld& World() const { return m_world; }
+
+ private:
+  void Sense(const engine::TickInfo& tick);
+  void Decide(const engine::TickInfo& tick);
+  void Drive(const engine::TickInfo& tick);
+  void MoveObstacles(const engine::TickInfo& tick);
+  void StepPhysics(const engine::TickInfo& tick);
+  void CountContacts(const engine::TickInfo& tick);
+  void Measure(double stateTime);
+  void PlaceObstacles(double t);
+
+  engine::Registry m_registry;
+  engine::PhysicsWorld m_world;
+  engine::TickLoop m_loop;
+  engine::DistanceMode m_distanceMode;
+  std::uint64_t m_tickLimit;
+  std::vector<engine::Entity> m_robots;
+};
+
+/// The result of one headless run of the scenario's robot.
+struct RunResult {
+  RunMetrics metrics;
+  double execTime = 0.0;  ///< wall clock of planning plus simulation, s
+};
+
+/// Runs the scenario's robot with the named planner and seed until Done().
+RunResult RunScenario(const Scenario& scenario, const std::string& planner, std::uint64_t seed);
+
+}  // namespace game

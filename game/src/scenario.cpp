@@ -1,0 +1,270 @@
+// Scenario loading: YAML through yaml-cpp, motion expressions through muparser. Every
+// problem becomes one engine::InputError naming the file, line, column and the problem.
+#include "game/scenario.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "engine/assert.h"
+#include "engine/input_error.h"
+
+namespace game {
+
+namespace {
+
+using engine::InputError;
+
+// One place in the file, 1-based, from a yaml-cpp mark (0-based).
+struct Place {
+  int line = 0;
+  int column = 0;
+};
+
+Place PlaceOf(const YAML::Node& node) {
+  const YAML::Mark mark = node.Mark();
+  if (mark.line < 0) return {};
+  return {mark.line + 1, mark.column + 1};
+}
+
+// Reads one YAML mapping, remembering which keys were consumed so the rest can be rejected.
+class MapReader {
+ public:
+  // Rejects duplicate keys and keys not in allowed, so a typo is reported where it is.
+  MapReader(const YAML::Node& node, const std::string& file, const std::string& what,
+            std::initializer_list<const char*> allowed)
+      : m_node(node), m_file(file), m_what(what), m_allowed(allowed.begin(), allowed.end()) {
+    if (!node.IsMap()) Fail(node, what + " must be a mapping");
+    std::set<std::string> seen;
+    for (const auto& entry : node) {
+      if (!entry.first.IsScalar()) Fail(entry.first, "keys must be plain names");
+      const std::string key = entry.first.Scalar();
+      if (!seen.insert(key).second) Fail(entry.first, "duplicate key '" + key + "'");
+      if (!m_allowed.contains(key)) {
+        std::string choices;
+        for (const auto& known : m_allowed) choices += (choices.empty() ? "" : ", ") + known;
+        Fail(entry.first,
+             "unknown key '" + key + "' in " + what + " (expected one of: " + choices + ")");
+      }
+    }
+  }
+
+  [[noreturn]] void Fail(const YAML::Node& node, const std::string& problem) const {
+    const Place place = PlaceOf(node);
+    throw InputError(m_file, place.line, place.column, problem);
+  }
+
+  const std::string& File() const { return m_file; }
+
+  // The value under key, or an invalid node if absent.
+  YAML::Node Optional(const std::string& key) const {
+    ENGINE_ASSERT(m_allowed.contains(key));
+    return m_node[key];
+  }
+
+  YAML::Node Required(const std::string& key) const {
+    YAML::Node value = Optional(key);
+    if (!value.IsDefined()) Fail(m_node, m_what + " is missing '" + key + "'");
+    return value;
+  }
+
+  double Number(const YAML::Node& value, const std::string& key) const {
+    if (!value.IsScalar()) Fail(value, "'" + key + "' must be a number");
+    double number;
+    if (!YAML::convert<double>::decode(value, number)) {
+      Fail(value, "'" + key + "' must be a number, got '" + value.Scalar() + "'");
+    }
+    return number;
+  }
+
+  double Finite(const YAML::Node& value, const std::string& key) const {
+    const double number = Number(value, key);
+    if (!std::isfinite(number)) Fail(value, "'" + key + "' must be a finite number");
+    return number;
+  }
+
+  double Positive(const YAML::Node& value, const std::string& key) const {
+    const double number = Finite(value, key);
+    if (number <= 0.0) Fail(value, "'" + key + "' must be positive, got " + value.Scalar());
+    return number;
+  }
+
+  double NonNegative(const YAML::Node& value, const std::string& key) const {
+    const double number = Finite(value, key);
+    if (number < 0.0) Fail(value, "'" + key + "' must not be negative, got " + value.Scalar());
+    return number;
+  }
+
+  std::string Text(const YAML::Node& value, const std::string& key) const {
+    if (!value.IsScalar()) Fail(value, "'" + key + "' must be a string");
+    return value.Scalar();
+  }
+
+  double FiniteOr(const std::string& key, double fallback) const {
+    const YAML::Node value = Optional(key);
+    return value.IsDefined() ? Finite(value, key) : fallback;
+  }
+  double PositiveOr(const std::string& key, double fallback) const {
+    const YAML::Node value = Optional(key);
+    return value.IsDefined() ? Positive(value, key) : fallback;
+  }
+  double NonNegativeOr(const std::string& key, double fallback) const {
+    const YAML::Node value = Optional(key);
+    return value.IsDefined() ? NonNegative(value, key) : fallback;
+  }
+
+ private:
+  YAML::Node m_node;
+  std::string m_file;
+  std::string m_what;
+  std::set<std::string> m_allowed;
+};
+
+Expression ReadExpression(const MapReader& reader, const YAML::Node& value, const std::string& key,
+                          const Scenario& scenario, std::uint64_t ticks) {
+  if (!value.IsScalar()) reader.Fail(value, "'" + key + "' must be an expression of t");
+  const Place place = PlaceOf(value);
+  // yaml-cpp tags quoted scalars "!"; their text starts one column after the quote.
+  const int textColumn = place.column + (value.Tag() == "!" ? 1 : 0);
+  try {
+    Expression expression(value.Scalar());
+    for (std::uint64_t tick = 0; tick <= ticks; ++tick) {
+      const double t = static_cast<double>(tick) * scenario.dt;
+      const double result = expression.Evaluate(t);
+      if (!std::isfinite(result)) {
+        std::ostringstream problem;
+        problem << "'" << key << "' = " << value.Scalar() << " is "
+                << (std::isnan(result) ? "not a number" : "infinite") << " at t = " << t << " s";
+        reader.Fail(value, problem.str());
+      }
+    }
+    return expression;
+  } catch (const ExpressionError& error) {
+    const int offset = std::min(error.Position(), static_cast<int>(value.Scalar().size()));
+    throw InputError(reader.File(), place.line, textColumn + offset,
+                     "bad expression for '" + key + "': " + error.what());
+  }
+}
+
+engine::Shape ReadShape(MapReader& obstacle) {
+  const YAML::Node shapeNode = obstacle.Required("shape");
+  const std::string shape = obstacle.Text(shapeNode, "shape");
+  if (shape != "circle") {
+    obstacle.Fail(shapeNode, "unknown shape '" + shape + "' (expected: circle)");
+  }
+  return engine::CircleShape{obstacle.Positive(obstacle.Required("radius"), "radius")};
+}
+
+void ReadRobot(const YAML::Node& node, const std::string& file, Scenario& scenario) {
+  MapReader robot(node, file, "robot",
+                  {"start", "axle_length", "wheel_radius", "radius", "sensor_range"});
+  MapReader start(robot.Required("start"), file, "robot.start", {"x", "y", "theta"});
+  scenario.robot.start.x = start.Finite(start.Required("x"), "x");
+  scenario.robot.start.y = start.Finite(start.Required("y"), "y");
+  scenario.robot.start.theta = engine::WrapAngle(start.FiniteOr("theta", 0.0));
+
+  scenario.robot.drive.axleLength =
+      robot.PositiveOr("axle_length", scenario.robot.drive.axleLength);
+  scenario.robot.drive.wheelRadius =
+      robot.PositiveOr("wheel_radius", scenario.robot.drive.wheelRadius);
+  scenario.robot.radius = robot.PositiveOr("radius", scenario.robot.drive.axleLength / 2.0);
+  if (const YAML::Node range = robot.Optional("sensor_range"); range.IsDefined()) {
+    scenario.robot.sensorRange = robot.Number(range, "sensor_range");
+    if (std::isnan(scenario.robot.sensorRange) || scenario.robot.sensorRange <= 0.0) {
+      robot.Fail(range, "'sensor_range' must be positive (.inf for unlimited)");
+    }
+  }
+}
+
+void ReadGoal(const YAML::Node& node, const std::string& file, Scenario& scenario) {
+  MapReader goal(node, file, "goal", {"x", "y", "tolerance"});
+  scenario.goal.position.x = goal.Finite(goal.Required("x"), "x");
+  scenario.goal.position.y = goal.Finite(goal.Required("y"), "y");
+  scenario.goal.tolerance = goal.PositiveOr("tolerance", scenario.goal.tolerance);
+}
+
+void ReadObstacles(const YAML::Node& list, const MapReader& top, Scenario& scenario) {
+  if (!list.IsSequence()) top.Fail(list, "'obstacles' must be a list");
+  const std::uint64_t ticks = scenario.TickLimit();
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string what = "obstacle " + std::to_string(i + 1);
+    MapReader obstacle(list[i], top.File(), what, {"shape", "radius", "motion"});
+    engine::Shape shape = ReadShape(obstacle);
+    MapReader motion(obstacle.Required("motion"), top.File(), what + " motion", {"x", "y"});
+    Expression x = ReadExpression(motion, motion.Required("x"), "x", scenario, ticks);
+    Expression y = ReadExpression(motion, motion.Required("y"), "y", scenario, ticks);
+    scenario.obstacles.push_back({shape, Trajectory(std::move(x), std::move(y))});
+  }
+}
+
+void ReadPlanner(const YAML::Node& node, const std::string& file, Scenario& scenario) {
+  MapReader planner(node, file, "planner", {"d_min", "obstacle_distance", "bug0"});
+  PlannerSpec& spec = scenario.planner;
+  spec.dMin = planner.PositiveOr("d_min", spec.dMin);
+  if (const YAML::Node mode = planner.Optional("obstacle_distance"); mode.IsDefined()) {
+    const std::string text = planner.Text(mode, "obstacle_distance");
+    if (text == "centre") {
+      spec.obstacleDistance = engine::DistanceMode::Centre;
+    } else if (text == "surface") {
+      spec.obstacleDistance = engine::DistanceMode::Surface;
+    } else {
+      planner.Fail(mode, "unknown obstacle_distance '" + text + "' (expected: centre, surface)");
+    }
+  }
+  if (const YAML::Node bug0Node = planner.Optional("bug0"); bug0Node.IsDefined()) {
+    MapReader bug0(bug0Node, file, "planner.bug0", {"g1", "g2"});
+    spec.bug0G1 = bug0.NonNegativeOr("g1", spec.bug0G1);
+    spec.bug0G2 = bug0.NonNegativeOr("g2", spec.bug0G2);
+  }
+}
+
+}  // namespace
+
+std::uint64_t Scenario::TickLimit() const {
+  return static_cast<std::uint64_t>(std::llround(duration / dt));
+}
+
+Scenario LoadScenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, 0, "cannot open scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path, 0, 0, "cannot read scenario file");
+  return ParseScenario(text.str(), path);
+}
+
+Scenario ParseScenario(const std::string& text, const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::ParserException& error) {
+    throw InputError(path, error.mark.line + 1, error.mark.column + 1, error.msg);
+  }
+  if (!root.IsMap()) throw InputError(path, 1, 1, "a scenario must be a mapping of settings");
+
+  Scenario scenario;
+  scenario.path = path;
+  scenario.sourceText = text;
+  MapReader top(root, path, "the scenario",
+                {"name", "dt", "duration", "robot", "goal", "obstacles", "planner"});
+  const YAML::Node name = top.Required("name");
+  scenario.name = top.Text(name, "name");
+  if (scenario.name.empty()) top.Fail(name, "'name' must not be empty");
+  scenario.dt = top.PositiveOr("dt", scenario.dt);
+  const YAML::Node duration = top.Required("duration");
+  scenario.duration = top.Positive(duration, "duration");
+  if (scenario.TickLimit() < 1) top.Fail(duration, "'duration' is shorter than one tick (dt)");
+  ReadRobot(top.Required("robot"), path, scenario);
+  ReadGoal(top.Required("goal"), path, scenario);
+  ReadObstacles(top.Required("obstacles"), top, scenario);
+  if (const YAML::Node planner = top.Optional("planner"); planner.IsDefined()) {
+    ReadPlanner(planner, path, scenario);
+  }
+  return scenario;
+}
+
+}  // namespace game

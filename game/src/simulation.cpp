@@ -1,0 +1,209 @@
+// One run of a scenario: entities, systems and the physics world.
+#include "game/simulation.h"
+
+#include <chrono>
+
+namespace game {
+
+namespace {
+
+// Contact categories: robots touch obstacles, never each other.
+constexpr std::uint16_t kRobotCategory = 0x0001;
+constexpr std::uint16_t kObstacleCategory = 0x0002;
+
+struct BrainSlot {
+  std::unique_ptr<Brain> brain;
+};
+
+// Contacts a robot began on the way into the current state.
+struct ContactTally {
+  std::uint64_t begun = 0;
+};
+
+}  // namespace
+
+Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
+    : m_loop(scenario.dt),
+      m_distanceMode(scenario.planner.obstacleDistance),
+      m_tickLimit(scenario.TickLimit()) {
+  // Bodies are created in scenario order: Box2D is deterministic only for the same input.
+  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
+    const auto& spec = scenario.obstacles[i];
+    const engine::Entity entity = m_registry.Create();
+    engine::BodyDef def = engine::DefaultBodyDef();
+    def.kind = engine::BodyKind::Scripted;
+    def.shape = spec.shape;
+    def.pose = {spec.motion.At(0.0).x, spec.motion.At(0.0).y, 0.0};
+    def.category = kObstacleCategory;
+    def.mask = kRobotCategory;
+    def.owner = entity;
+    m_registry.Emplace<ObstacleState>(entity, i, spec.motion, def.pose.Position(),
+                                      m_world.CreateBody(def));
+  }
+  for (auto& setup : robots) {
+    const engine::Entity entity = m_registry.Create();
+    engine::BodyDef def = engine::DefaultBodyDef();
+    def.kind = engine::BodyKind::Sensor;
+    def.shape = engine::CircleShape{setup.robot.radius};
+    def.pose = setup.robot.start;
+    def.category = kRobotCategory;
+    def.mask = kObstacleCategory;
+    def.owner = entity;
+    RobotState state;
+    state.spec = setup.robot;
+    state.goal = setup.goal;
+    state.pose = setup.robot.start;
+    state.body = m_world.CreateBody(def);
+    m_registry.Emplace<RobotState>(entity, std::move(state));
+    m_registry.Emplace<BrainSlot>(entity, std::move(setup.brain));
+    m_registry.Emplace<MetricsAccumulator>(entity);
+    m_registry.Emplace<ContactTally>(entity);
+    m_robots.push_back(entity);
+  }
+  PlaceObstacles(0.0);
+
+  m_loop.AddSystem("sensing", [this](const engine::TickInfo& tick) { Sense(tick); });
+  m_loop.AddSystem("brains", [this](const engine::TickInfo& tick) { Decide(tick); });
+  m_loop.AddSystem("kinematics", [this](const engine::TickInfo& tick) { Drive(tick); });
+  m_loop.AddSystem("trajectories", [this](const engine::TickInfo& tick) { MoveObstacles(tick); });
+  m_loop.AddSystem("physics", [this](const engine::TickInfo& tick) { StepPhysics(tick); });
+  m_loop.AddSystem("contacts", [this](const engine::TickInfo& tick) { CountContacts(tick); });
+  m_loop.AddSystem("metrics", [this](const engine::TickInfo& tick) { Measure(tick.nextTime); });
+
+  // The initial state is a state like any other: find its contacts and measure it.
+  m_world.Step(0.0);
+  CountContacts({});
+  Measure(0.0);
+}
+
+void Simulation::PlaceObstacles(double t) {
+  const double dt = m_loop.Dt();
+  m_registry.Each<ObstacleState>([&](engine::Entity, ObstacleState& obstacle) {
+    obstacle.position = obstacle.motion.At(t);
+    // The velocity an observer would measure over the last tick (a backward difference).
+    const engine::Vec2 velocity = (1.0 / dt) * (obstacle.position - obstacle.motion.At(t - dt));
+    m_world.SetPose(obstacle.body, {obstacle.position.x, obstacle.position.y, 0.0}, velocity);
+  });
+}
+
+void Simulation::Sense(const engine::TickInfo&) {
+  m_registry.Each<RobotState>([&](engine::Entity, RobotState& robot) {
+    if (robot.finished) return;
+    engine::NearestQuery query;
+    query.point = robot.pose.Position();
+    query.pointRadius = robot.spec.radius;
+    query.range = robot.spec.sensorRange;
+    query.mask = kObstacleCategory;
+    query.mode = m_distanceMode;
+    query.exclude = robot.body;
+    const auto hit = m_world.QueryNearest(query);
+    robot.nearest = hit ? Perception{hit->distance, hit->bearing} : Perception{};
+  });
+}
+
+void Simulation::Decide(const engine::TickInfo& tick) {
+  m_registry.Each<RobotState, BrainSlot>([&](engine::Entity, RobotState& robot, BrainSlot& slot) {
+    if (robot.finished) return;
+    BrainInput input;
+    input.tick = tick.tick;
+    input.time = tick.time;
+    input.dt = tick.dt;
+    input.pose = robot.pose;
+    input.goal = robot.goal.position;
+    input.nearest = robot.nearest;
+    robot.decision = slot.brain->Decide(input);
+    robot.wheels = WheelsFromTwist(robot.decision.twist, robot.spec.drive);
+  });
+}
+
+void Simulation::Drive(const engine::TickInfo& tick) {
+  m_registry.Each<RobotState, MetricsAccumulator>(
+      [&](engine::Entity, RobotState& robot, MetricsAccumulator& metrics) {
+        if (robot.finished) return;
+        robot.pose = IntegrateEuler(robot.pose, robot.decision.twist, tick.dt);
+        metrics.CountTick();
+      });
+}
+
+void Simulation::MoveObstacles(const engine::TickInfo& tick) { PlaceObstacles(tick.nextTime); }
+
+void Simulation::StepPhysics(const engine::TickInfo& tick) {
+  m_registry.Each<RobotState>(
+      [&](engine::Entity, RobotState& robot) { m_world.SetPose(robot.body, robot.pose); });
+  m_world.Step(tick.dt);
+}
+
+void Simulation::CountContacts(const engine::TickInfo&) {
+  m_registry.Each<ContactTally>([](engine::Entity, ContactTally& tally) { tally.begun = 0; });
+  for (const engine::ContactEvent& event : m_world.StepEvents()) {
+    if (!event.begin) continue;
+    for (const engine::Entity owner : {event.ownerA, event.ownerB}) {
+      if (auto* tally = m_registry.TryGet<ContactTally>(owner)) ++tally->begun;
+    }
+  }
+}
+
+void Simulation::Measure(double stateTime) {
+  m_registry.Each<RobotState, MetricsAccumulator, ContactTally>(
+      [&](engine::Entity, RobotState& robot, MetricsAccumulator& metrics, ContactTally& tally) {
+        if (robot.finished) return;
+        engine::NearestQuery query;
+        query.point = robot.pose.Position();
+        query.pointRadius = robot.spec.radius;
+        query.mask = kObstacleCategory;
+        query.mode = engine::DistanceMode::Surface;
+        query.exclude = robot.body;
+        const auto hit = m_world.QueryNearest(query);
+        metrics.Observe(robot.pose.Position(), hit ? hit->distance : INFINITY,
+                        !m_world.Touching(robot.body).empty(), tally.begun);
+        if (engine::Distance(robot.pose.Position(), robot.goal.position) < robot.goal.tolerance) {
+          robot.finished = true;
+          metrics.MarkArrived(stateTime);
+        }
+      });
+}
+
+bool Simulation::Done() const {
+  if (m_loop.TickCount() >= m_tickLimit) return true;
+  for (const engine::Entity entity : m_robots) {
+    if (!m_registry.Get<RobotState>(entity).finished) return false;
+  }
+  return true;
+}
+
+void Simulation::Tick() {
+  if (!Done()) m_loop.Tick();
+}
+
+void Simulation::Run() {
+  while (!Done()) m_loop.Tick();
+}
+
+const RobotState& Simulation::Robot(engine::Entity robot) {
+  return m_registry.Get<RobotState>(robot);
+}
+
+const RunMetrics& Simulation::Metrics(engine::Entity robot) {
+  return m_registry.Get<MetricsAccumulator>(robot).Metrics();
+}
+
+std::vector<engine::Vec2> Simulation::ObstaclePositions() {
+  std::vector<engine::Vec2> positions;
+  m_registry.Each<ObstacleState>(
+      [&](engine::Entity, ObstacleState& obstacle) { positions.push_back(obstacle.position); });
+  return positions;
+}
+
+RunResult RunScenario(const Scenario& scenario, const std::string& planner, std::uint64_t seed) {
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<RobotSetup> robots;
+  robots.push_back({scenario.robot, scenario.goal, MakeBrain(planner, scenario, seed)});
+  Simulation simulation(scenario, std::move(robots));
+  simulation.Run();
+  RunResult result;
+  result.metrics = simulation.Metrics(simulation.Robots().front());
+  result.execTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace game

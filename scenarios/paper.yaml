@@ -1,0 +1,27 @@
+# The paper's test scenario (spec 4): the robot crosses from (0, 0) to (4, 0) among seven
+# moving obstacles of its own size, with the motions of Table I written as printed.
+name: paper
+dt: 0.03
+duration: 15.0
+
+robot:
+  start: {x: 0.0, y: 0.0, theta: 0.0}
+  axle_length: 0.15    # L
+  wheel_radius: 0.024  # r
+  radius: 0.075        # footprint: the robot is a disc of diameter L
+
+goal: {x: 4.0, y: 0.0, tolerance: 0.01}
+
+obstacles:
+  - {shape: circle, radius: 0.075, motion: {x: "1.0", y: "0.1*sin(t/2)"}}
+  - {shape: circle, radius: 0.075, motion: {x: "2.0 + 0.2*cos(t/2)", y: "-0.2 + 0.2*sin(t/2)"}}
+  - {shape: circle, radius: 0.075, motion: {x: "3.0", y: "0.1*cos(t/2)"}}
+  - {shape: circle, radius: 0.075, motion: {x: "1.0 + 0.5*cos(t/2)", y: "0.25"}}
+  - {shape: circle, radius: 0.075, motion: {x: "3.0 + 0.5*sin(t/2)", y: "-0.25"}}
+  - {shape: circle, radius: 0.075, motion: {x: "2.0 + 2.0*sin(2*t)", y: "0.5"}}
+  - {shape: circle, radius: 0.075, motion: {x: "2.0 + 2.0*cos(2*t)", y: "-0.5"}}
+
+planner:
+  d_min: 0.2                  # spec 2
+  obstacle_distance: centre   # d_obs centre to centre (spec 2, our reading)
+  bug0: {g1: 0.5, g2: 5.0}    # middle of the D-Bug0 box (spec 2, our reading)

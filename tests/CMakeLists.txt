@@ -1,0 +1,26 @@
+# The test suite: GoogleTest units (mirroring engine/ and game/) and CLI checks, all via CTest.
+include(GoogleTest)
+
+add_executable(dbugsim_tests
+  engine/physics_world_test.cpp
+  engine/registry_test.cpp
+  engine/tick_loop_test.cpp
+  game/bug0_test.cpp
+  game/kinematics_test.cpp
+  game/scenario_test.cpp
+  game/simulation_test.cpp
+)
+target_link_libraries(dbugsim_tests PRIVATE game GTest::gtest_main)
+target_compile_definitions(dbugsim_tests PRIVATE
+  DBUGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DBUGSIM_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+gtest_discover_tests(dbugsim_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+add_executable(dbugsim_cli_tests cli/cli_test.cpp)
+target_link_libraries(dbugsim_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_compile_definitions(dbugsim_cli_tests PRIVATE
+  DBUGSIM_BINARY="$<TARGET_FILE:dbugsim>"
+  DBUGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  DBUGSIM_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+add_dependencies(dbugsim_cli_tests dbugsim)
+gtest_discover_tests(dbugsim_cli_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,177 @@
+// The physics world: Box2D contacts begin and end exactly where the geometry says, queries
+// find the nearest body, and scripted bodies stay where they are put.
+#include "engine/physics_world.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <optional>
+
+namespace {
+
+constexpr std::uint16_t kRobots = 0x0001;
+constexpr std::uint16_t kObstacles = 0x0002;
+constexpr double kRadius = 0.075;
+
+engine::BodyId AddObstacle(engine::PhysicsWorld& world, engine::Vec2 at, double radius = kRadius) {
+  engine::BodyDef def = engine::DefaultBodyDef();
+  def.kind = engine::BodyKind::Scripted;
+  def.shape = engine::CircleShape{radius};
+  def.pose = {at.x, at.y, 0.0};
+  def.category = kObstacles;
+  def.mask = kRobots;
+  return world.CreateBody(def);
+}
+
+engine::BodyId AddRobot(engine::PhysicsWorld& world, engine::Vec2 at) {
+  engine::BodyDef def = engine::DefaultBodyDef();
+  def.kind = engine::BodyKind::Sensor;
+  def.shape = engine::CircleShape{kRadius};
+  def.pose = {at.x, at.y, 0.0};
+  def.category = kRobots;
+  def.mask = kObstacles;
+  return world.CreateBody(def);
+}
+
+struct Crossing {
+  std::optional<int> firstBegin;
+  std::optional<int> firstEnd;
+  int begins = 0;
+};
+
+// Drives a robot along y = 0 in 1 cm steps past an obstacle at (1, obstacleY).
+Crossing DriveAlongX(double obstacleY) {
+  engine::PhysicsWorld world;
+  AddObstacle(world, {1.0, obstacleY});
+  const engine::BodyId robot = AddRobot(world, {0.0, 0.0});
+  Crossing crossing;
+  for (int tick = 0; tick <= 60; ++tick) {
+    world.SetPose(robot, {0.705 + 0.01 * tick, 0.0, 0.0});
+    world.Step(0.03);
+    for (const auto& event : world.StepEvents()) {
+      if (event.begin) {
+        ++crossing.begins;
+        if (!crossing.firstBegin) crossing.firstBegin = tick;
+      } else if (!crossing.firstEnd) {
+        crossing.firstEnd = tick;
+      }
+    }
+  }
+  return crossing;
+}
+
+TEST(PhysicsWorld, ContactBeginsAndEndsOnTheTicksWhereCentreDistanceCrossesTheSumOfRadii) {
+  std::optional<int> expectedBegin;
+  std::optional<int> expectedEnd;
+  for (int tick = 0; tick <= 60; ++tick) {
+    const double distance = std::abs(1.0 - (0.705 + 0.01 * tick));
+    if (!expectedBegin && distance < 2 * kRadius) expectedBegin = tick;
+    if (expectedBegin && !expectedEnd && distance > 2 * kRadius) expectedEnd = tick;
+  }
+  ASSERT_EQ(expectedBegin, 15);  // x = 0.855: 14.5 cm apart; at tick 14 they are 15.5 cm apart
+  ASSERT_EQ(expectedEnd, 45);    // x = 1.155, 15.5 cm past the obstacle
+
+  const Crossing crossing = DriveAlongX(0.0);
+  EXPECT_EQ(crossing.firstBegin, expectedBegin);
+  EXPECT_EQ(crossing.firstEnd, expectedEnd);
+  EXPECT_EQ(crossing.begins, 1);
+}
+
+TEST(PhysicsWorld, NearMissByOneMillimetreMakesNoContact) {
+  const Crossing crossing = DriveAlongX(2 * kRadius + 0.001);
+  EXPECT_EQ(crossing.begins, 0);
+  EXPECT_FALSE(crossing.firstEnd.has_value());
+}
+
+TEST(PhysicsWorld, TouchingListsCurrentContactsOfEveryRobot) {
+  engine::PhysicsWorld world;
+  const engine::BodyId obstacle = AddObstacle(world, {0.0, 0.0});
+  const engine::BodyId left = AddRobot(world, {-0.1, 0.0});
+  const engine::BodyId right = AddRobot(world, {0.1, 0.0});
+  const engine::BodyId far = AddRobot(world, {5.0, 0.0});
+  world.Step(0.03);
+  EXPECT_EQ(world.Touching(obstacle), (std::vector<engine::BodyId>{left, right}));
+  EXPECT_EQ(world.Touching(left), (std::vector<engine::BodyId>{obstacle}));
+  EXPECT_TRUE(world.Touching(far).empty());
+  // Robots never touch each other: their masks leave each other out.
+  world.SetPose(far, {-0.1, 0.0, 0.0});
+  world.Step(0.03);
+  EXPECT_EQ(world.Touching(far), (std::vector<engine::BodyId>{obstacle}));
+  EXPECT_EQ(world.Touching(left), (std::vector<engine::BodyId>{obstacle}));
+}
+
+TEST(PhysicsWorld, ScriptedBodiesStayWherePutAndKeepTheirVelocity) {
+  engine::PhysicsWorld world;
+  const engine::BodyId obstacle = AddObstacle(world, {0.0, 0.0});
+  world.SetPose(obstacle, {1.25, -0.5, 0.0}, {2.0, -1.0});
+  world.Step(0.03);
+  world.Step(0.03);
+  EXPECT_EQ(world.GetPose(obstacle), (engine::Pose2{1.25, -0.5, 0.0}));
+  EXPECT_FLOAT_EQ(world.GetVelocity(obstacle).x, 2.0);
+  EXPECT_FLOAT_EQ(world.GetVelocity(obstacle).y, -1.0);
+  engine::NearestQuery query;
+  query.point = {0.0, 0.0};
+  const auto hit = world.QueryNearest(query);
+  ASSERT_TRUE(hit);
+  EXPECT_DOUBLE_EQ(hit->distance, std::hypot(1.25, 0.5));
+}
+
+TEST(PhysicsWorld, QueryNearestMeasuresCentreAndSurfaceDistanceAndBearing) {
+  engine::PhysicsWorld world;
+  AddObstacle(world, {3.0, 0.0});
+  const engine::BodyId near = AddObstacle(world, {0.0, 1.0}, 0.1);
+  AddObstacle(world, {-2.0, -2.0});
+  engine::NearestQuery query;
+  query.point = {0.0, 0.0};
+  query.pointRadius = kRadius;
+  query.mask = kObstacles;
+
+  const auto centre = world.QueryNearest(query);
+  ASSERT_TRUE(centre);
+  EXPECT_EQ(centre->body, near);
+  EXPECT_DOUBLE_EQ(centre->distance, 1.0);
+  EXPECT_DOUBLE_EQ(centre->bearing, std::numbers::pi / 2);
+  EXPECT_EQ(centre->closestPoint, (engine::Vec2{0.0, 1.0}));
+
+  query.mode = engine::DistanceMode::Surface;
+  const auto surface = world.QueryNearest(query);
+  ASSERT_TRUE(surface);
+  EXPECT_DOUBLE_EQ(surface->distance, 1.0 - 0.1 - kRadius);
+  EXPECT_DOUBLE_EQ(surface->closestPoint.y, 0.9);
+
+  query.range = 0.5;  // the nearest surface is 0.9 m away
+  EXPECT_FALSE(world.QueryNearest(query).has_value());
+  query.range = INFINITY;
+  query.mask = kRobots;
+  EXPECT_FALSE(world.QueryNearest(query).has_value());
+}
+
+TEST(PhysicsWorld, QueryNearestBreaksTiesTowardTheLowerBodyIndex) {
+  engine::PhysicsWorld world;
+  const engine::BodyId first = AddObstacle(world, {1.0, 0.0});
+  AddObstacle(world, {-1.0, 0.0});
+  AddObstacle(world, {0.0, 1.0});
+  engine::NearestQuery query;
+  const auto hit = world.QueryNearest(query);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->body, first);
+  query.exclude = first;
+  EXPECT_NE(world.QueryNearest(query)->body, first);
+}
+
+TEST(PhysicsWorld, DestroyedBodiesLeaveNoContactsBehind) {
+  engine::PhysicsWorld world;
+  const engine::BodyId obstacle = AddObstacle(world, {0.0, 0.0});
+  const engine::BodyId robot = AddRobot(world, {0.1, 0.0});
+  world.Step(0.03);
+  ASSERT_EQ(world.Touching(robot).size(), 1u);
+  world.DestroyBody(obstacle);
+  EXPECT_FALSE(world.Valid(obstacle));
+  EXPECT_TRUE(world.Touching(robot).empty());
+  const engine::BodyId again = AddObstacle(world, {5.0, 0.0});
+  EXPECT_EQ(again.index, obstacle.index);
+  EXPECT_NE(again.generation, obstacle.generation);
+}
+
+}  // namespace

@@ -1,0 +1,144 @@
+// Scenario files: the paper's scenario is Table I exactly, and every bad-input fixture gives
+// its expected one-line message.
+#include "game/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+#include "engine/input_error.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kPaper = std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/paper.yaml";
+
+TEST(Scenario, PaperObstaclesFollowTableI) {
+  const game::Scenario scenario = game::LoadScenario(kPaper);
+  ASSERT_EQ(scenario.obstacles.size(), 7u);
+  // spec 4, Table I
+  const std::function<engine::Vec2(double)> tableI[7] = {
+      [](double t) {
+        return engine::Vec2{1.0, 0.1 * std::sin(t / 2)};
+      },
+      [](double t) {
+        return engine::Vec2{2.0 + 0.2 * std::cos(t / 2), -0.2 + 0.2 * std::sin(t / 2)};
+      },
+      [](double t) {
+        return engine::Vec2{3.0, 0.1 * std::cos(t / 2)};
+      },
+      [](double t) {
+        return engine::Vec2{1.0 + 0.5 * std::cos(t / 2), 0.25};
+      },
+      [](double t) {
+        return engine::Vec2{3.0 + 0.5 * std::sin(t / 2), -0.25};
+      },
+      [](double t) {
+        return engine::Vec2{2.0 + 2.0 * std::sin(2 * t), 0.5};
+      },
+      [](double t) {
+        return engine::Vec2{2.0 + 2.0 * std::cos(2 * t), -0.5};
+      },
+  };
+  for (double t : {0.0, 0.03, 1.5, 3.0, 6.27, 10.0, 15.0}) {
+    for (int k = 0; k < 7; ++k) {
+      const engine::Vec2 expected = tableI[k](t);
+      const engine::Vec2 actual = scenario.obstacles[k].motion.At(t);
+      EXPECT_NEAR(actual.x, expected.x, 1e-15) << "obstacle " << k + 1 << " at t = " << t;
+      EXPECT_NEAR(actual.y, expected.y, 1e-15) << "obstacle " << k + 1 << " at t = " << t;
+    }
+  }
+}
+
+TEST(Scenario, PaperSettingsAreTheSpecs) {
+  const game::Scenario s = game::LoadScenario(kPaper);
+  EXPECT_EQ(s.name, "paper");
+  EXPECT_EQ(s.dt, 0.03);
+  EXPECT_EQ(s.duration, 15.0);
+  EXPECT_EQ(s.TickLimit(), 500u);
+  EXPECT_EQ(s.robot.start, (engine::Pose2{0.0, 0.0, 0.0}));
+  EXPECT_EQ(s.robot.drive.axleLength, 0.15);
+  EXPECT_EQ(s.robot.drive.wheelRadius, 0.024);
+  EXPECT_EQ(s.robot.radius, 0.075);
+  EXPECT_EQ(s.goal.position, (engine::Vec2{4.0, 0.0}));
+  EXPECT_EQ(s.goal.tolerance, 0.01);
+  EXPECT_EQ(s.planner.dMin, 0.2);
+  EXPECT_EQ(s.planner.obstacleDistance, engine::DistanceMode::Centre);
+  EXPECT_EQ(s.planner.bug0G1, 0.5);
+  EXPECT_EQ(s.planner.bug0G2, 5.0);
+  for (const auto& obstacle : s.obstacles) {
+    EXPECT_EQ(std::get<engine::CircleShape>(obstacle.shape).radius, 0.075);
+  }
+}
+
+TEST(Scenario, OmittedSettingsTakeTheSpecDefaults) {
+  const game::Scenario s = game::ParseScenario(
+      "name: minimal\nduration: 2\nrobot: {start: {x: 0, y: 0}}\ngoal: {x: 1, y: 0}\n"
+      "obstacles: []\n",
+      "minimal.yaml");
+  EXPECT_EQ(s.dt, 0.03);
+  EXPECT_EQ(s.robot.drive.axleLength, 0.15);
+  EXPECT_EQ(s.robot.drive.wheelRadius, 0.024);
+  EXPECT_EQ(s.robot.radius, 0.075);
+  EXPECT_TRUE(std::isinf(s.robot.sensorRange));
+  EXPECT_EQ(s.goal.tolerance, 0.01);
+  EXPECT_EQ(s.planner.dMin, 0.2);
+  EXPECT_EQ(s.planner.bug0G1, 0.5);
+  EXPECT_EQ(s.planner.bug0G2, 5.0);
+  EXPECT_TRUE(s.obstacles.empty());
+}
+
+TEST(Scenario, ExpressionsMayUsePiAndUsualFunctions) {
+  const game::Scenario s = game::ParseScenario(
+      "name: e\nduration: 1\nrobot: {start: {x: 0, y: 0, theta: 7}}\ngoal: {x: 1, y: 0}\n"
+      "obstacles:\n  - {shape: circle, radius: 0.1, motion: {x: 2*pi + abs(-t), y: 1.5}}\n",
+      "e.yaml");
+  EXPECT_DOUBLE_EQ(s.obstacles[0].motion.At(0.5).x, 2 * std::numbers::pi + 0.5);
+  EXPECT_EQ(s.obstacles[0].motion.At(0.5).y, 1.5);
+  EXPECT_NEAR(s.robot.start.theta, 7 - 2 * std::numbers::pi, 1e-12);  // wrapped on load
+}
+
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Each folder under fixtures/scenarios holds scenario.yaml and expected.txt, the one line the
+// loader must give for it (with the file named as "scenario.yaml").
+TEST(Scenario, EveryBadInputFixtureGivesItsMessage) {
+  const fs::path root = fs::path(DBUGSIM_FIXTURES_DIR) / "scenarios";
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(root)) {
+    if (!entry.is_directory()) continue;
+    const fs::path scenario = entry.path() / "scenario.yaml";
+    std::string expected = ReadFile(entry.path() / "expected.txt");
+    while (!expected.empty() && expected.back() == '\n') expected.pop_back();
+    ASSERT_FALSE(expected.empty()) << entry.path();
+    try {
+      game::ParseScenario(ReadFile(scenario), "scenario.yaml");
+      ADD_FAILURE() << entry.path() << " loaded without error";
+    } catch (const engine::InputError& error) {
+      EXPECT_EQ(error.what(), expected) << entry.path();
+    }
+    ++checked;
+  }
+  EXPECT_GE(checked, 15);
+}
+
+TEST(Scenario, AMissingFileIsNamedInTheMessage) {
+  try {
+    game::LoadScenario("no/such/scenario.yaml");
+    ADD_FAILURE() << "loaded a file that does not exist";
+  } catch (const engine::InputError& error) {
+    EXPECT_STREQ(error.what(), "no/such/scenario.yaml: cannot open scenario file");
+  }
+}
+
+}  // namespace

@@ -1,0 +1,144 @@
+// Whole runs: contacts counted on the right tick, several robots in one world, determinism.
+#include "game/simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <optional>
+#include <vector>
+
+namespace {
+
+const std::string kPaper = std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/paper.yaml";
+
+// Drives with a fixed twist whatever it senses: a scripted robot for contact tests.
+class ConstantBrain final : public game::Brain {
+ public:
+  explicit ConstantBrain(game::Twist twist) : m_twist(twist) {}
+  game::BrainDecision Decide(const game::BrainInput&) override {
+    game::BrainDecision decision;
+    decision.twist = m_twist;
+    return decision;
+  }
+
+ private:
+  game::Twist m_twist;
+};
+
+game::Scenario Crossing(const std::string& obstacleY) {
+  return game::ParseScenario(
+      "name: crossing\ndt: 0.03\nduration: 6\n"
+      "robot: {start: {x: 0, y: 0, theta: 0}}\ngoal: {x: 10, y: 0}\n"
+      "obstacles:\n  - {shape: circle, radius: 0.075, motion: {x: 1.5, y: \"" +
+          obstacleY + "\"}}\n",
+      "crossing.yaml");
+}
+
+std::vector<game::RobotSetup> DriveStraight(const game::Scenario& scenario, double speed) {
+  std::vector<game::RobotSetup> robots;
+  robots.push_back(
+      {scenario.robot, scenario.goal, std::make_unique<ConstantBrain>(game::Twist{speed, 0.0})});
+  return robots;
+}
+
+TEST(Simulation, ContactWithACrossingObstacleIsCountedFromTheTickTheGeometrySays) {
+  // Robot along y = 0 at 0.4 m/s, obstacle crossing x = 1.5 upward at 0.25 m/s.
+  const game::Scenario scenario = Crossing("-0.9 + 0.25*t");
+  std::optional<std::uint64_t> expected;
+  for (std::uint64_t k = 0; k <= scenario.TickLimit() && !expected; ++k) {
+    const double t = k * scenario.dt;
+    const double robotX = 0.4 * scenario.dt * k;
+    if (std::hypot(1.5 - robotX, -0.9 + 0.25 * t) < 0.15) expected = k;
+  }
+  ASSERT_TRUE(expected);
+
+  game::Simulation simulation(scenario, DriveStraight(scenario, 0.4));
+  const engine::Entity robot = simulation.Robots().front();
+  std::optional<std::uint64_t> firstContact;
+  while (!simulation.Done()) {
+    simulation.Tick();
+    if (!firstContact && simulation.Metrics(robot).collisionEvents > 0) {
+      firstContact = simulation.TickCount();
+    }
+  }
+  EXPECT_EQ(firstContact, expected);
+  EXPECT_EQ(simulation.Metrics(robot).collisionEvents, 1u);
+  EXPECT_GT(simulation.Metrics(robot).collisionTicks, 1u);
+  EXPECT_LT(simulation.Metrics(robot).minClearance, 0.0);
+}
+
+TEST(Simulation, ANearMissByOneMillimetreCountsNoCollision) {
+  const game::Scenario scenario = Crossing("0.151");
+  game::Simulation simulation(scenario, DriveStraight(scenario, 0.4));
+  simulation.Run();
+  const game::RunMetrics& metrics = simulation.Metrics(simulation.Robots().front());
+  EXPECT_EQ(metrics.collisionEvents, 0u);
+  EXPECT_EQ(metrics.collisionTicks, 0u);
+  EXPECT_NEAR(metrics.minClearance, 0.001, 1e-9);
+}
+
+TEST(Simulation, TwoRobotsShareOneWorldAndEachReachesItsGoal) {
+  const game::Scenario scenario = game::ParseScenario(
+      "name: two\nduration: 30\nrobot: {start: {x: 0, y: 0}}\ngoal: {x: 2, y: 0}\n"
+      "obstacles:\n  - {shape: circle, radius: 0.075, motion: {x: 1, y: 0.05}}\n",
+      "two.yaml");
+  std::vector<game::RobotSetup> robots;
+  game::RobotSpec second = scenario.robot;
+  second.start = {2.0, 0.3, 3.14159};
+  robots.push_back({scenario.robot, scenario.goal, game::MakeBrain("bug0+", scenario, 1)});
+  robots.push_back({second, {{0.0, 0.3}, 0.01}, game::MakeBrain("bug0-", scenario, 1)});
+  game::Simulation simulation(scenario, std::move(robots));
+  simulation.Run();
+  ASSERT_EQ(simulation.Robots().size(), 2u);
+  for (const engine::Entity robot : simulation.Robots()) {
+    const game::RunMetrics& metrics = simulation.Metrics(robot);
+    EXPECT_TRUE(metrics.reached);
+    EXPECT_LT(engine::Distance(simulation.Robot(robot).pose.Position(),
+                               simulation.Robot(robot).goal.position),
+              0.01);
+  }
+  // The two robots started in different places and sensed the obstacle from different sides.
+  EXPECT_NE(simulation.Metrics(simulation.Robots()[0]).pathLength,
+            simulation.Metrics(simulation.Robots()[1]).pathLength);
+}
+
+std::vector<engine::Pose2> PosesOfRun(const game::Scenario& scenario, const std::string& planner) {
+  std::vector<game::RobotSetup> robots;
+  robots.push_back({scenario.robot, scenario.goal, game::MakeBrain(planner, scenario, 7)});
+  game::Simulation simulation(scenario, std::move(robots));
+  std::vector<engine::Pose2> poses{simulation.Robot(simulation.Robots().front()).pose};
+  while (!simulation.Done()) {
+    simulation.Tick();
+    poses.push_back(simulation.Robot(simulation.Robots().front()).pose);
+  }
+  return poses;
+}
+
+TEST(Simulation, TwoRunsOfTheSameScenarioGiveIdenticalPosesEveryTick) {
+  const game::Scenario scenario = game::LoadScenario(kPaper);
+  for (const std::string planner : {"bug0+", "bug0-"}) {
+    const auto first = PosesOfRun(scenario, planner);
+    const auto second = PosesOfRun(scenario, planner);
+    ASSERT_EQ(first.size(), second.size());
+    for (std::size_t tick = 0; tick < first.size(); ++tick) {
+      ASSERT_EQ(first[tick], second[tick]) << planner << " differs at tick " << tick;
+    }
+  }
+}
+
+TEST(Simulation, MetricsAddUpFromTheStates) {
+  const game::Scenario scenario = game::LoadScenario(kPaper);
+  const game::RunResult result = game::RunScenario(scenario, "bug0+", 1);
+  const auto poses = PosesOfRun(scenario, "bug0+");
+  double length = 0.0;
+  for (std::size_t i = 1; i < poses.size(); ++i) {
+    length += engine::Distance(poses[i - 1].Position(), poses[i].Position());
+  }
+  EXPECT_EQ(result.metrics.pathLength, length);
+  EXPECT_EQ(result.metrics.ticks, poses.size() - 1);
+  ASSERT_TRUE(result.metrics.reached);
+  EXPECT_EQ(*result.metrics.arrivalTime, static_cast<double>(result.metrics.ticks) * scenario.dt);
+  EXPECT_LT(engine::Distance(poses.back().Position(), scenario.goal.position), 0.01);
+  EXPECT_GE(engine::Distance(poses[poses.size() - 2].Position(), scenario.goal.position), 0.01);
+}
+
+}  // namespace

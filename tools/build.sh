@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Installs what is missing and builds dbugsim (Release) into build/; extra arguments are
+# passed to `cmake --build` (e.g. --target dbugsim).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/setup.sh
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j2 "$@"
