@@ -1,6 +1,8 @@
 # The game-engine core: entities, the fixed tick loop and the Box2D physics world.
 # Box2D is a PRIVATE dependency: nothing outside engine/src sees its types.
 add_library(engine STATIC
+  src/file_output.cpp
+  src/geometry.cpp
   src/physics_world.cpp
   src/tick_loop.cpp
 )

@@ -2,14 +2,17 @@
 add_library(game STATIC
   src/brain.cpp
   src/bug0.cpp
+  src/dbug0.cpp
+  src/experiment.cpp
   src/kinematics.cpp
   src/metrics.cpp
+  src/rollout.cpp
   src/scenario.cpp
   src/simulation.cpp
   src/trajectory.cpp
 )
 target_include_directories(game PUBLIC include PRIVATE src)
-target_link_libraries(game PUBLIC engine PRIVATE yaml-cpp muparser::muparser)
+target_link_libraries(game PUBLIC engine Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp muparser::muparser)
 target_compile_definitions(game PRIVATE DBUGSIM_VERSION="${PROJECT_VERSION}")
 
 add_executable(dbugsim cli/main.cpp cli/report.cpp)

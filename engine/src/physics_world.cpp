@@ -16,10 +16,6 @@ namespace {
 
 b2Vec2 ToB2(Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
 
-double BoundingRadius(const Shape& shape) {
-  return std::visit([](const CircleShape& circle) { return circle.radius; }, shape);
-}
-
 // Box2D keeps float coordinates; clamp so an infinite range still makes a valid box.
 float ClampToFloat(double value) {
   constexpr double kLimit = 1e30;
@@ -27,28 +23,6 @@ float ClampToFloat(double value) {
 }
 
 }  // namespace
-
-NearestHit MeasureShape(Vec2 point, double pointRadius, const Shape& shape, const Pose2& pose,
-                        DistanceMode mode) {
-  return std::visit(
-      [&](const CircleShape& circle) {
-        const Vec2 centre = pose.Position();
-        const Vec2 offset = centre - point;
-        const double centreDistance = Length(offset);
-        NearestHit hit;
-        hit.bearing = std::atan2(offset.y, offset.x);
-        if (mode == DistanceMode::Centre) {
-          hit.distance = centreDistance;
-          hit.closestPoint = centre;
-        } else {
-          hit.distance = centreDistance - circle.radius - pointRadius;
-          const Vec2 toward = centreDistance > 0.0 ? (1.0 / centreDistance) * offset : Vec2{1, 0};
-          hit.closestPoint = centre - circle.radius * toward;
-        }
-        return hit;
-      },
-      shape);
-}
 
 struct PhysicsWorld::Impl final : b2ContactListener {
   struct Record {
@@ -63,8 +37,10 @@ struct PhysicsWorld::Impl final : b2ContactListener {
   b2World world{b2Vec2(0.0f, 0.0f)};
   std::vector<Record> records;
   std::vector<std::uint32_t> freeSlots;
+  using Pair = std::pair<std::uint32_t, std::uint32_t>;  // (lower, higher) index
   std::vector<ContactEvent> events;
-  std::set<std::pair<std::uint32_t, std::uint32_t>> touching;  // (lower, higher) index
+  std::set<Pair> box2dTouching;  // Box2D's verdict, float precision
+  std::set<Pair> touching;       // confirmed in double precision
 
   Impl() { world.SetContactListener(this); }
 
@@ -79,10 +55,34 @@ struct PhysicsWorld::Impl final : b2ContactListener {
     std::uint32_t b = IndexOf(contact->GetFixtureB());
     if (a > b) std::swap(a, b);
     if (begin) {
-      touching.insert({a, b});
+      box2dTouching.insert({a, b});
     } else {
-      touching.erase({a, b});
+      box2dTouching.erase({a, b});
     }
+  }
+
+  // Box2D finds the contacts; its float overlap test counts shapes up to 10 FLT_EPSILON
+  // (about 1.2e-6 m) apart as touching. Confirm each with the double-precision poses, so a
+  // contact is exactly "centre distance below the sum of radii" (spec 4), then report what
+  // changed since the last step.
+  void ConfirmContacts() {
+    std::set<Pair> confirmed;
+    for (const auto& [a, b] : box2dTouching) {
+      if (ShapesOverlap(records[a].shape, records[a].pose.Position(), records[b].shape,
+                        records[b].pose.Position())) {
+        confirmed.insert({a, b});
+      }
+    }
+    for (const auto& [a, b] : touching) {
+      if (!confirmed.contains({a, b})) Emit(a, b, false);
+    }
+    for (const auto& [a, b] : confirmed) {
+      if (!touching.contains({a, b})) Emit(a, b, true);
+    }
+    touching.swap(confirmed);
+  }
+
+  void Emit(std::uint32_t a, std::uint32_t b, bool begin) {
     events.push_back({IdOf(a), IdOf(b), records[a].owner, records[b].owner, begin});
   }
 
@@ -143,6 +143,9 @@ void PhysicsWorld::DestroyBody(BodyId id) {
   auto& impl = *m_impl;
   auto& record = impl.At(id);
   // Box2D does not call EndContact for contacts destroyed with a body: drop them here.
+  std::erase_if(impl.box2dTouching, [&](const auto& pair) {
+    return pair.first == id.index || pair.second == id.index;
+  });
   std::erase_if(impl.touching, [&](const auto& pair) {
     return pair.first == id.index || pair.second == id.index;
   });
@@ -190,9 +193,7 @@ void PhysicsWorld::Step(double dt) {
                                 static_cast<float>(record.pose.theta));
     }
   }
-  std::sort(impl.events.begin(), impl.events.end(), [](const auto& l, const auto& r) {
-    return std::tuple(l.begin, l.a, l.b) < std::tuple(r.begin, r.a, r.b);
-  });
+  impl.ConfirmContacts();
 }
 
 std::span<const ContactEvent> PhysicsWorld::StepEvents() const { return m_impl->events; }
@@ -228,20 +229,23 @@ std::optional<NearestHit> PhysicsWorld::QueryNearest(const NearestQuery& query) 
   // The tree reports in its own order; sort so ties resolve to the lower index every run.
   std::sort(collector.candidates.begin(), collector.candidates.end());
 
-  std::optional<NearestHit> best;
+  std::vector<std::uint32_t> indices;
+  std::vector<Shape> shapes;
+  std::vector<Vec2> positions;
   for (const std::uint32_t index : collector.candidates) {
-    const auto& record = m_impl->records[index];
-    const BodyId id = m_impl->IdOf(index);
-    if (query.exclude && *query.exclude == id) continue;
-    NearestHit hit =
-        MeasureShape(query.point, query.pointRadius, record.shape, record.pose, query.mode);
-    const double gap = Distance(query.point, record.pose.Position()) - BoundingRadius(record.shape);
-    if (gap > query.range) continue;
-    if (!best || hit.distance < best->distance) {
-      hit.body = id;
-      hit.owner = record.owner;
-      best = hit;
-    }
+    if (query.exclude && *query.exclude == m_impl->IdOf(index)) continue;
+    indices.push_back(index);
+    shapes.push_back(m_impl->records[index].shape);
+    positions.push_back(m_impl->records[index].pose.Position());
+  }
+  const auto nearest =
+      FindNearestShape(query.point, query.pointRadius, query.range, query.mode, shapes, positions);
+  std::optional<NearestHit> best;
+  if (nearest) {
+    best.emplace();
+    static_cast<ShapeMeasure&>(*best) = nearest->measure;
+    best->body = m_impl->IdOf(indices[nearest->index]);
+    best->owner = m_impl->records[indices[nearest->index]].owner;
   }
   return best;
 }

@@ -1,11 +1,19 @@
 // dbugsim: the headless command line. User errors end here as one line and exit status 2.
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <filesystem>
 #include <iostream>
+#include <optional>
 #include <string>
+#include <thread>
+#include <vector>
 
+#include "engine/file_output.h"
 #include "engine/input_error.h"
 #include "game/brain.h"
+#include "game/experiment.h"
 #include "game/scenario.h"
 #include "game/simulation.h"
 #include "report.h"
@@ -14,26 +22,168 @@ namespace {
 
 constexpr int kUserError = 2;
 
-std::string JoinNames() {
+// A bad command-line value, reported as `dbugsim: --option: problem`.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+std::string JoinNames(const char* separator) {
   std::string names;
-  for (const auto& name : game::PlannerNames()) names += (names.empty() ? "" : "|") + name;
+  for (const auto& name : game::PlannerNames()) names += (names.empty() ? "" : separator) + name;
   return names;
+}
+
+// Command-line overrides of the scenario's planner.dbug0 settings.
+struct Dbug0Overrides {
+  std::optional<long long> population;
+  std::optional<long long> generations;
+  std::optional<double> F;
+  std::optional<double> CR;
+  std::optional<long long> horizon;
+  std::vector<double> boundS, boundG1, boundG2;
+  std::optional<std::string> repair;
+  std::optional<std::string> prediction;
+};
+
+void AddDbug0Options(CLI::App* command, Dbug0Overrides& o) {
+  const char* group = "D-Bug0 (override the scenario's planner.dbug0)";
+  command->add_option("--population", o.population, "DE population size NP")->group(group);
+  command->add_option("--generations", o.generations, "DE generations G_max")->group(group);
+  command->add_option("--F", o.F, "DE differential weight F")->group(group);
+  command->add_option("--CR", o.CR, "DE crossover rate CR")->group(group);
+  command->add_option("--horizon", o.horizon, "Rollout horizon h in ticks")->group(group);
+  for (auto [name, target] : {std::pair{"--bound-s", &o.boundS},
+                              {"--bound-g1", &o.boundG1},
+                              {"--bound-g2", &o.boundG2}}) {
+    command->add_option(name, *target, std::string("Search box of ") + (name + 8) + " as LO,HI")
+        ->expected(2)
+        ->delimiter(',')
+        ->allow_extra_args(false)
+        ->group(group);
+  }
+  command->add_option("--repair", o.repair, "Mutant repair outside the box: resample|clip")
+      ->group(group);
+  command->add_option("--prediction", o.prediction, "Obstacle prediction: oracle|constant_velocity")
+      ->group(group);
+}
+
+template <typename T, typename Check>
+T CheckedOption(const char* option, T value, Check check) {
+  if (const auto problem = check(value)) throw UsageError(std::string(option) + ": " + *problem);
+  return value;
+}
+
+void ApplyOverrides(const Dbug0Overrides& o, game::Dbug0Settings& s) {
+  using Settings = game::Dbug0Settings;
+  if (o.population) {
+    s.de.populationSize =
+        static_cast<int>(CheckedOption("--population", *o.population, Settings::CheckPopulation));
+  }
+  if (o.generations) {
+    s.de.generations = static_cast<int>(
+        CheckedOption("--generations", *o.generations, Settings::CheckGenerations));
+  }
+  if (o.F) s.de.F = CheckedOption("--F", *o.F, Settings::CheckF);
+  if (o.CR) s.de.CR = CheckedOption("--CR", *o.CR, Settings::CheckCR);
+  if (o.horizon) {
+    s.horizonSteps =
+        static_cast<int>(CheckedOption("--horizon", *o.horizon, Settings::CheckHorizon));
+  }
+  const std::pair<const char*, const std::vector<double>*> bounds[] = {
+      {"--bound-s", &o.boundS}, {"--bound-g1", &o.boundG1}, {"--bound-g2", &o.boundG2}};
+  for (int j = 0; j < 3; ++j) {
+    const auto& [option, pair] = bounds[j];
+    if (pair->empty()) continue;
+    if (const auto problem = Settings::CheckBounds((*pair)[0], (*pair)[1])) {
+      throw UsageError(std::string(option) + ": " + *problem);
+    }
+    s.lower[j] = (*pair)[0];
+    s.upper[j] = (*pair)[1];
+  }
+  if (o.repair) {
+    const auto repair = game::ParseBoundRepair(*o.repair);
+    if (!repair) throw UsageError("--repair: expected resample or clip, got '" + *o.repair + "'");
+    s.de.repair = *repair;
+  }
+  if (o.prediction) {
+    const auto prediction = game::ParsePrediction(*o.prediction);
+    if (!prediction) {
+      throw UsageError("--prediction: expected oracle or constant_velocity, got '" + *o.prediction +
+                       "'");
+    }
+    s.prediction = *prediction;
+  }
+}
+
+game::Scenario LoadWithOverrides(const std::string& path, const Dbug0Overrides& overrides) {
+  game::Scenario scenario = game::LoadScenario(path);
+  ApplyOverrides(overrides, scenario.planner.dbug0);
+  return scenario;
 }
 
 struct RunOptions {
   std::string scenario;
   std::string planner;
-  std::uint64_t seed = 1;
+  std::optional<std::uint64_t> seed;
   bool json = false;
+  Dbug0Overrides dbug0;
 };
 
 int Run(const RunOptions& options) {
-  const game::Scenario scenario = game::LoadScenario(options.scenario);
-  const game::RunResult result = game::RunScenario(scenario, options.planner, options.seed);
+  const game::Scenario scenario = LoadWithOverrides(options.scenario, options.dbug0);
+  const std::uint64_t seed = options.seed.value_or(scenario.planner.dbug0.seed);
+  const game::RunResult result = game::RunScenario(scenario, options.planner, seed);
   if (options.json) {
-    std::cout << cli::RunJson(options.planner, options.seed, result).dump() << "\n";
+    std::cout << cli::RunJson(options.planner, seed, result).dump() << "\n";
   } else {
-    std::cout << cli::RunSummary(scenario.name, options.planner, options.seed, result);
+    std::cout << cli::RunSummary(scenario.name, options.planner, seed, result);
+  }
+  return 0;
+}
+
+struct ExperimentOptions {
+  std::string scenario;
+  int runs = 30;
+  std::vector<std::string> planners{"dbug0", "bug0+", "bug0-"};
+  std::uint64_t seedBase = 1;
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  std::optional<std::string> out;
+  Dbug0Overrides dbug0;
+};
+
+int Experiment(const ExperimentOptions& options) {
+  if (options.runs < 1) throw UsageError("--runs: must be at least 1");
+  if (options.jobs < 1) throw UsageError("--jobs: must be at least 1");
+  const game::Scenario scenario = LoadWithOverrides(options.scenario, options.dbug0);
+  namespace fs = std::filesystem;
+  if (options.out) {
+    std::error_code error;
+    fs::create_directories(*options.out, error);
+    if (error || !fs::is_directory(*options.out)) {
+      throw engine::OutputError(*options.out + ": cannot create output folder" +
+                                (error ? ": " + error.message() : ""));
+    }
+  }
+
+  game::ExperimentPlan plan;
+  plan.planners = options.planners;
+  plan.runs = options.runs;
+  plan.seedBase = options.seedBase;
+  plan.jobs = options.jobs;
+  const bool showProgress = ::isatty(STDERR_FILENO) != 0;
+  const auto runs = game::RunExperiment(scenario, plan, [&](std::size_t done, std::size_t total) {
+    if (showProgress)
+      std::cerr << "\rexperiment: " << done << "/" << total << " runs" << std::flush;
+  });
+  if (showProgress) std::cerr << "\n";
+
+  std::cout << cli::ExperimentTables(plan.planners, runs);
+  if (options.out) {
+    const fs::path out(*options.out);
+    engine::WriteFileAtomically(out / "runs.csv", cli::RunsCsv(runs));
+    engine::WriteFileAtomically(out / "summary.json",
+                                cli::SummaryJson(scenario.name, plan, runs).dump(2) + "\n");
   }
   return 0;
 }
@@ -45,6 +195,8 @@ int main(int argc, char** argv) {
                ": a 2D simulator of differential drive robots among moving obstacles, "
                "reference implementation of the D-Bug0 planner."};
   app.require_subcommand(1);
+  app.footer("Exit status: 0 on success, 2 for bad input or usage.");
+  const auto plannerCheck = CLI::IsMember(game::PlannerNames());
 
   RunOptions run;
   CLI::App* runCommand =
@@ -52,21 +204,48 @@ int main(int argc, char** argv) {
   runCommand
       ->add_option("SCENARIO", run.scenario, "Scenario file (YAML), e.g. scenarios/paper.yaml")
       ->required();
-  runCommand->add_option("--planner", run.planner, "Planner: " + JoinNames())
+  runCommand->add_option("--planner", run.planner, "Planner: " + JoinNames("|"))
       ->required()
-      ->check(CLI::IsMember(game::PlannerNames()));
-  runCommand
-      ->add_option("--seed", run.seed,
-                   "Seed of the planner's random engine (stochastic planners only)")
-      ->capture_default_str();
+      ->check(plannerCheck);
+  runCommand->add_option("--seed", run.seed,
+                         "Seed of the planner's random engine (default: the scenario's "
+                         "planner.dbug0.seed); Bug0 ignores it");
   runCommand->add_flag("--json", run.json,
                        "Print one JSON object with keys planner, seed, reached, path_length_m, "
                        "collision_ticks, collision_events, arrival_time_s, speed_mps, "
-                       "min_clearance_m, exec_time_s, ticks (null where not defined)");
+                       "min_clearance_m, exec_time_s, ticks, and for dbug0 optimisations "
+                       "(ticks on which DE ran); null where not defined");
+  AddDbug0Options(runCommand, run.dbug0);
   runCommand->footer(
       "Metrics: collision_ticks counts states in contact with any obstacle, collision_events "
       "counts contacts that began; min_clearance_m is the least surface-to-surface gap "
       "(negative while overlapping).\nExit status: 0 on success, 2 for bad input.");
+
+  ExperimentOptions experiment;
+  CLI::App* experimentCommand = app.add_subcommand(
+      "experiment",
+      "Run every planner many times with seeds seed-base + run index and print tables in the "
+      "layout of the paper's Tables II-IV.");
+  experimentCommand->add_option("SCENARIO", experiment.scenario, "Scenario file (YAML)")
+      ->required();
+  experimentCommand->add_option("--runs", experiment.runs, "Runs per planner")
+      ->capture_default_str();
+  experimentCommand
+      ->add_option("--planners", experiment.planners,
+                   "Comma-separated planners from " + JoinNames(","))
+      ->delimiter(',')
+      ->check(plannerCheck)
+      ->capture_default_str();
+  experimentCommand->add_option("--seed-base", experiment.seedBase, "Seed of run 1")
+      ->capture_default_str();
+  experimentCommand
+      ->add_option("--jobs", experiment.jobs,
+                   "Parallel workers (default: all cores); results do not depend on it")
+      ->capture_default_str();
+  experimentCommand->add_option("--out", experiment.out,
+                                "Folder for runs.csv (a row per planner and run, exec_time_s "
+                                "last) and summary.json");
+  AddDbug0Options(experimentCommand, experiment.dbug0);
 
   try {
     app.parse(argc, argv);
@@ -77,9 +256,13 @@ int main(int argc, char** argv) {
 
   try {
     if (*runCommand) return Run(run);
+    if (*experimentCommand) return Experiment(experiment);
   } catch (const engine::InputError& error) {
     std::cerr << error.what() << "\n";
-    return kUserError;
+  } catch (const engine::OutputError& error) {
+    std::cerr << error.what() << "\n";
+  } catch (const UsageError& error) {
+    std::cerr << "dbugsim: " << error.what() << "\n";
   }
   return kUserError;
 }

@@ -1,20 +1,37 @@
-// How the CLI prints a run: a human summary or one JSON object.
+// How the CLI prints runs and experiments: summaries, JSON, Markdown tables and CSV.
 #pragma once
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
+#include "game/experiment.h"
 #include "game/simulation.h"
 
 namespace cli {
 
-/// The JSON object of one run, keys as documented in `dbugsim run --help`.
+/// The JSON object of one run, keys as documented in `dbugsim run --help`; optimising
+/// planners add `optimisations`.
 nlohmann::ordered_json RunJson(const std::string& planner, std::uint64_t seed,
                                const game::RunResult& result);
 
 /// A few aligned lines for a person.
 std::string RunSummary(const std::string& scenarioName, const std::string& planner,
                        std::uint64_t seed, const game::RunResult& result);
+
+/// One Markdown table per planner in the layout of the paper's Tables II-IV (a row per run,
+/// then Mean, Std., Max., Min.), then a comparison table.
+std::string ExperimentTables(const std::vector<std::string>& planners,
+                             const std::vector<game::ExperimentRun>& runs);
+
+/// runs.csv: a header row, then a row per planner and run. exec_time_s is the last column so
+/// the rest can be compared between machines and job counts.
+std::string RunsCsv(const std::vector<game::ExperimentRun>& runs);
+
+/// summary.json: the plan and per planner the statistics of every column.
+nlohmann::ordered_json SummaryJson(const std::string& scenarioName,
+                                   const game::ExperimentPlan& plan,
+                                   const std::vector<game::ExperimentRun>& runs);
 
 }  // namespace cli

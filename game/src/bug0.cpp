@@ -14,7 +14,7 @@ Bug0Command Bug0Law(const engine::Pose2& pose, engine::Vec2 goal, const Percepti
     const double dx = goal.x - pose.x;
     const double dy = goal.y - pose.y;
     thetaRef = std::atan2(dy, dx);
-    linearGain = std::hypot(dx, dy) / 2.0;  // variable gain d_g / 2
+    linearGain = engine::Length({dx, dy}) / 2.0;  // variable gain d_g / 2
     mode = Bug0Mode::Goal;
   } else {
     thetaRef = nearest.bearing + params.side * std::numbers::pi / 2.0;

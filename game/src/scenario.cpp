@@ -9,6 +9,7 @@
 #include <fstream>
 #include <set>
 #include <sstream>
+#include <type_traits>
 
 #include "engine/assert.h"
 #include "engine/input_error.h"
@@ -96,6 +97,27 @@ class MapReader {
   double NonNegative(const YAML::Node& value, const std::string& key) const {
     const double number = Finite(value, key);
     if (number < 0.0) Fail(value, "'" + key + "' must not be negative, got " + value.Scalar());
+    return number;
+  }
+
+  long long Integer(const YAML::Node& value, const std::string& key) const {
+    long long number;
+    if (!value.IsScalar() || !YAML::convert<long long>::decode(value, number)) {
+      Fail(value, "'" + key + "' must be a whole number");
+    }
+    return number;
+  }
+
+  // A number checked by one of the settings' own Check functions (shared with the CLI).
+  template <typename T, typename Check>
+  T Checked(const YAML::Node& value, const std::string& key, Check check) const {
+    T number;
+    if constexpr (std::is_integral_v<T>) {
+      number = Integer(value, key);
+    } else {
+      number = Number(value, key);
+    }
+    if (const auto problem = check(number)) Fail(value, *problem);
     return number;
   }
 
@@ -201,8 +223,73 @@ void ReadObstacles(const YAML::Node& list, const MapReader& top, Scenario& scena
   }
 }
 
+void ReadDbug0(const YAML::Node& node, const std::string& file, Dbug0Settings& settings) {
+  MapReader dbug0(node, file, "planner.dbug0",
+                  {"population", "generations", "F", "CR", "horizon", "bounds", "repair",
+                   "prediction", "seed"});
+  if (const YAML::Node value = dbug0.Optional("population"); value.IsDefined()) {
+    settings.de.populationSize = static_cast<int>(
+        dbug0.Checked<long long>(value, "population", Dbug0Settings::CheckPopulation));
+  }
+  if (const YAML::Node value = dbug0.Optional("generations"); value.IsDefined()) {
+    settings.de.generations = static_cast<int>(
+        dbug0.Checked<long long>(value, "generations", Dbug0Settings::CheckGenerations));
+  }
+  if (const YAML::Node value = dbug0.Optional("F"); value.IsDefined()) {
+    settings.de.F = dbug0.Checked<double>(value, "F", Dbug0Settings::CheckF);
+  }
+  if (const YAML::Node value = dbug0.Optional("CR"); value.IsDefined()) {
+    settings.de.CR = dbug0.Checked<double>(value, "CR", Dbug0Settings::CheckCR);
+  }
+  if (const YAML::Node value = dbug0.Optional("horizon"); value.IsDefined()) {
+    settings.horizonSteps =
+        static_cast<int>(dbug0.Checked<long long>(value, "horizon", Dbug0Settings::CheckHorizon));
+  }
+  if (const YAML::Node value = dbug0.Optional("bounds"); value.IsDefined()) {
+    MapReader bounds(value, file, "planner.dbug0.bounds", {"s", "g1", "g2"});
+    const char* names[] = {"s", "g1", "g2"};
+    for (int j = 0; j < 3; ++j) {
+      const YAML::Node pair = bounds.Optional(names[j]);
+      if (!pair.IsDefined()) continue;
+      if (!pair.IsSequence() || pair.size() != 2) {
+        bounds.Fail(pair, std::string("'") + names[j] + "' must be a list [lower, upper]");
+      }
+      const double lower = bounds.Number(pair[0], names[j]);
+      const double upper = bounds.Number(pair[1], names[j]);
+      if (const auto problem = Dbug0Settings::CheckBounds(lower, upper))
+        bounds.Fail(pair, *problem);
+      settings.lower[j] = lower;
+      settings.upper[j] = upper;
+    }
+  }
+  if (const YAML::Node value = dbug0.Optional("repair"); value.IsDefined()) {
+    const std::string text = dbug0.Text(value, "repair");
+    if (const auto repair = ParseBoundRepair(text)) {
+      settings.de.repair = *repair;
+    } else {
+      dbug0.Fail(value, "unknown repair '" + text + "' (expected: resample, clip)");
+    }
+  }
+  if (const YAML::Node value = dbug0.Optional("prediction"); value.IsDefined()) {
+    const std::string text = dbug0.Text(value, "prediction");
+    if (const auto prediction = ParsePrediction(text)) {
+      settings.prediction = *prediction;
+    } else {
+      dbug0.Fail(value, "unknown prediction '" + text + "' (expected: oracle, constant_velocity)");
+    }
+  }
+  if (const YAML::Node value = dbug0.Optional("seed"); value.IsDefined()) {
+    unsigned long long seed;
+    if (!value.IsScalar() || value.Scalar().starts_with('-') ||
+        !YAML::convert<unsigned long long>::decode(value, seed)) {
+      dbug0.Fail(value, "'seed' must be a whole number >= 0");
+    }
+    settings.seed = seed;
+  }
+}
+
 void ReadPlanner(const YAML::Node& node, const std::string& file, Scenario& scenario) {
-  MapReader planner(node, file, "planner", {"d_min", "obstacle_distance", "bug0"});
+  MapReader planner(node, file, "planner", {"d_min", "obstacle_distance", "bug0", "dbug0"});
   PlannerSpec& spec = scenario.planner;
   spec.dMin = planner.PositiveOr("d_min", spec.dMin);
   if (const YAML::Node mode = planner.Optional("obstacle_distance"); mode.IsDefined()) {
@@ -214,6 +301,9 @@ void ReadPlanner(const YAML::Node& node, const std::string& file, Scenario& scen
     } else {
       planner.Fail(mode, "unknown obstacle_distance '" + text + "' (expected: centre, surface)");
     }
+  }
+  if (const YAML::Node dbug0 = planner.Optional("dbug0"); dbug0.IsDefined()) {
+    ReadDbug0(dbug0, file, spec.dbug0);
   }
   if (const YAML::Node bug0Node = planner.Optional("bug0"); bug0Node.IsDefined()) {
     MapReader bug0(bug0Node, file, "planner.bug0", {"g1", "g2"});

@@ -33,12 +33,15 @@ Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
     engine::BodyDef def = engine::DefaultBodyDef();
     def.kind = engine::BodyKind::Scripted;
     def.shape = spec.shape;
-    def.pose = {spec.motion.At(0.0).x, spec.motion.At(0.0).y, 0.0};
+    // The copy has its own parser: runs on other threads may share the scenario.
+    ObstacleState& state = m_registry.Emplace<ObstacleState>(entity, i, spec.motion);
+    state.position = state.motion.At(0.0);
+    def.pose = {state.position.x, state.position.y, 0.0};
     def.category = kObstacleCategory;
     def.mask = kRobotCategory;
     def.owner = entity;
-    m_registry.Emplace<ObstacleState>(entity, i, spec.motion, def.pose.Position(),
-                                      m_world.CreateBody(def));
+    state.body = m_world.CreateBody(def);
+    m_obstacles.push_back(entity);
   }
   for (auto& setup : robots) {
     const engine::Entity entity = m_registry.Create();
@@ -111,6 +114,9 @@ void Simulation::Decide(const engine::TickInfo& tick) {
     input.pose = robot.pose;
     input.goal = robot.goal.position;
     input.nearest = robot.nearest;
+    input.robotRadius = robot.spec.radius;
+    input.sensorRange = robot.spec.sensorRange;
+    input.obstacles = &m_obstacleView;
     robot.decision = slot.brain->Decide(input);
     robot.wheels = WheelsFromTwist(robot.decision.twist, robot.spec.drive);
   });
@@ -121,7 +127,7 @@ void Simulation::Drive(const engine::TickInfo& tick) {
       [&](engine::Entity, RobotState& robot, MetricsAccumulator& metrics) {
         if (robot.finished) return;
         robot.pose = IntegrateEuler(robot.pose, robot.decision.twist, tick.dt);
-        metrics.CountTick();
+        metrics.CountTick(robot.decision.optimised);
       });
 }
 
@@ -192,6 +198,26 @@ std::vector<engine::Vec2> Simulation::ObstaclePositions() {
   m_registry.Each<ObstacleState>(
       [&](engine::Entity, ObstacleState& obstacle) { positions.push_back(obstacle.position); });
   return positions;
+}
+
+const ObstacleState& Simulation::Obstacles::State(std::size_t i) const {
+  return m_simulation.m_registry.Get<ObstacleState>(m_simulation.m_obstacles[i]);
+}
+
+const engine::Shape& Simulation::Obstacles::ShapeOf(std::size_t i) const {
+  return m_simulation.m_world.GetShape(State(i).body);
+}
+
+engine::Vec2 Simulation::Obstacles::ScriptedPosition(std::size_t i, double t) const {
+  return State(i).motion.At(t);
+}
+
+engine::Vec2 Simulation::Obstacles::ObservedPosition(std::size_t i) const {
+  return m_simulation.m_world.GetPose(State(i).body).Position();
+}
+
+engine::Vec2 Simulation::Obstacles::ObservedVelocity(std::size_t i) const {
+  return m_simulation.m_world.GetVelocity(State(i).body);
 }
 
 RunResult RunScenario(const Scenario& scenario, const std::string& planner, std::uint64_t seed) {

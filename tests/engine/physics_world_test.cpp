@@ -84,6 +84,18 @@ TEST(PhysicsWorld, NearMissByOneMillimetreMakesNoContact) {
   EXPECT_FALSE(crossing.firstEnd.has_value());
 }
 
+TEST(PhysicsWorld, ContactsAreExactInDoublePrecisionWhereBox2DFloatCannotTell) {
+  // 1e-9 m either side of touching: both are "touching" to Box2D's float test.
+  for (const double gap : {1e-9, -1e-9}) {
+    engine::PhysicsWorld world;
+    AddObstacle(world, {1.0, 0.5});
+    const engine::BodyId robot = AddRobot(world, {1.0 - 2 * kRadius - gap, 0.5});
+    world.Step(0.03);
+    EXPECT_EQ(world.Touching(robot).size(), gap < 0 ? 1u : 0u) << "gap " << gap;
+    EXPECT_EQ(world.StepEvents().size(), gap < 0 ? 1u : 0u) << "gap " << gap;
+  }
+}
+
 TEST(PhysicsWorld, TouchingListsCurrentContactsOfEveryRobot) {
   engine::PhysicsWorld world;
   const engine::BodyId obstacle = AddObstacle(world, {0.0, 0.0});

@@ -28,7 +28,7 @@ struct Pose2 {
 };
 
 /// Euclidean length of v.
-inline double Length(Vec2 v) { return std::hypot(v.x, v.y); }
+inline double Length(Vec2 v) { return std::sqrt(v.x * v.x + v.y * v.y); }
 
 /// Euclidean distance between two points.
 inline double Distance(Vec2 a, Vec2 b) { return Length(b - a); }

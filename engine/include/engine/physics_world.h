@@ -8,21 +8,13 @@
 #include <memory>
 #include <optional>
 #include <span>
-#include <variant>
 #include <vector>
 
 #include "engine/entity.h"
+#include "engine/geometry.h"
 #include "engine/math.h"
 
 namespace engine {
-
-/// A circle centred on the body's origin.
-struct CircleShape {
-  double radius = 0.0;
-};
-
-/// The shapes a body can have. Polygons join here as a second alternative.
-using Shape = std::variant<CircleShape>;
 
 /// How a body moves and what it reports.
 enum class BodyKind {
@@ -61,12 +53,6 @@ struct ContactEvent {
   bool begin = true;  ///< true: began touching; false: stopped touching
 };
 
-/// How distance to a shape is measured.
-enum class DistanceMode {
-  Centre,   ///< from the query point to the shape's core (a circle's centre; spec 2's d_obs)
-  Surface,  ///< from the query disc's surface to the shape's surface (negative when overlapping)
-};
-
 /// A nearest-body query around a point (or a disc of pointRadius, for Surface distances).
 struct NearestQuery {
   Vec2 point;
@@ -77,19 +63,11 @@ struct NearestQuery {
   std::optional<BodyId> exclude;  ///< a body to ignore (the querying robot's own)
 };
 
-/// The answer to a NearestQuery.
-struct NearestHit {
+/// The answer to a NearestQuery: the body and how far it is.
+struct NearestHit : ShapeMeasure {
   BodyId body;
   Entity owner;
-  double distance = 0.0;  ///< as chosen by the query's mode
-  double bearing = 0.0;   ///< world-frame direction from the point to closestPoint, (-pi, pi]
-  Vec2 closestPoint;      ///< nearest point of the shape's core (Centre) or surface (Surface)
 };
-
-/// Distance from a point (or a disc of pointRadius) to a shape posed at pose, by mode.
-/// The one geometry routine behind QueryNearest; planners' predictions use it too.
-NearestHit MeasureShape(Vec2 point, double pointRadius, const Shape& shape, const Pose2& pose,
-                        DistanceMode mode);
 
 /// Bodies, poses, queries and contacts over Box2D.
 class PhysicsWorld {
@@ -125,6 +103,8 @@ class PhysicsWorld {
   Entity Owner(BodyId body) const;
 
   /// Updates contacts for the current poses; events are available until the next Step.
+  /// Box2D finds contacts in float precision with a tolerance of about 1.2e-6 m; each is then
+  /// confirmed in double precision, so two bodies touch exactly when their shapes overlap.
   void Step(double dt);
 
   /// Contacts that began or ended in the last Step, sorted (ends first, then by body index).

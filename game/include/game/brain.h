@@ -6,11 +6,28 @@
 #include <string>
 #include <vector>
 
+#include "engine/geometry.h"
 #include "engine/math.h"
 #include "game/bug0.h"
 #include "game/kinematics.h"
 
 namespace game {
+
+/// What a brain may know of the obstacles beyond its own sensing, for prediction; indices
+/// are scenario order.
+class ObstacleView {
+ public:
+  virtual ~ObstacleView() = default;
+  /// Number of obstacles.
+  virtual std::size_t Count() const = 0;
+  /// Obstacle i's shape.
+  virtual const engine::Shape& ShapeOf(std::size_t i) const = 0;
+  /// Obstacle i's position from its script at time t.
+  virtual engine::Vec2 ScriptedPosition(std::size_t i, double t) const = 0;
+  /// Obstacle i's position and velocity as observed on its physics body now.
+  virtual engine::Vec2 ObservedPosition(std::size_t i) const = 0;
+  virtual engine::Vec2 ObservedVelocity(std::size_t i) const = 0;
+};
 
 /// What a brain knows when it decides.
 struct BrainInput {
@@ -20,6 +37,9 @@ struct BrainInput {
   engine::Pose2 pose;
   engine::Vec2 goal;
   Perception nearest;  ///< from the physics world's query
+  double robotRadius = 0.0;
+  double sensorRange = INFINITY;
+  const ObstacleView* obstacles = nullptr;
 };
 
 /// A brain's decision for one tick.
@@ -53,6 +73,9 @@ struct Scenario;
 
 /// The planner names MakeBrain accepts, in the order they are documented.
 std::vector<std::string> PlannerNames();
+
+/// True if the named planner runs an optimiser (and so uses its seed).
+bool PlannerOptimises(const std::string& planner);
 
 /// A new brain for the named planner set up from the scenario's planner settings.
 /// Throws std::invalid_argument for an unknown name.

@@ -17,6 +17,7 @@ struct RunMetrics {
   std::optional<double> arrivalTime;  ///< s, time of the first state within goal tolerance
   double minClearance = INFINITY;     ///< m, least surface-to-surface gap; negative = overlap
   std::uint64_t ticks = 0;            ///< ticks the robot was driven
+  std::uint64_t optimisations = 0;    ///< ticks on which the brain ran an optimisation
 
   /// Path length / arrival time, m/s; empty if the goal was not reached.
   std::optional<double> Speed() const {
@@ -33,8 +34,11 @@ class MetricsAccumulator {
   void Observe(engine::Vec2 position, double clearance, bool inContact,
                std::uint64_t contactsBegun);
 
-  /// Counts one driven tick.
-  void CountTick() { ++m_metrics.ticks; }
+  /// Counts one driven tick, and whether its brain optimised on it.
+  void CountTick(bool optimised) {
+    ++m_metrics.ticks;
+    if (optimised) ++m_metrics.optimisations;
+  }
 
   /// Marks the goal reached at time t (first call wins).
   void MarkArrived(double t);

@@ -7,6 +7,7 @@
 #include "engine/math.h"
 #include "engine/physics_world.h"
 #include "game/bug0.h"
+#include "game/dbug0.h"
 #include "game/kinematics.h"
 #include "game/trajectory.h"
 
@@ -40,6 +41,8 @@ struct PlannerSpec {
   /// Gains of the fixed Bug0 variants; side comes from the planner name (spec 2).
   double bug0G1 = 0.5;
   double bug0G2 = 5.0;
+  /// D-Bug0's optimiser, horizon, prediction and seed (spec 3 defaults).
+  Dbug0Settings dbug0;
 };
 
 /// A loaded, validated scenario.

@@ -36,6 +36,7 @@ struct RobotState {
 
 /// A scripted obstacle (a component); index is its place in the scenario, from 0.
 struct ObstacleState {
+  ObstacleState(std::size_t i, Trajectory trajectory) : index(i), motion(std::move(trajectory)) {}
   std::size_t index = 0;
   Trajectory motion;
   engine::Vec2 position;
@@ -79,6 +80,9 @@ class Simulation {
   /// Obstacle positions of the current state, in scenario order.
   std::vector<engine::Vec2> ObstaclePositions();
 
+  /// What brains may know of the obstacles (scenario order).
+  const ObstacleView& ObstacleViewOf() const { return m_obstacleView; }
+
   /// The physics world (for queries and contacts).
   const engine::PhysicsWorld& World() const { return m_world; }
 
@@ -92,12 +96,29 @@ class Simulation {
   void Measure(double stateTime);
   void PlaceObstacles(double t);
 
+  // What brains may know of the obstacles, over this simulation's own state.
+  class Obstacles final : public ObstacleView {
+   public:
+    explicit Obstacles(Simulation& simulation) : m_simulation(simulation) {}
+    std::size_t Count() const override { return m_simulation.m_obstacles.size(); }
+    const engine::Shape& ShapeOf(std::size_t i) const override;
+    engine::Vec2 ScriptedPosition(std::size_t i, double t) const override;
+    engine::Vec2 ObservedPosition(std::size_t i) const override;
+    engine::Vec2 ObservedVelocity(std::size_t i) const override;
+
+   private:
+    const ObstacleState& State(std::size_t i) const;
+    Simulation& m_simulation;
+  };
+
   engine::Registry m_registry;
   engine::PhysicsWorld m_world;
   engine::TickLoop m_loop;
   engine::DistanceMode m_distanceMode;
   std::uint64_t m_tickLimit;
   std::vector<engine::Entity> m_robots;
+  std::vector<engine::Entity> m_obstacles;  // scenario order
+  Obstacles m_obstacleView{*this};
 };
 
 /// The result of one headless run of the scenario's robot.

@@ -1,0 +1,94 @@
+// D-Bug0 (spec 3): Bug0 whose parameters p = [s, g1, g2] are re-optimised by Differential
+// Evolution on every tick an obstacle is nearer than d_min.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "game/brain.h"
+#include "game/differential_evolution.h"
+#include "game/random.h"
+#include "game/rollout.h"
+
+namespace game {
+
+/// Where D-Bug0 takes obstacle positions over its horizon from.
+enum class Prediction {
+  Oracle,            ///< the scripted trajectories at t + l dt (the paper's assumption, default)
+  ConstantVelocity,  ///< extrapolated from the velocities observed on the physics bodies
+};
+
+/// "oracle" / "constant_velocity", or nullopt.
+std::optional<Prediction> ParsePrediction(const std::string& text);
+
+/// "resample" / "clip", or nullopt.
+std::optional<BoundRepair> ParseBoundRepair(const std::string& text);
+
+/// D-Bug0's settings; defaults are the paper's (spec 3).
+struct Dbug0Settings {
+  using Vector = Eigen::Vector3d;
+
+  DeSettings de;
+  int horizonSteps = 10;  ///< h
+  /// The box for p = [s, g1, g2] (spec 3, as reordered there).
+  Vector lower{-1.0, 0.0, 0.0};
+  Vector upper{1.0, 1.0, 10.0};
+  Prediction prediction = Prediction::Oracle;
+  std::uint64_t seed = 1;
+
+  /// Sane limits: beyond them a run takes hours, which is never what a user meant.
+  static constexpr int kMaxPopulation = 10000;
+  static constexpr int kMaxGenerations = 100000;
+  static constexpr int kMaxHorizon = 10000;
+
+  /// A problem with one setting, or nullopt; the loader and the CLI both use these.
+  static std::optional<std::string> CheckPopulation(long long value);
+  static std::optional<std::string> CheckGenerations(long long value);
+  static std::optional<std::string> CheckF(double value);
+  static std::optional<std::string> CheckCR(double value);
+  static std::optional<std::string> CheckHorizon(long long value);
+  static std::optional<std::string> CheckBounds(double lower, double upper);
+};
+
+/// Bug0's parameters for a design vector: s mapped to +1 if s >= 0 else -1 (spec 3, eq. 18).
+Bug0Params ParamsFromDesign(const Dbug0Settings::Vector& p);
+
+/// One tick's optimisation problem: where the robot is and what it expects around it.
+struct Dbug0Problem {
+  engine::Pose2 pose;
+  RolloutModel model;
+  ObstacleForecast forecast;
+};
+
+/// The objective J (eq. 13) and violation phi (eq. 17 over eq. 14) of p in a problem.
+Evaluation EvaluateDesign(const Dbug0Problem& problem, const Dbug0Settings::Vector& p);
+
+/// Runs DE on one problem (spec 3, Algorithm 2).
+DeResult<3> OptimiseBug0(const Dbug0Problem& problem, const Dbug0Settings& settings,
+                         Random& random);
+
+/// Fills the forecast of the obstacles in view over settings.horizonSteps ticks from now.
+void Forecast(const ObstacleView& obstacles, double time, double dt, Prediction prediction,
+              int steps, ObstacleForecast& forecast);
+
+/// The D-Bug0 brain: optimises while d_obs < d_min; otherwise keeps the last optimised p,
+/// starting from the fixed Bug0 defaults (spec 3, our reading).
+class Dbug0Brain final : public Brain {
+ public:
+  Dbug0Brain(const Dbug0Settings& settings, const Bug0Params& initial, double dMin,
+             engine::DistanceMode obstacleDistance, std::uint64_t seed);
+  BrainDecision Decide(const BrainInput& input) override;
+
+ private:
+  Dbug0Settings m_settings;
+  Bug0Params m_params;
+  double m_dMin;
+  engine::DistanceMode m_obstacleDistance;
+  Random m_random;
+  Dbug0Problem m_problem;  // reused every tick so its buffers are allocated once
+};
+
+}  // namespace game

@@ -1,0 +1,50 @@
+// Repeated seeded runs of several planners on one scenario (spec 5), in parallel.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "game/scenario.h"
+#include "game/simulation.h"
+
+namespace game {
+
+/// What to run: every planner `runs` times with seeds seedBase + run index.
+struct ExperimentPlan {
+  std::vector<std::string> planners;
+  int runs = 30;
+  std::uint64_t seedBase = 1;
+  int jobs = 1;  ///< worker threads; results do not depend on it
+};
+
+/// One run of an experiment.
+struct ExperimentRun {
+  std::string planner;
+  int index = 0;  ///< 0-based run index within its planner
+  std::uint64_t seed = 0;
+  RunResult result;
+};
+
+/// Runs the plan on `jobs` threads. Results come in plan order (planner, then run index),
+/// identical for any number of jobs apart from execution times. progress(done, total) is
+/// called from worker threads, one at a time, after each run.
+std::vector<ExperimentRun> RunExperiment(
+    const Scenario& scenario, const ExperimentPlan& plan,
+    const std::function<void(std::size_t done, std::size_t total)>& progress = {});
+
+/// Mean, sample standard deviation (n - 1), maximum and minimum of some values.
+struct Statistics {
+  std::size_t count = 0;
+  double mean = 0.0;
+  double std = 0.0;
+  double max = 0.0;
+  double min = 0.0;
+};
+
+/// Statistics of the values given; count 0 (and zeros) for none.
+Statistics Summarise(const std::vector<double>& values);
+
+}  // namespace game

@@ -1,0 +1,57 @@
+// Rolling Bug0 forward over a planning horizon (spec 3, eqs. 13-14): the same Bug0 law and
+// kinematics the live robot uses, against predicted obstacle positions.
+#pragma once
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+#include "engine/geometry.h"
+#include "engine/math.h"
+#include "game/bug0.h"
+
+namespace game {
+
+/// Obstacle positions over a horizon of `steps` ticks: row l holds every obstacle at t + l dt,
+/// l = 0..steps. Filled once per tick and shared by every candidate of that tick.
+struct ObstacleForecast {
+  int steps = 0;
+  std::vector<engine::Shape> shapes;    ///< one per obstacle
+  std::vector<engine::Vec2> positions;  ///< (steps + 1) rows of shapes.size()
+
+  /// Positions at t + l dt.
+  std::span<const engine::Vec2> Row(int l) const {
+    return {positions.data() + static_cast<std::size_t>(l) * shapes.size(), shapes.size()};
+  }
+};
+
+/// What the rollout needs of the robot and its planner, fixed within a tick.
+struct RolloutModel {
+  engine::Vec2 goal;
+  double dt = 0.03;
+  double dMin = 0.2;
+  double robotRadius = 0.075;
+  double sensorRange = INFINITY;
+  engine::DistanceMode obstacleDistance = engine::DistanceMode::Centre;
+};
+
+/// Where a rollout ends and how many obstacle-step pairs were in collision on the way.
+struct RolloutOutcome {
+  engine::Pose2 final;
+  int collisions = 0;  ///< sum over l = 1..h and obstacles k of eq. 14's h_{k,l}
+};
+
+/// What the robot would perceive at point against the obstacles of one forecast row: the same
+/// measure, range and tie rule as the live sensing through the physics world.
+Perception PerceiveNearest(engine::Vec2 point, const RolloutModel& model,
+                           std::span<const engine::Shape> shapes,
+                           std::span<const engine::Vec2> positions);
+
+/// Drives Bug0(params) for forecast.steps ticks from start (spec 3, eq. 13), counting
+/// collisions with each obstacle at each future step (eq. 14). If path is given, the poses
+/// z_0..z_h are written to it.
+RolloutOutcome Rollout(const engine::Pose2& start, const Bug0Params& params,
+                       const RolloutModel& model, const ObstacleForecast& forecast,
+                       std::vector<engine::Pose2>* path = nullptr);
+
+}  // namespace game

@@ -1,0 +1,126 @@
+// D-Bug0 (spec 3).
+#include "game/dbug0.h"
+
+#include <cmath>
+
+namespace game {
+
+namespace {
+
+std::optional<std::string> CheckRange(const char* what, long long value, long long lo,
+                                      long long hi) {
+  if (value >= lo && value <= hi) return std::nullopt;
+  return std::string(what) + " must be between " + std::to_string(lo) + " and " +
+         std::to_string(hi) + ", got " + std::to_string(value);
+}
+
+}  // namespace
+
+std::optional<Prediction> ParsePrediction(const std::string& text) {
+  if (text == "oracle") return Prediction::Oracle;
+  if (text == "constant_velocity") return Prediction::ConstantVelocity;
+  return std::nullopt;
+}
+
+std::optional<BoundRepair> ParseBoundRepair(const std::string& text) {
+  if (text == "resample") return BoundRepair::Resample;
+  if (text == "clip") return BoundRepair::Clip;
+  return std::nullopt;
+}
+
+std::optional<std::string> Dbug0Settings::CheckPopulation(long long value) {
+  // rand/1 needs the target and three others, all different (spec 3, eq. 15).
+  return CheckRange("population", value, 4, kMaxPopulation);
+}
+
+std::optional<std::string> Dbug0Settings::CheckGenerations(long long value) {
+  return CheckRange("generations", value, 0, kMaxGenerations);
+}
+
+std::optional<std::string> Dbug0Settings::CheckF(double value) {
+  if (std::isfinite(value) && value > 0.0 && value <= 2.0) return std::nullopt;
+  return "F must be in (0, 2], got " + std::to_string(value);
+}
+
+std::optional<std::string> Dbug0Settings::CheckCR(double value) {
+  if (std::isfinite(value) && value >= 0.0 && value <= 1.0) return std::nullopt;
+  return "CR must be in [0, 1], got " + std::to_string(value);
+}
+
+std::optional<std::string> Dbug0Settings::CheckHorizon(long long value) {
+  return CheckRange("horizon", value, 1, kMaxHorizon);
+}
+
+std::optional<std::string> Dbug0Settings::CheckBounds(double lower, double upper) {
+  if (std::isfinite(lower) && std::isfinite(upper) && lower <= upper) return std::nullopt;
+  return "bounds must be finite with lower <= upper, got [" + std::to_string(lower) + ", " +
+         std::to_string(upper) + "]";
+}
+
+Bug0Params ParamsFromDesign(const Dbug0Settings::Vector& p) {
+  return {p[0] >= 0.0 ? +1 : -1, p[1], p[2]};  // spec 3, eq. 18
+}
+
+Evaluation EvaluateDesign(const Dbug0Problem& problem, const Dbug0Settings::Vector& p) {
+  const RolloutOutcome outcome =
+      Rollout(problem.pose, ParamsFromDesign(p), problem.model, problem.forecast);
+  // spec 3, eq. 13: J = distance from the goal to the position at t + h dt;
+  // eq. 17: phi = sum |h_j| over the equality constraints of eq. 14.
+  return {engine::Distance(outcome.final.Position(), problem.model.goal),
+          static_cast<double>(outcome.collisions)};
+}
+
+DeResult<3> OptimiseBug0(const Dbug0Problem& problem, const Dbug0Settings& settings,
+                         Random& random) {
+  return MinimiseDe<3>(
+      [&problem](const Dbug0Settings::Vector& p) { return EvaluateDesign(problem, p); },
+      settings.lower, settings.upper, settings.de, random);
+}
+
+void Forecast(const ObstacleView& obstacles, double time, double dt, Prediction prediction,
+              int steps, ObstacleForecast& forecast) {
+  const std::size_t count = obstacles.Count();
+  forecast.steps = steps;
+  forecast.shapes.resize(count);
+  forecast.positions.resize(static_cast<std::size_t>(steps + 1) * count);
+  for (std::size_t k = 0; k < count; ++k) {
+    forecast.shapes[k] = obstacles.ShapeOf(k);
+    const engine::Vec2 now = obstacles.ObservedPosition(k);
+    const engine::Vec2 velocity = obstacles.ObservedVelocity(k);
+    for (int l = 0; l <= steps; ++l) {
+      // Time of step l is computed as a product, like the tick loop's, so l = 0 is exactly now.
+      const double ahead = static_cast<double>(l) * dt;
+      forecast.positions[static_cast<std::size_t>(l) * count + k] =
+          prediction == Prediction::Oracle ? obstacles.ScriptedPosition(k, time + ahead)
+                                           : now + ahead * velocity;
+    }
+  }
+}
+
+Dbug0Brain::Dbug0Brain(const Dbug0Settings& settings, const Bug0Params& initial, double dMin,
+                       engine::DistanceMode obstacleDistance, std::uint64_t seed)
+    : m_settings(settings),
+      m_params(initial),
+      m_dMin(dMin),
+      m_obstacleDistance(obstacleDistance),
+      m_random(seed) {}
+
+BrainDecision Dbug0Brain::Decide(const BrainInput& input) {
+  BrainDecision decision;
+  if (input.nearest.distance < m_dMin && input.obstacles != nullptr) {  // spec 3, "When"
+    m_problem.pose = input.pose;
+    m_problem.model = {input.goal,        input.dt,          m_dMin,
+                       input.robotRadius, input.sensorRange, m_obstacleDistance};
+    Forecast(*input.obstacles, input.time, input.dt, m_settings.prediction, m_settings.horizonSteps,
+             m_problem.forecast);
+    m_params = ParamsFromDesign(OptimiseBug0(m_problem, m_settings, m_random).best);
+    decision.optimised = true;
+  }
+  const Bug0Command command = Bug0Law(input.pose, input.goal, input.nearest, m_params, m_dMin);
+  decision.twist = command.twist;
+  decision.mode = command.mode;
+  decision.params = m_params;
+  return decision;
+}
+
+}  // namespace game

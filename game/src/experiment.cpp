@@ -1,0 +1,60 @@
+// Repeated seeded runs in parallel.
+#include "game/experiment.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <mutex>
+#include <thread>
+
+namespace game {
+
+std::vector<ExperimentRun> RunExperiment(
+    const Scenario& scenario, const ExperimentPlan& plan,
+    const std::function<void(std::size_t done, std::size_t total)>& progress) {
+  std::vector<ExperimentRun> runs;
+  for (const auto& planner : plan.planners) {
+    for (int i = 0; i < plan.runs; ++i) {
+      runs.push_back({planner, i, plan.seedBase + static_cast<std::uint64_t>(i), {}});
+    }
+  }
+
+  std::atomic<std::size_t> next{0};
+  std::size_t done = 0;
+  std::mutex progressMutex;
+  auto worker = [&] {
+    // Each worker has its own copy: expressions keep evaluation state in their parsers.
+    const Scenario own = scenario;
+    for (std::size_t job = next++; job < runs.size(); job = next++) {
+      runs[job].result = RunScenario(own, runs[job].planner, runs[job].seed);
+      if (progress) {
+        const std::lock_guard lock(progressMutex);
+        progress(++done, runs.size());
+      }
+    }
+  };
+  const int jobs =
+      std::clamp(plan.jobs, 1, static_cast<int>(std::max<std::size_t>(runs.size(), 1)));
+  std::vector<std::jthread> workers;
+  for (int j = 1; j < jobs; ++j) workers.emplace_back(worker);
+  worker();
+  workers.clear();  // joins
+  return runs;
+}
+
+Statistics Summarise(const std::vector<double>& values) {
+  Statistics stats;
+  stats.count = values.size();
+  if (values.empty()) return stats;
+  double sum = 0.0;
+  for (const double value : values) sum += value;
+  stats.mean = sum / static_cast<double>(values.size());
+  double squares = 0.0;
+  for (const double value : values) squares += (value - stats.mean) * (value - stats.mean);
+  stats.std = values.size() > 1 ? std::sqrt(squares / static_cast<double>(values.size() - 1)) : 0.0;
+  stats.max = *std::max_element(values.begin(), values.end());
+  stats.min = *std::min_element(values.begin(), values.end());
+  return stats;
+}
+
+}  // namespace game
