@@ -15,6 +15,7 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 option(DBUGSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(DBUGSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs in tools/" ON)
 
 find_package(box2d 2.4 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
@@ -28,6 +29,9 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 
 add_subdirectory(engine)
 add_subdirectory(game)
+if(DBUGSIM_BUILD_BENCHMARKS)
+  add_subdirectory(tools)
+endif()
 
 if(DBUGSIM_BUILD_TESTS)
   enable_testing()

@@ -14,6 +14,9 @@ add_library(game STATIC
 target_include_directories(game PUBLIC include PRIVATE src)
 target_link_libraries(game PUBLIC engine Eigen3::Eigen Threads::Threads PRIVATE yaml-cpp muparser::muparser)
 target_compile_definitions(game PRIVATE DBUGSIM_VERSION="${PROJECT_VERSION}")
+# Nothing reads errno after maths calls; without it sqrt inlines on the planner's hot path.
+# IEEE results are unchanged.
+target_compile_options(game PRIVATE -fno-math-errno)
 
 add_executable(dbugsim cli/main.cpp cli/report.cpp)
 target_link_libraries(dbugsim PRIVATE game CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -25,3 +25,13 @@ planner:
   d_min: 0.2                  # spec 2
   obstacle_distance: centre   # d_obs centre to centre (spec 2, our reading)
   bug0: {g1: 0.5, g2: 5.0}    # middle of the D-Bug0 box (spec 2, our reading)
+  dbug0:                      # spec 3
+    population: 20            # NP
+    generations: 100          # G_max
+    F: 0.5
+    CR: 0.5
+    horizon: 10               # h, ticks
+    bounds: {s: [-1.0, 1.0], g1: [0.0, 1.0], g2: [0.0, 10.0]}
+    repair: resample          # mutants outside the box: resample (default) or clip
+    prediction: oracle        # oracle (default) or constant_velocity
+    seed: 1                   # default seed; `--seed` overrides

@@ -6,6 +6,8 @@ add_executable(dbugsim_tests
   engine/registry_test.cpp
   engine/tick_loop_test.cpp
   game/bug0_test.cpp
+  game/dbug0_test.cpp
+  game/differential_evolution_test.cpp
   game/kinematics_test.cpp
   game/scenario_test.cpp
   game/simulation_test.cpp

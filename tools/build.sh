@@ -4,5 +4,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/setup.sh
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >/dev/null
-cmake --build build -j2 "$@"
+# Build chatter goes to stderr so that stdout holds only what the tools print.
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release >&2
+cmake --build build -j2 "$@" >&2

@@ -1,9 +1,8 @@
 #!/usr/bin/env bash
-# The main job: set up, build, and run the paper's scenario headless with each planner.
+# The main job: set up, build, and run the paper's experiment headless (spec 5): 30 seeded
+# runs each of D-Bug0, Bug0+ and Bug0- on the paper's scenario. Tables go to stdout;
+# runs.csv and summary.json to out/paper/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/build.sh --target dbugsim
-for planner in bug0+ bug0-; do
-  build/dbugsim run scenarios/paper.yaml --planner "$planner"
-  echo
-done
+build/dbugsim experiment scenarios/paper.yaml --runs 30 --out out/paper

@@ -23,22 +23,17 @@ ShapeMeasure MeasureShape(Vec2 point, double pointRadius, const Shape& shape, Ve
       shape);
 }
 
-std::optional<NearestShape> FindNearestShape(Vec2 point, double pointRadius, double range,
-                                             DistanceMode mode, std::span<const Shape> shapes,
-                                             std::span<const Vec2> positions) {
-  std::optional<std::size_t> best;
-  double bestDistance = 0.0;
+std::optional<NearestShape> FindNearestShape(std::span<const double> coreDistances,
+                                             double pointRadius, double range, DistanceMode mode,
+                                             std::span<const Shape> shapes) {
+  std::optional<NearestShape> best;
   for (std::size_t i = 0; i < shapes.size(); ++i) {
-    if (Distance(point, positions[i]) - BoundingRadius(shapes[i]) > range) continue;
-    const double distance = ShapeDistance(point, pointRadius, shapes[i], positions[i], mode);
-    if (!best || distance < bestDistance) {
-      best = i;
-      bestDistance = distance;
-    }
+    const double core = coreDistances[i];
+    if (core - BoundingRadius(shapes[i]) > range) continue;
+    const double distance = ModeDistance(core, pointRadius, shapes[i], mode);
+    if (!best || distance < best->distance) best = NearestShape{i, distance};
   }
-  if (!best) return std::nullopt;
-  return NearestShape{*best,
-                      MeasureShape(point, pointRadius, shapes[*best], positions[*best], mode)};
+  return best;
 }
 
 }  // namespace engine

@@ -68,8 +68,7 @@ struct PhysicsWorld::Impl final : b2ContactListener {
   void ConfirmContacts() {
     std::set<Pair> confirmed;
     for (const auto& [a, b] : box2dTouching) {
-      if (ShapesOverlap(records[a].shape, records[a].pose.Position(), records[b].shape,
-                        records[b].pose.Position())) {
+      if (Overlap(records[a], records[b])) {
         confirmed.insert({a, b});
       }
     }
@@ -80,6 +79,13 @@ struct PhysicsWorld::Impl final : b2ContactListener {
       if (!touching.contains({a, b})) Emit(a, b, true);
     }
     touching.swap(confirmed);
+  }
+
+  // Contacts only exist between a robot's disc and another body (robots are circles).
+  static bool Overlap(const Record& a, const Record& b) {
+    const auto* disc = std::get_if<CircleShape>(&b.shape);
+    if (disc == nullptr) return Overlap(b, a);
+    return ShapesOverlap(*disc, b.pose.Position(), a.shape, a.pose.Position());
   }
 
   void Emit(std::uint32_t a, std::uint32_t b, bool begin) {
@@ -232,18 +238,22 @@ std::optional<NearestHit> PhysicsWorld::QueryNearest(const NearestQuery& query) 
   std::vector<std::uint32_t> indices;
   std::vector<Shape> shapes;
   std::vector<Vec2> positions;
+  std::vector<double> cores;
   for (const std::uint32_t index : collector.candidates) {
     if (query.exclude && *query.exclude == m_impl->IdOf(index)) continue;
+    const auto& record = m_impl->records[index];
     indices.push_back(index);
-    shapes.push_back(m_impl->records[index].shape);
-    positions.push_back(m_impl->records[index].pose.Position());
+    shapes.push_back(record.shape);
+    positions.push_back(record.pose.Position());
+    cores.push_back(CoreDistance(query.point, record.shape, positions.back()));
   }
-  const auto nearest =
-      FindNearestShape(query.point, query.pointRadius, query.range, query.mode, shapes, positions);
+  const auto nearest = FindNearestShape(cores, query.pointRadius, query.range, query.mode, shapes);
   std::optional<NearestHit> best;
   if (nearest) {
     best.emplace();
-    static_cast<ShapeMeasure&>(*best) = nearest->measure;
+    static_cast<ShapeMeasure&>(*best) =
+        MeasureShape(query.point, query.pointRadius, shapes[nearest->index],
+                     positions[nearest->index], query.mode);
     best->body = m_impl->IdOf(indices[nearest->index]);
     best->owner = m_impl->records[indices[nearest->index]].owner;
   }

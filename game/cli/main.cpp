@@ -195,7 +195,7 @@ int main(int argc, char** argv) {
                ": a 2D simulator of differential drive robots among moving obstacles, "
                "reference implementation of the D-Bug0 planner."};
   app.require_subcommand(1);
-  app.footer("Exit status: 0 on success, 2 for bad input or usage.");
+  app.footer("Exit status: 0 on success, 2 for bad input or usage.\n");
   const auto plannerCheck = CLI::IsMember(game::PlannerNames());
 
   RunOptions run;
@@ -219,7 +219,7 @@ int main(int argc, char** argv) {
   runCommand->footer(
       "Metrics: collision_ticks counts states in contact with any obstacle, collision_events "
       "counts contacts that began; min_clearance_m is the least surface-to-surface gap "
-      "(negative while overlapping).\nExit status: 0 on success, 2 for bad input.");
+      "(negative while overlapping).\nExit status: 0 on success, 2 for bad input.\n");
 
   ExperimentOptions experiment;
   CLI::App* experimentCommand = app.add_subcommand(

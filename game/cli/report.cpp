@@ -21,9 +21,14 @@ nlohmann::ordered_json NumberOrNull(std::optional<double> value) {
   return *value;
 }
 
+// digits < 0 asks for scientific notation, for values spanning many magnitudes.
 std::string Fixed(double value, int digits) {
   char text[64];
-  std::snprintf(text, sizeof text, "%.*f", digits, value);
+  if (digits < 0) {
+    std::snprintf(text, sizeof text, "%.*e", -digits, value);
+  } else {
+    std::snprintf(text, sizeof text, "%.*f", digits, value);
+  }
   return text;
 }
 
@@ -56,7 +61,7 @@ const std::vector<Column>& AllColumns() {
       {"arrival_time_s", "Arrival time (s)", 2,
        [](const auto& r) { return r.metrics.arrivalTime; }},
       {"speed_mps", "Speed (m/s)", 4, [](const auto& r) { return r.metrics.Speed(); }},
-      {"min_clearance_m", "Min. clearance (m)", 4,
+      {"min_clearance_m", "Min. clearance (m)", -2,
        [](const auto& r) -> std::optional<double> { return r.metrics.minClearance; }},
       {"ticks", "Ticks", 0, [](const auto& r) { return static_cast<double>(r.metrics.ticks); },
        false},
@@ -194,9 +199,9 @@ std::string ExperimentTables(const std::vector<std::string>& planners,
       out << "| " << name << " |";
       for (std::size_t c = 0; c < columns.size(); ++c) {
         // Spread needs one more digit than the values to be readable.
-        const int digits = columns[c].digits + (field == &game::Statistics::std ? 1 : 0);
-        out << " " << (stats[c].count == 0 ? "-" : Fixed(stats[c].*field, std::max(digits, 2)))
-            << " |";
+        int digits = columns[c].digits;
+        if (digits >= 0) digits = std::max(digits + (field == &game::Statistics::std ? 1 : 0), 2);
+        out << " " << (stats[c].count == 0 ? "-" : Fixed(stats[c].*field, digits)) << " |";
       }
       out << "\n";
     }

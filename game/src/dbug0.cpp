@@ -2,6 +2,7 @@
 #include "game/dbug0.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace game {
 
@@ -12,6 +13,13 @@ std::optional<std::string> CheckRange(const char* what, long long value, long lo
   if (value >= lo && value <= hi) return std::nullopt;
   return std::string(what) + " must be between " + std::to_string(lo) + " and " +
          std::to_string(hi) + ", got " + std::to_string(value);
+}
+
+// Numbers in messages as the user would write them (1.5, not 1.500000).
+std::string Show(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
 }
 
 }  // namespace
@@ -39,12 +47,12 @@ std::optional<std::string> Dbug0Settings::CheckGenerations(long long value) {
 
 std::optional<std::string> Dbug0Settings::CheckF(double value) {
   if (std::isfinite(value) && value > 0.0 && value <= 2.0) return std::nullopt;
-  return "F must be in (0, 2], got " + std::to_string(value);
+  return "F must be in (0, 2], got " + Show(value);
 }
 
 std::optional<std::string> Dbug0Settings::CheckCR(double value) {
   if (std::isfinite(value) && value >= 0.0 && value <= 1.0) return std::nullopt;
-  return "CR must be in [0, 1], got " + std::to_string(value);
+  return "CR must be in [0, 1], got " + Show(value);
 }
 
 std::optional<std::string> Dbug0Settings::CheckHorizon(long long value) {
@@ -53,17 +61,18 @@ std::optional<std::string> Dbug0Settings::CheckHorizon(long long value) {
 
 std::optional<std::string> Dbug0Settings::CheckBounds(double lower, double upper) {
   if (std::isfinite(lower) && std::isfinite(upper) && lower <= upper) return std::nullopt;
-  return "bounds must be finite with lower <= upper, got [" + std::to_string(lower) + ", " +
-         std::to_string(upper) + "]";
+  return "bounds must be finite with lower <= upper, got [" + Show(lower) + ", " + Show(upper) +
+         "]";
 }
 
 Bug0Params ParamsFromDesign(const Dbug0Settings::Vector& p) {
   return {p[0] >= 0.0 ? +1 : -1, p[1], p[2]};  // spec 3, eq. 18
 }
 
-Evaluation EvaluateDesign(const Dbug0Problem& problem, const Dbug0Settings::Vector& p) {
+Evaluation EvaluateDesign(const Dbug0Problem& problem, const Dbug0Settings::Vector& p,
+                          std::vector<double>& scratch) {
   const RolloutOutcome outcome =
-      Rollout(problem.pose, ParamsFromDesign(p), problem.model, problem.forecast);
+      Rollout(problem.pose, ParamsFromDesign(p), problem.model, problem.forecast, scratch);
   // spec 3, eq. 13: J = distance from the goal to the position at t + h dt;
   // eq. 17: phi = sum |h_j| over the equality constraints of eq. 14.
   return {engine::Distance(outcome.final.Position(), problem.model.goal),
@@ -72,8 +81,9 @@ Evaluation EvaluateDesign(const Dbug0Problem& problem, const Dbug0Settings::Vect
 
 DeResult<3> OptimiseBug0(const Dbug0Problem& problem, const Dbug0Settings& settings,
                          Random& random) {
+  std::vector<double> scratch;
   return MinimiseDe<3>(
-      [&problem](const Dbug0Settings::Vector& p) { return EvaluateDesign(problem, p); },
+      [&](const Dbug0Settings::Vector& p) { return EvaluateDesign(problem, p, scratch); },
       settings.lower, settings.upper, settings.de, random);
 }
 
@@ -95,6 +105,15 @@ void Forecast(const ObstacleView& obstacles, double time, double dt, Prediction 
                                            : now + ahead * velocity;
     }
   }
+}
+
+void BuildProblem(const BrainInput& input, const Dbug0Settings& settings, double dMin,
+                  engine::DistanceMode obstacleDistance, Dbug0Problem& problem) {
+  problem.pose = input.pose;
+  problem.model = {input.goal,        input.dt,          dMin,
+                   input.robotRadius, input.sensorRange, obstacleDistance};
+  Forecast(*input.obstacles, input.time, input.dt, settings.prediction, settings.horizonSteps,
+           problem.forecast);
 }
 
 Dbug0Brain::Dbug0Brain(const Dbug0Settings& settings, const Bug0Params& initial, double dMin,

@@ -89,35 +89,49 @@ void Simulation::PlaceObstacles(double t) {
   });
 }
 
+Perception Simulation::Perceive(const RobotState& robot) const {
+  engine::NearestQuery query;
+  query.point = robot.pose.Position();
+  query.pointRadius = robot.spec.radius;
+  query.range = robot.spec.sensorRange;
+  query.mask = kObstacleCategory;
+  query.mode = m_distanceMode;
+  query.exclude = robot.body;
+  const auto hit = m_world.QueryNearest(query);
+  return hit ? Perception{hit->distance, hit->bearing} : Perception{};
+}
+
+BrainInput Simulation::InputFor(const RobotState& robot) const {
+  BrainInput input;
+  input.tick = m_loop.TickCount();
+  input.time = m_loop.Time();
+  input.dt = m_loop.Dt();
+  input.pose = robot.pose;
+  input.goal = robot.goal.position;
+  input.nearest = robot.nearest;
+  input.robotRadius = robot.spec.radius;
+  input.sensorRange = robot.spec.sensorRange;
+  input.obstacles = &m_obstacleView;
+  return input;
+}
+
+BrainInput Simulation::NextBrainInput(engine::Entity robot) {
+  RobotState& state = m_registry.Get<RobotState>(robot);
+  BrainInput input = InputFor(state);
+  input.nearest = Perceive(state);
+  return input;
+}
+
 void Simulation::Sense(const engine::TickInfo&) {
   m_registry.Each<RobotState>([&](engine::Entity, RobotState& robot) {
-    if (robot.finished) return;
-    engine::NearestQuery query;
-    query.point = robot.pose.Position();
-    query.pointRadius = robot.spec.radius;
-    query.range = robot.spec.sensorRange;
-    query.mask = kObstacleCategory;
-    query.mode = m_distanceMode;
-    query.exclude = robot.body;
-    const auto hit = m_world.QueryNearest(query);
-    robot.nearest = hit ? Perception{hit->distance, hit->bearing} : Perception{};
+    if (!robot.finished) robot.nearest = Perceive(robot);
   });
 }
 
-void Simulation::Decide(const engine::TickInfo& tick) {
+void Simulation::Decide(const engine::TickInfo&) {
   m_registry.Each<RobotState, BrainSlot>([&](engine::Entity, RobotState& robot, BrainSlot& slot) {
     if (robot.finished) return;
-    BrainInput input;
-    input.tick = tick.tick;
-    input.time = tick.time;
-    input.dt = tick.dt;
-    input.pose = robot.pose;
-    input.goal = robot.goal.position;
-    input.nearest = robot.nearest;
-    input.robotRadius = robot.spec.radius;
-    input.sensorRange = robot.spec.sensorRange;
-    input.obstacles = &m_obstacleView;
-    robot.decision = slot.brain->Decide(input);
+    robot.decision = slot.brain->Decide(InputFor(robot));
     robot.wheels = WheelsFromTwist(robot.decision.twist, robot.spec.drive);
   });
 }

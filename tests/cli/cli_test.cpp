@@ -105,12 +105,117 @@ TEST(Cli, UsageErrorsExitWithStatusTwo) {
   EXPECT_EQ(missing.err, "no/such.yaml: cannot open scenario file\n");
 }
 
+TEST(Cli, Dbug0RunsAddOptimisationsAndTheirSeedDecides) {
+  const Outcome first = Dbugsim("run scenarios/paper.yaml --planner dbug0 --seed 5 --json");
+  ASSERT_EQ(first.status, 0) << first.err;
+  const auto json = nlohmann::ordered_json::parse(first.out);
+  EXPECT_EQ(json.back(), json["optimisations"]);  // the one key added at the end
+  EXPECT_GT(json["optimisations"].get<int>(), 0);
+  EXPECT_EQ(json["seed"], 5);
+  EXPECT_TRUE(json["reached"].get<bool>());
+  EXPECT_EQ(json["collision_ticks"], 0);
+  // The scenario's seed (1) is the default; another seed gives another run.
+  const auto byDefault =
+      nlohmann::json::parse(Dbugsim("run scenarios/paper.yaml --planner dbug0 --json").out);
+  const auto seedOne = nlohmann::json::parse(
+      Dbugsim("run scenarios/paper.yaml --planner dbug0 --json --seed 1").out);
+  EXPECT_EQ(byDefault["seed"], 1);
+  EXPECT_EQ(byDefault["path_length_m"], seedOne["path_length_m"]);
+  EXPECT_NE(byDefault["path_length_m"], json["path_length_m"]);
+}
+
+TEST(Cli, Dbug0SettingsCanBeOverriddenOnTheCommandLine) {
+  // Zero generations keeps the random initial population: a different, cheaper run.
+  const auto paper =
+      nlohmann::json::parse(Dbugsim("run scenarios/paper.yaml --planner dbug0 --json").out);
+  const Outcome cheap = Dbugsim(
+      "run scenarios/paper.yaml --planner dbug0 --json --generations 0 --population 4 "
+      "--horizon 5 --F 0.9 --CR 0.1 --bound-g1=0,0.5 --repair clip --prediction "
+      "constant_velocity");
+  ASSERT_EQ(cheap.status, 0) << cheap.err;
+  EXPECT_NE(nlohmann::json::parse(cheap.out)["path_length_m"], paper["path_length_m"]);
+
+  const std::pair<const char*, const char*> bad[] = {
+      {"--population 3", "dbugsim: --population: population must be between 4 and 10000, got 3\n"},
+      {"--CR 2", "dbugsim: --CR: CR must be in [0, 1], got 2\n"},
+      {"--bound-s=1,-1",
+       "dbugsim: --bound-s: bounds must be finite with lower <= upper, got [1, -1]\n"},
+      {"--prediction psychic",
+       "dbugsim: --prediction: expected oracle or constant_velocity, got 'psychic'\n"},
+      {"--repair bounce", "dbugsim: --repair: expected resample or clip, got 'bounce'\n"},
+  };
+  for (const auto& [option, message] : bad) {
+    const Outcome run = Dbugsim(std::string("run scenarios/paper.yaml --planner dbug0 ") + option);
+    EXPECT_EQ(run.status, 2) << option;
+    EXPECT_EQ(run.err, message) << option;
+  }
+}
+
+// Only the last column (exec_time_s) may differ between job counts.
+std::string WithoutLastColumn(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line;
+  std::string kept;
+  while (std::getline(in, line)) kept += line.substr(0, line.rfind(',')) + "\n";
+  return kept;
+}
+
+TEST(Cli, ExperimentResultsDoNotDependOnTheNumberOfJobs) {
+  const fs::path out = fs::temp_directory_path() / ("dbugsim_exp_" + std::to_string(::getpid()));
+  const std::string common = "experiment scenarios/paper.yaml --runs 3 --planners dbug0,bug0- ";
+  const Outcome one = Dbugsim(common + "--jobs 1 --out '" + (out / "one").string() + "'");
+  const Outcome two = Dbugsim(common + "--jobs 2 --out '" + (out / "two").string() + "'");
+  ASSERT_EQ(one.status, 0) << one.err;
+  ASSERT_EQ(two.status, 0) << two.err;
+  const std::string csvOne = Slurp(out / "one" / "runs.csv");
+  const std::string csvTwo = Slurp(out / "two" / "runs.csv");
+  EXPECT_EQ(WithoutLastColumn(csvOne), WithoutLastColumn(csvTwo));
+  EXPECT_EQ(csvOne.substr(0, csvOne.find('\n')),
+            "planner,seed,reached,path_length_m,collision_ticks,collision_events,arrival_time_s,"
+            "speed_mps,min_clearance_m,ticks,optimisations,exec_time_s");
+  EXPECT_EQ(std::count(csvOne.begin(), csvOne.end(), '\n'), 1 + 6);
+  EXPECT_NE(csvOne.find("\ndbug0,3,true,"), std::string::npos) << csvOne;  // seed 1 + run 2
+  // Tables: one per planner with a row per run and the four statistics, then a comparison.
+  for (const char* text : {"### dbug0 (3 runs)", "### bug0- (3 runs)", "| 3 |", "| Mean |",
+                           "| Std. |", "| Max. |", "| Min. |", "### Comparison"}) {
+    EXPECT_NE(one.out.find(text), std::string::npos) << text << " not in\n" << one.out;
+  }
+  const auto summary = nlohmann::json::parse(Slurp(out / "one" / "summary.json"));
+  EXPECT_EQ(summary["planners"]["dbug0"]["runs"], 3);
+  EXPECT_EQ(summary["planners"]["bug0-"]["path_length_m"]["std"], 0.0);  // Bug0 is deterministic
+  fs::remove_all(out);
+}
+
+// spec 6: the claims a faithful implementation reproduces, on the paper's 30 runs.
+TEST(Cli, PaperExperimentReproducesTheClaimsOfTheAuthors) {
+  const fs::path out = fs::temp_directory_path() / ("dbugsim_paper_" + std::to_string(::getpid()));
+  const Outcome run =
+      Dbugsim("experiment scenarios/paper.yaml --runs 30 --jobs 2 --out '" + out.string() + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  const auto planners = nlohmann::json::parse(Slurp(out / "summary.json"))["planners"];
+  const auto& dbug0 = planners["dbug0"];
+  EXPECT_EQ(dbug0["reached"], 30);
+  EXPECT_EQ(dbug0["collision_free"], 30);  // claim 1
+  for (const char* bug0 : {"bug0+", "bug0-"}) {
+    EXPECT_EQ(planners[bug0]["collision_free"], 0) << bug0;  // claim 2
+    EXPECT_LT(dbug0["path_length_m"]["mean"].get<double>(),
+              planners[bug0]["path_length_m"]["mean"].get<double>())
+        << bug0;  // claim 3
+    EXPECT_LT(dbug0["arrival_time_s"]["mean"].get<double>(),
+              planners[bug0]["arrival_time_s"]["mean"].get<double>())
+        << bug0;
+  }
+  EXPECT_LT(dbug0["path_length_m"]["std"].get<double>(),
+            0.01 * dbug0["path_length_m"]["mean"].get<double>());  // claim 4
+  fs::remove_all(out);
+}
+
 TEST(Cli, EveryBadScenarioFixtureGivesItsMessageAndStatusTwoWithoutTouchingTheFile) {
   int checked = 0;
   for (const auto& entry : fs::directory_iterator(fs::path(DBUGSIM_FIXTURES_DIR) / "scenarios")) {
     if (!entry.is_directory()) continue;
     const std::string before = Slurp(entry.path() / "scenario.yaml");
-    const Outcome run = Dbugsim("run scenario.yaml --planner bug0+", entry.path());
+    const Outcome run = Dbugsim("run scenario.yaml --planner dbug0", entry.path());
     EXPECT_EQ(run.status, 2) << entry.path();
     EXPECT_EQ(run.err, Slurp(entry.path() / "expected.txt")) << entry.path();
     EXPECT_TRUE(run.out.empty()) << entry.path();

@@ -74,6 +74,36 @@ TEST(Scenario, PaperSettingsAreTheSpecs) {
   for (const auto& obstacle : s.obstacles) {
     EXPECT_EQ(std::get<engine::CircleShape>(obstacle.shape).radius, 0.075);
   }
+  const game::Dbug0Settings& d = s.planner.dbug0;  // spec 3
+  EXPECT_EQ(d.de.populationSize, 20);
+  EXPECT_EQ(d.de.generations, 100);
+  EXPECT_EQ(d.de.F, 0.5);
+  EXPECT_EQ(d.de.CR, 0.5);
+  EXPECT_EQ(d.horizonSteps, 10);
+  EXPECT_EQ(d.lower, Eigen::Vector3d(-1.0, 0.0, 0.0));
+  EXPECT_EQ(d.upper, Eigen::Vector3d(1.0, 1.0, 10.0));
+  EXPECT_EQ(d.de.repair, game::BoundRepair::Resample);
+  EXPECT_EQ(d.prediction, game::Prediction::Oracle);
+  EXPECT_EQ(d.seed, 1u);
+}
+
+TEST(Scenario, Dbug0SettingsAreReadFromTheFile) {
+  const game::Scenario s = game::ParseScenario(
+      "name: d\nduration: 1\nrobot: {start: {x: 0, y: 0}}\ngoal: {x: 1, y: 0}\nobstacles: []\n"
+      "planner:\n  dbug0: {population: 8, generations: 0, F: 0.9, CR: 1, horizon: 3, seed: 99,\n"
+      "    repair: clip, prediction: constant_velocity, bounds: {g1: [0.1, 0.2]}}\n",
+      "d.yaml");
+  const game::Dbug0Settings& d = s.planner.dbug0;
+  EXPECT_EQ(d.de.populationSize, 8);
+  EXPECT_EQ(d.de.generations, 0);
+  EXPECT_EQ(d.de.F, 0.9);
+  EXPECT_EQ(d.de.CR, 1.0);
+  EXPECT_EQ(d.horizonSteps, 3);
+  EXPECT_EQ(d.seed, 99u);
+  EXPECT_EQ(d.de.repair, game::BoundRepair::Clip);
+  EXPECT_EQ(d.prediction, game::Prediction::ConstantVelocity);
+  EXPECT_EQ(d.lower, Eigen::Vector3d(-1.0, 0.1, 0.0));
+  EXPECT_EQ(d.upper, Eigen::Vector3d(1.0, 0.2, 10.0));
 }
 
 TEST(Scenario, OmittedSettingsTakeTheSpecDefaults) {

@@ -37,41 +37,49 @@ inline double BoundingRadius(const Shape& shape) {
   return std::visit([](const CircleShape& circle) { return circle.radius; }, shape);
 }
 
-/// Distance from a point (or a disc of pointRadius) to a shape at position, by mode. Cheap:
-/// use it to find the nearest shape, then MeasureShape for that one's bearing.
-inline double ShapeDistance(Vec2 point, double pointRadius, const Shape& shape, Vec2 position,
-                            DistanceMode mode) {
-  return std::visit(
-      [&](const CircleShape& circle) {
-        const double centreDistance = Distance(point, position);
-        return mode == DistanceMode::Centre ? centreDistance
-                                            : centreDistance - circle.radius - pointRadius;
-      },
-      shape);
+/// Distance from a point to a shape's core: a circle's centre (a polygon would be its own core).
+inline double CoreDistance(Vec2 point, const Shape& shape, Vec2 position) {
+  return std::visit([&](const CircleShape&) { return Distance(point, position); }, shape);
 }
 
-/// True if two shapes at these positions overlap (a circle pair: centre distance below the
-/// sum of radii), computed in double precision.
-inline bool ShapesOverlap(const Shape& a, Vec2 positionA, const Shape& b, Vec2 positionB) {
-  return std::visit(
-      [&](const CircleShape& circleA, const CircleShape& circleB) {
-        return Distance(positionA, positionB) < circleA.radius + circleB.radius;
-      },
-      a, b);
+/// The distance by mode from a disc of pointRadius to a shape, given the core distance.
+inline double ModeDistance(double coreDistance, double pointRadius, const Shape& shape,
+                           DistanceMode mode) {
+  return mode == DistanceMode::Centre ? coreDistance
+                                      : coreDistance - BoundingRadius(shape) - pointRadius;
+}
+
+/// Distance from a point (or a disc of pointRadius) to a shape at position, by mode.
+inline double ShapeDistance(Vec2 point, double pointRadius, const Shape& shape, Vec2 position,
+                            DistanceMode mode) {
+  return ModeDistance(CoreDistance(point, shape, position), pointRadius, shape, mode);
+}
+
+/// True if a disc of discRadius whose centre is coreDistance from a shape's core overlaps it
+/// (circles: centre distance below the sum of radii, spec 4), in double precision.
+inline bool DiscOverlaps(double coreDistance, double discRadius, const Shape& shape) {
+  return coreDistance < discRadius + BoundingRadius(shape);
+}
+
+/// True if two circles at these positions overlap; the physics world's contact test.
+inline bool ShapesOverlap(const CircleShape& disc, Vec2 discPosition, const Shape& shape,
+                          Vec2 position) {
+  return DiscOverlaps(CoreDistance(discPosition, shape, position), disc.radius, shape);
 }
 
 /// ShapeDistance with the bearing and the closest point.
 ShapeMeasure MeasureShape(Vec2 point, double pointRadius, const Shape& shape, Vec2 position,
                           DistanceMode mode);
 
-/// The nearest of shapes[i] at positions[i] and its measure; ties go to the lower index.
-/// Shapes whose surface is farther than range from point are not considered.
+/// Which of shapes[i] is nearest to a point, given coreDistances[i] from the point to each
+/// (CoreDistance), and how far by mode; ties go to the lower index. Shapes whose surface is
+/// farther than range from the point do not count.
 struct NearestShape {
   std::size_t index = 0;
-  ShapeMeasure measure;
+  double distance = 0.0;
 };
-std::optional<NearestShape> FindNearestShape(Vec2 point, double pointRadius, double range,
-                                             DistanceMode mode, std::span<const Shape> shapes,
-                                             std::span<const Vec2> positions);
+std::optional<NearestShape> FindNearestShape(std::span<const double> coreDistances,
+                                             double pointRadius, double range, DistanceMode mode,
+                                             std::span<const Shape> shapes);
 
 }  // namespace engine

@@ -37,7 +37,17 @@ inline double Distance(Vec2 a, Vec2 b) { return Length(b - a); }
 inline double WrapAngle(double angle) {
   constexpr double kPi = std::numbers::pi;
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
-  double wrapped = std::remainder(angle, kTwoPi);  // in [-pi, pi]
+  double wrapped;
+  if (angle > -kPi && angle <= kPi) return angle;
+  // Within 3 pi one turn is enough, and by Sterbenz's lemma angle -/+ 2 pi is then exact:
+  // the same value std::remainder gives, without its cost on the planner's hot path.
+  if (angle > kPi && angle <= 3.0 * kPi) {
+    wrapped = angle - kTwoPi;
+  } else if (angle > -3.0 * kPi && angle <= -kPi) {
+    wrapped = angle + kTwoPi;
+  } else {
+    wrapped = std::remainder(angle, kTwoPi);  // in [-pi, pi]
+  }
   if (wrapped <= -kPi) wrapped += kTwoPi;
   return wrapped;
 }

@@ -63,8 +63,14 @@ struct Dbug0Problem {
   ObstacleForecast forecast;
 };
 
-/// The objective J (eq. 13) and violation phi (eq. 17 over eq. 14) of p in a problem.
-Evaluation EvaluateDesign(const Dbug0Problem& problem, const Dbug0Settings::Vector& p);
+/// Sets problem up for the state a brain sees: pose, rollout model and obstacle forecast.
+void BuildProblem(const BrainInput& input, const Dbug0Settings& settings, double dMin,
+                  engine::DistanceMode obstacleDistance, Dbug0Problem& problem);
+
+/// The objective J (eq. 13) and violation phi (eq. 17 over eq. 14) of p in a problem;
+/// scratch is the rollout's working memory.
+Evaluation EvaluateDesign(const Dbug0Problem& problem, const Dbug0Settings::Vector& p,
+                          std::vector<double>& scratch);
 
 /// Runs DE on one problem (spec 3, Algorithm 2).
 DeResult<3> OptimiseBug0(const Dbug0Problem& problem, const Dbug0Settings& settings,

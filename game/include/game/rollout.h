@@ -41,17 +41,12 @@ struct RolloutOutcome {
   int collisions = 0;  ///< sum over l = 1..h and obstacles k of eq. 14's h_{k,l}
 };
 
-/// What the robot would perceive at point against the obstacles of one forecast row: the same
-/// measure, range and tie rule as the live sensing through the physics world.
-Perception PerceiveNearest(engine::Vec2 point, const RolloutModel& model,
-                           std::span<const engine::Shape> shapes,
-                           std::span<const engine::Vec2> positions);
-
 /// Drives Bug0(params) for forecast.steps ticks from start (spec 3, eq. 13), counting
-/// collisions with each obstacle at each future step (eq. 14). If path is given, the poses
-/// z_0..z_h are written to it.
+/// collisions with each obstacle at each future step (eq. 14). The robot senses each row as
+/// the live robot senses the physics world (same measure, range and tie rule). scratch is
+/// working memory, reused across calls. If path is given, the poses z_0..z_h go there.
 RolloutOutcome Rollout(const engine::Pose2& start, const Bug0Params& params,
                        const RolloutModel& model, const ObstacleForecast& forecast,
-                       std::vector<engine::Pose2>* path = nullptr);
+                       std::vector<double>& scratch, std::vector<engine::Pose2>* path = nullptr);
 
 }  // namespace game

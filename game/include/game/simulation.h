@@ -80,13 +80,15 @@ class Simulation {
   /// Obstacle positions of the current state, in scenario order.
   std::vector<engine::Vec2> ObstaclePositions();
 
-  /// What brains may know of the obstacles (scenario order).
-  const ObstacleView& ObstacleViewOf() const { return m_obstacleView; }
+  /// What the robot's brain will be given on the next tick: its state now and what it senses.
+  BrainInput NextBrainInput(engine::Entity robot);
 
   /// The physics world (for queries and contacts).
   const engine::PhysicsWorld& World() const { return m_world; }
 
  private:
+  Perception Perceive(const RobotState& robot) const;
+  BrainInput InputFor(const RobotState& robot) const;
   void Sense(const engine::TickInfo& tick);
   void Decide(const engine::TickInfo& tick);
   void Drive(const engine::TickInfo& tick);

@@ -1,0 +1,193 @@
+// D-Bug0 (spec 3): the design vector, rollouts with the live Bug0 and kinematics, the
+// objective and constraints, prediction, and when the brain optimises.
+#include "game/dbug0.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "game/scenario.h"
+#include "game/simulation.h"
+
+namespace {
+
+const std::string kPaper = std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/paper.yaml";
+
+TEST(Dbug0, DesignVectorMapsSToASideByItsSign) {
+  // spec 3, eq. 18: +1 if s >= 0 else -1.
+  EXPECT_EQ(game::ParamsFromDesign({0.0, 0.3, 7.0}), (game::Bug0Params{+1, 0.3, 7.0}));
+  EXPECT_EQ(game::ParamsFromDesign({0.99, 0.0, 0.0}).side, +1);
+  EXPECT_EQ(game::ParamsFromDesign({-1e-12, 1.0, 10.0}), (game::Bug0Params{-1, 1.0, 10.0}));
+}
+
+TEST(Dbug0, DefaultSettingsAreThePapers) {
+  const game::Dbug0Settings settings;
+  EXPECT_EQ(settings.de.populationSize, 20);
+  EXPECT_EQ(settings.de.generations, 100);
+  EXPECT_EQ(settings.de.F, 0.5);
+  EXPECT_EQ(settings.de.CR, 0.5);
+  EXPECT_EQ(settings.horizonSteps, 10);
+  EXPECT_EQ(settings.lower, Eigen::Vector3d(-1.0, 0.0, 0.0));
+  EXPECT_EQ(settings.upper, Eigen::Vector3d(1.0, 1.0, 10.0));
+  EXPECT_EQ(settings.prediction, game::Prediction::Oracle);
+  EXPECT_EQ(settings.de.repair, game::BoundRepair::Resample);
+}
+
+// One obstacle standing still at `at` over a horizon of `steps`.
+game::ObstacleForecast StillObstacle(engine::Vec2 at, int steps) {
+  game::ObstacleForecast forecast;
+  forecast.steps = steps;
+  forecast.shapes = {engine::CircleShape{0.075}};
+  forecast.positions.assign(steps + 1, at);
+  return forecast;
+}
+
+TEST(Dbug0, RolloutDrivesTheLiveBug0LawAndKinematicsAndCountsCollisionsPerStep) {
+  const engine::Vec2 obstacle{0.25, 0.02};
+  const game::ObstacleForecast forecast = StillObstacle(obstacle, 12);
+  game::RolloutModel model;
+  model.goal = {4.0, 0.0};
+  const game::Bug0Params params{-1, 0.4, 3.0};
+  std::vector<double> scratch;
+  std::vector<engine::Pose2> path;
+  const auto outcome = game::Rollout({0.0, 0.0, 0.0}, params, model, forecast, scratch, &path);
+
+  // The same loop written out: sense the obstacle's centre, Bug0, Euler.
+  engine::Pose2 pose{0.0, 0.0, 0.0};
+  int collisions = 0;
+  ASSERT_EQ(path.size(), 13u);
+  EXPECT_EQ(path[0], pose);
+  for (int l = 1; l <= 12; ++l) {
+    const engine::Vec2 offset = obstacle - pose.Position();
+    const game::Perception nearest{engine::Length(offset), std::atan2(offset.y, offset.x)};
+    const auto command = game::Bug0Law(pose, model.goal, nearest, params, model.dMin);
+    pose = game::IntegrateEuler(pose, command.twist, model.dt);
+    EXPECT_EQ(path[l], pose) << "step " << l;
+    collisions += engine::Distance(pose.Position(), obstacle) < 0.15 ? 1 : 0;
+  }
+  EXPECT_EQ(outcome.final, pose);
+  EXPECT_EQ(outcome.collisions, collisions);
+  EXPECT_GT(collisions, 0);  // 25 cm ahead at 2 m/s: the robot cannot avoid it in time
+}
+
+TEST(Dbug0, ObjectiveIsDistanceToGoalAtTheHorizonAndViolationCountsCollisions) {
+  game::Dbug0Problem problem;
+  problem.pose = {1.0, -0.2, 0.3};
+  problem.model.goal = {4.0, 0.0};
+  problem.forecast = StillObstacle({1.2, -0.15}, 10);
+  const Eigen::Vector3d p(0.7, 0.9, 2.5);
+  std::vector<double> scratch;
+  const auto outcome = game::Rollout(problem.pose, game::ParamsFromDesign(p), problem.model,
+                                     problem.forecast, scratch);
+  const game::Evaluation evaluation = game::EvaluateDesign(problem, p, scratch);
+  EXPECT_EQ(evaluation.objective, engine::Distance(outcome.final.Position(), {4.0, 0.0}));
+  EXPECT_EQ(evaluation.violation, outcome.collisions);
+}
+
+class FakeObstacles final : public game::ObstacleView {
+ public:
+  std::size_t Count() const override { return 1; }
+  const engine::Shape& ShapeOf(std::size_t) const override { return m_shape; }
+  engine::Vec2 ScriptedPosition(std::size_t, double t) const override {
+    return {std::cos(t), std::sin(t)};
+  }
+  engine::Vec2 ObservedPosition(std::size_t) const override { return {2.0, 3.0}; }
+  engine::Vec2 ObservedVelocity(std::size_t) const override { return {-1.0, 0.5}; }
+
+ private:
+  engine::Shape m_shape = engine::CircleShape{0.1};
+};
+
+TEST(Dbug0, OraclePredictionReadsTheScriptAndConstantVelocityExtrapolates) {
+  const FakeObstacles view;
+  game::ObstacleForecast oracle;
+  game::Forecast(view, 1.5, 0.03, game::Prediction::Oracle, 10, oracle);
+  game::ObstacleForecast extrapolated;
+  game::Forecast(view, 1.5, 0.03, game::Prediction::ConstantVelocity, 10, extrapolated);
+  ASSERT_EQ(oracle.positions.size(), 11u);
+  for (int l = 0; l <= 10; ++l) {
+    const double t = 1.5 + l * 0.03;
+    EXPECT_EQ(oracle.Row(l)[0], (engine::Vec2{std::cos(t), std::sin(t)}));
+    EXPECT_EQ(extrapolated.Row(l)[0], (engine::Vec2{2.0 - l * 0.03, 3.0 + 0.5 * l * 0.03}));
+  }
+}
+
+game::BrainInput Near(double distance) {
+  static const FakeObstacles view;
+  game::BrainInput input;
+  input.dt = 0.03;
+  input.goal = {4.0, 0.0};
+  input.nearest = {distance, 0.1};
+  input.robotRadius = 0.075;
+  input.obstacles = &view;
+  return input;
+}
+
+TEST(Dbug0, OptimisesOnlyWhileAnObstacleIsNearerThanDMinAndKeepsTheLastParameters) {
+  game::Dbug0Settings settings;
+  settings.de.generations = 5;
+  const game::Bug0Params initial{+1, 0.5, 5.0};
+  game::Dbug0Brain brain(settings, initial, 0.2, engine::DistanceMode::Centre, 1);
+
+  const auto far = brain.Decide(Near(0.5));
+  EXPECT_FALSE(far.optimised);
+  EXPECT_EQ(far.params, initial);
+  EXPECT_FALSE(brain.Decide(Near(0.2)).optimised);  // "while d_obs < d_min", strictly
+
+  const auto near = brain.Decide(Near(0.1));
+  EXPECT_TRUE(near.optimised);
+  EXPECT_EQ(near.mode, game::Bug0Mode::Avoid);
+  EXPECT_NE(near.params, initial);
+  for (int j = 0; j < 3; ++j) {
+    const double value = j == 0 ? near.params.side : j == 1 ? near.params.g1 : near.params.g2;
+    EXPECT_GE(value, settings.lower[j]);
+    EXPECT_LE(value, settings.upper[j]);
+  }
+  const auto after = brain.Decide(Near(0.6));
+  EXPECT_FALSE(after.optimised);
+  EXPECT_EQ(after.params, near.params);
+}
+
+// Every optimising tick of a paper run: the robot's next pose is exactly the first step of a
+// rollout of the chosen parameters from its previous state (one Bug0, one kinematics).
+TEST(Dbug0, TheLiveRobotMovesExactlyAsTheFirstStepOfItsChosenRollout) {
+  const game::Scenario scenario = game::LoadScenario(kPaper);
+  std::vector<game::RobotSetup> robots;
+  robots.push_back({scenario.robot, scenario.goal, game::MakeBrain("dbug0", scenario, 4)});
+  game::Simulation simulation(scenario, std::move(robots));
+  const engine::Entity robot = simulation.Robots().front();
+  int checked = 0;
+  while (!simulation.Done()) {
+    const game::BrainInput input = simulation.NextBrainInput(robot);
+    game::Dbug0Problem problem;
+    game::BuildProblem(input, scenario.planner.dbug0, scenario.planner.dMin,
+                       scenario.planner.obstacleDistance, problem);
+    simulation.Tick();
+    const game::RobotState& state = simulation.Robot(robot);
+    if (!state.decision.optimised) continue;
+    std::vector<double> scratch;
+    std::vector<engine::Pose2> path;
+    game::Rollout(input.pose, state.decision.params, problem.model, problem.forecast, scratch,
+                  &path);
+    ASSERT_EQ(path[1], state.pose) << "tick " << simulation.TickCount();
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+}
+
+TEST(Dbug0, PaperRunsAreReproduciblePerSeedAndDifferBetweenSeeds) {
+  const game::Scenario scenario = game::LoadScenario(kPaper);
+  const auto first = game::RunScenario(scenario, "dbug0", 3).metrics;
+  const auto again = game::RunScenario(scenario, "dbug0", 3).metrics;
+  const auto other = game::RunScenario(scenario, "dbug0", 4).metrics;
+  EXPECT_EQ(first.pathLength, again.pathLength);
+  EXPECT_EQ(first.minClearance, again.minClearance);
+  EXPECT_EQ(first.optimisations, again.optimisations);
+  EXPECT_NE(first.pathLength, other.pathLength);
+  EXPECT_TRUE(first.reached);
+  EXPECT_EQ(first.collisionTicks, 0u);
+  EXPECT_GT(first.optimisations, 0u);
+}
+
+}  // namespace
