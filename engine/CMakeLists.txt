@@ -4,7 +4,9 @@ add_library(engine STATIC
   src/file_output.cpp
   src/geometry.cpp
   src/physics_world.cpp
+  src/recording.cpp
   src/tick_loop.cpp
 )
 target_include_directories(engine PUBLIC include PRIVATE src)
-target_link_libraries(engine PRIVATE box2d::box2d)
+find_package(ZLIB REQUIRED)
+target_link_libraries(engine PRIVATE box2d::box2d ZLIB::ZLIB)

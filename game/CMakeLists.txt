@@ -6,6 +6,8 @@ add_library(game STATIC
   src/experiment.cpp
   src/kinematics.cpp
   src/metrics.cpp
+  src/planner_settings.cpp
+  src/recorder.cpp
   src/rollout.cpp
   src/scenario.cpp
   src/simulation.cpp
@@ -18,6 +20,6 @@ target_compile_definitions(game PRIVATE DBUGSIM_VERSION="${PROJECT_VERSION}")
 # IEEE results are unchanged.
 target_compile_options(game PRIVATE -fno-math-errno)
 
-add_executable(dbugsim cli/main.cpp cli/report.cpp)
+add_executable(dbugsim cli/main.cpp cli/replay_command.cpp cli/report.cpp)
 target_link_libraries(dbugsim PRIVATE game CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(dbugsim PRIVATE DBUGSIM_VERSION="${PROJECT_VERSION}")

@@ -3,12 +3,14 @@ include(GoogleTest)
 
 add_executable(dbugsim_tests
   engine/physics_world_test.cpp
+  engine/recording_test.cpp
   engine/registry_test.cpp
   engine/tick_loop_test.cpp
   game/bug0_test.cpp
   game/dbug0_test.cpp
   game/differential_evolution_test.cpp
   game/kinematics_test.cpp
+  game/recorder_test.cpp
   game/scenario_test.cpp
   game/simulation_test.cpp
 )

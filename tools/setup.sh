@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   cmake g++ make pkg-config
   libbox2d-dev libeigen3-dev libyaml-cpp-dev libmuparser-dev libcli11-dev nlohmann-json3-dev
+  zlib1g-dev
   libgtest-dev libbenchmark-dev
 )
 

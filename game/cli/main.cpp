@@ -14,8 +14,10 @@
 #include "engine/input_error.h"
 #include "game/brain.h"
 #include "game/experiment.h"
+#include "game/recorder.h"
 #include "game/scenario.h"
 #include "game/simulation.h"
+#include "replay_command.h"
 #include "report.h"
 
 namespace {
@@ -127,13 +129,22 @@ struct RunOptions {
   std::string planner;
   std::optional<std::uint64_t> seed;
   bool json = false;
+  std::optional<std::string> record;
   Dbug0Overrides dbug0;
 };
 
 int Run(const RunOptions& options) {
   const game::Scenario scenario = LoadWithOverrides(options.scenario, options.dbug0);
   const std::uint64_t seed = options.seed.value_or(scenario.planner.dbug0.seed);
-  const game::RunResult result = game::RunScenario(scenario, options.planner, seed);
+  std::optional<engine::RecordingWriter> recorder;
+  if (options.record) {
+    recorder.emplace(*options.record, game::MakeRecordingHeader(scenario, options.planner, seed));
+  }
+  const game::RunResult result = game::RunScenario(
+      scenario, options.planner, seed, [&](game::Simulation& simulation, engine::Entity robot) {
+        if (recorder) recorder->Append(game::StateRow(simulation, robot));
+      });
+  if (recorder) recorder->Finish(game::SummaryOf(result));
   if (options.json) {
     std::cout << cli::RunJson(options.planner, seed, result).dump() << "\n";
   } else {
@@ -215,6 +226,9 @@ int main(int argc, char** argv) {
                        "collision_ticks, collision_events, arrival_time_s, speed_mps, "
                        "min_clearance_m, exec_time_s, ticks, and for dbug0 optimisations "
                        "(ticks on which DE ran); null where not defined");
+  runCommand->add_option("--record", run.record,
+                         "Record every tick to FILE (written to FILE.partial, moved into place "
+                         "when the run is complete)");
   AddDbug0Options(runCommand, run.dbug0);
   runCommand->footer(
       "Metrics: collision_ticks counts states in contact with any obstacle, collision_events "
@@ -247,6 +261,23 @@ int main(int argc, char** argv) {
                                 "last) and summary.json");
   AddDbug0Options(experimentCommand, experiment.dbug0);
 
+  cli::ReplayOptions replay;
+  CLI::App* replayCommand = app.add_subcommand(
+      "replay", "Check, export or show a recording made by `dbugsim run --record`.");
+  replayCommand->add_option("RECORDING", replay.recording, "Recording file")->required();
+  replayCommand->add_flag("--verify", replay.verify,
+                          "Re-simulate from the embedded scenario, settings and seed and compare "
+                          "every tick bit for bit; exit 1 naming the first difference");
+  replayCommand->add_option("--csv", replay.csv,
+                            "Write the per-tick log as CSV with a header row (modes: 0 none, "
+                            "1 goal, 2 avoid; row k holds the command that led to state k)");
+  replayCommand->add_flag("--info", replay.info, "Print the header and the summary");
+  replayCommand->add_flag("--partial", replay.partial,
+                          "Accept a recording cut off by a stopped run and use its complete "
+                          "blocks");
+  replayCommand->footer(
+      "Exit status: 0 on success, 1 if --verify finds a difference, 2 for a bad recording.\n");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -257,6 +288,12 @@ int main(int argc, char** argv) {
   try {
     if (*runCommand) return Run(run);
     if (*experimentCommand) return Experiment(experiment);
+    if (*replayCommand) {
+      if (!replay.verify && !replay.info && !replay.csv) {
+        throw UsageError("replay: nothing to do; give --verify, --info or --csv");
+      }
+      return cli::Replay(replay);
+    }
   } catch (const engine::InputError& error) {
     std::cerr << error.what() << "\n";
   } catch (const engine::OutputError& error) {

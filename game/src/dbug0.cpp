@@ -36,6 +36,14 @@ std::optional<BoundRepair> ParseBoundRepair(const std::string& text) {
   return std::nullopt;
 }
 
+const char* NameOf(Prediction prediction) {
+  return prediction == Prediction::Oracle ? "oracle" : "constant_velocity";
+}
+
+const char* NameOf(BoundRepair repair) {
+  return repair == BoundRepair::Resample ? "resample" : "clip";
+}
+
 std::optional<std::string> Dbug0Settings::CheckPopulation(long long value) {
   // rand/1 needs the target and three others, all different (spec 3, eq. 15).
   return CheckRange("population", value, 4, kMaxPopulation);

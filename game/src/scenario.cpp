@@ -294,10 +294,8 @@ void ReadPlanner(const YAML::Node& node, const std::string& file, Scenario& scen
   spec.dMin = planner.PositiveOr("d_min", spec.dMin);
   if (const YAML::Node mode = planner.Optional("obstacle_distance"); mode.IsDefined()) {
     const std::string text = planner.Text(mode, "obstacle_distance");
-    if (text == "centre") {
-      spec.obstacleDistance = engine::DistanceMode::Centre;
-    } else if (text == "surface") {
-      spec.obstacleDistance = engine::DistanceMode::Surface;
+    if (const auto parsed = ParseDistanceMode(text)) {
+      spec.obstacleDistance = *parsed;
     } else {
       planner.Fail(mode, "unknown obstacle_distance '" + text + "' (expected: centre, surface)");
     }
@@ -313,6 +311,16 @@ void ReadPlanner(const YAML::Node& node, const std::string& file, Scenario& scen
 }
 
 }  // namespace
+
+std::optional<engine::DistanceMode> ParseDistanceMode(const std::string& text) {
+  if (text == "centre") return engine::DistanceMode::Centre;
+  if (text == "surface") return engine::DistanceMode::Surface;
+  return std::nullopt;
+}
+
+const char* NameOf(engine::DistanceMode mode) {
+  return mode == engine::DistanceMode::Centre ? "centre" : "surface";
+}
 
 std::uint64_t Scenario::TickLimit() const {
   return static_cast<std::uint64_t>(std::llround(duration / dt));

@@ -1,6 +1,7 @@
 // One run of a scenario: entities, systems and the physics world.
 #include "game/simulation.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace game {
@@ -234,12 +235,29 @@ engine::Vec2 Simulation::Obstacles::ObservedVelocity(std::size_t i) const {
   return m_simulation.m_world.GetVelocity(State(i).body);
 }
 
-RunResult RunScenario(const Scenario& scenario, const std::string& planner, std::uint64_t seed) {
+std::vector<std::size_t> Simulation::ObstaclesTouching(engine::Entity robot) {
+  std::vector<std::size_t> touching;
+  for (const engine::BodyId body : m_world.Touching(m_registry.Get<RobotState>(robot).body)) {
+    if (const auto* obstacle = m_registry.TryGet<ObstacleState>(m_world.Owner(body))) {
+      touching.push_back(obstacle->index);
+    }
+  }
+  std::sort(touching.begin(), touching.end());
+  return touching;
+}
+
+RunResult RunScenario(const Scenario& scenario, const std::string& planner, std::uint64_t seed,
+                      const StateObserver& observe) {
   const auto start = std::chrono::steady_clock::now();
   std::vector<RobotSetup> robots;
   robots.push_back({scenario.robot, scenario.goal, MakeBrain(planner, scenario, seed)});
   Simulation simulation(scenario, std::move(robots));
-  simulation.Run();
+  const engine::Entity robot = simulation.Robots().front();
+  if (observe) observe(simulation, robot);
+  while (!simulation.Done()) {
+    simulation.Tick();
+    if (observe) observe(simulation, robot);
+  }
   RunResult result;
   result.metrics = simulation.Metrics(simulation.Robots().front());
   result.execTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

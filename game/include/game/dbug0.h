@@ -23,9 +23,13 @@ enum class Prediction {
 
 /// "oracle" / "constant_velocity", or nullopt.
 std::optional<Prediction> ParsePrediction(const std::string& text);
+/// The name ParsePrediction reads.
+const char* NameOf(Prediction prediction);
 
 /// "resample" / "clip", or nullopt.
 std::optional<BoundRepair> ParseBoundRepair(const std::string& text);
+/// The name ParseBoundRepair reads.
+const char* NameOf(BoundRepair repair);
 
 /// D-Bug0's settings; defaults are the paper's (spec 3).
 struct Dbug0Settings {

@@ -1,6 +1,7 @@
 // Scenario files (scenarios/*.yaml): what the world holds and how the planner is set up.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,11 @@ struct Scenario {
   /// Number of ticks in a full run: duration / dt, rounded to the nearest tick.
   std::uint64_t TickLimit() const;
 };
+
+/// "centre" / "surface", or nullopt.
+std::optional<engine::DistanceMode> ParseDistanceMode(const std::string& text);
+/// The name ParseDistanceMode reads.
+const char* NameOf(engine::DistanceMode mode);
 
 /// Reads and validates a scenario file. Throws engine::InputError (`file:line:col: problem`).
 Scenario LoadScenario(const std::string& path);

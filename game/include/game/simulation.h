@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -80,6 +81,9 @@ class Simulation {
   /// Obstacle positions of the current state, in scenario order.
   std::vector<engine::Vec2> ObstaclePositions();
 
+  /// Indices (scenario order) of the obstacles the robot touches in the current state.
+  std::vector<std::size_t> ObstaclesTouching(engine::Entity robot);
+
   /// What the robot's brain will be given on the next tick: its state now and what it senses.
   BrainInput NextBrainInput(engine::Entity robot);
 
@@ -129,7 +133,11 @@ struct RunResult {
   double execTime = 0.0;  ///< wall clock of planning plus simulation, s
 };
 
+/// Called with the simulation and its robot on the initial state and after every tick.
+using StateObserver = std::function<void(Simulation&, engine::Entity robot)>;
+
 /// Runs the scenario's robot with the named planner and seed until Done().
-RunResult RunScenario(const Scenario& scenario, const std::string& planner, std::uint64_t seed);
+RunResult RunScenario(const Scenario& scenario, const std::string& planner, std::uint64_t seed,
+                      const StateObserver& observe = {});
 
 }  // namespace game

@@ -1,0 +1,204 @@
+// Recording rows and replaying them.
+#include "game/recorder.h"
+
+#include <charconv>
+#include <cmath>
+
+#include "engine/input_error.h"
+#include "game/planner_settings.h"
+
+namespace game {
+
+namespace {
+
+constexpr const char* kFormatName = "dbugsim recording";
+
+std::int64_t ModeCode(const RobotState& robot, bool initial) {
+  if (initial) return 0;
+  return robot.decision.mode == Bug0Mode::Goal ? 1 : 2;
+}
+
+}  // namespace
+
+std::vector<engine::Field> RecordingFields(std::size_t obstacles) {
+  using engine::FieldType;
+  std::vector<engine::Field> fields = {
+      {"tick", FieldType::I64},
+      {"time_s", FieldType::F64},
+      {"x_m", FieldType::F64},
+      {"y_m", FieldType::F64},
+      {"theta_rad", FieldType::F64},
+      {"v_mps", FieldType::F64},
+      {"omega_radps", FieldType::F64},
+      {"wheel_left_radps", FieldType::F64},
+      {"wheel_right_radps", FieldType::F64},
+      {"mode", FieldType::I64},
+      {"s", FieldType::I64},
+      {"g1", FieldType::F64},
+      {"g2", FieldType::F64},
+      {"optimised", FieldType::I64},
+      {"d_obs_m", FieldType::F64},
+      {"theta_obs_rad", FieldType::F64},
+  };
+  for (std::size_t k = 1; k <= obstacles; ++k) {
+    const std::string prefix = "obstacle" + std::to_string(k) + "_";
+    fields.push_back({prefix + "x_m", FieldType::F64});
+    fields.push_back({prefix + "y_m", FieldType::F64});
+    fields.push_back({prefix + "theta_rad", FieldType::F64});
+  }
+  for (std::size_t k = 1; k <= obstacles; ++k) {
+    fields.push_back({"contact" + std::to_string(k), FieldType::I64});
+  }
+  return fields;
+}
+
+std::vector<engine::Value> StateRow(Simulation& simulation, engine::Entity robot) {
+  using engine::Value;
+  const RobotState& state = simulation.Robot(robot);
+  const bool initial = simulation.TickCount() == 0;
+  const BrainDecision none;
+  const BrainDecision& decision = initial ? none : state.decision;
+  const WheelSpeeds wheels = initial ? WheelSpeeds{} : state.wheels;
+  const Perception sensed = initial ? Perception{} : state.nearest;
+  std::vector<Value> row = {
+      Value::I64(static_cast<std::int64_t>(simulation.TickCount())),
+      Value::F64(simulation.Time()),
+      Value::F64(state.pose.x),
+      Value::F64(state.pose.y),
+      Value::F64(state.pose.theta),
+      Value::F64(decision.twist.v),
+      Value::F64(decision.twist.omega),
+      Value::F64(wheels.left),
+      Value::F64(wheels.right),
+      Value::I64(ModeCode(state, initial)),
+      Value::I64(initial ? 0 : decision.params.side),
+      Value::F64(initial ? 0.0 : decision.params.g1),
+      Value::F64(initial ? 0.0 : decision.params.g2),
+      Value::I64(decision.optimised ? 1 : 0),
+      Value::F64(sensed.distance),
+      Value::F64(sensed.bearing),
+  };
+  const auto obstacles = simulation.ObstaclePositions();
+  for (const engine::Vec2 position : obstacles) {
+    row.push_back(Value::F64(position.x));
+    row.push_back(Value::F64(position.y));
+    row.push_back(Value::F64(0.0));  // circles are scripted by position only
+  }
+  std::vector<std::int64_t> contacts(obstacles.size(), 0);
+  for (const std::size_t k : simulation.ObstaclesTouching(robot)) contacts[k] = 1;
+  for (const std::int64_t contact : contacts) row.push_back(Value::I64(contact));
+  return row;
+}
+
+engine::RecordingHeader MakeRecordingHeader(const Scenario& scenario, const std::string& planner,
+                                            std::uint64_t seed) {
+  engine::RecordingHeader header;
+  header.metadata = {
+      {"format", kFormatName},
+      {"program_version", DBUGSIM_VERSION},
+      {"scenario_path", scenario.path},
+      {"scenario_name", scenario.name},
+      {"scenario_text", scenario.sourceText},
+      {"planner", planner},
+      {"seed", std::to_string(seed)},
+  };
+  for (auto& entry : EncodePlannerSettings(scenario.planner)) {
+    header.metadata.push_back(std::move(entry));
+  }
+  header.fields = RecordingFields(scenario.obstacles.size());
+  return header;
+}
+
+engine::Metadata SummaryOf(const RunResult& result) {
+  const RunMetrics& m = result.metrics;
+  auto number = [](std::optional<double> value) {
+    return value ? FormatValue({"", engine::FieldType::F64}, engine::Value::F64(*value)) : "";
+  };
+  return {
+      {"reached", m.reached ? "true" : "false"},
+      {"path_length_m", number(m.pathLength)},
+      {"collision_ticks", std::to_string(m.collisionTicks)},
+      {"collision_events", std::to_string(m.collisionEvents)},
+      {"arrival_time_s", number(m.arrivalTime)},
+      {"speed_mps", number(m.Speed())},
+      {"min_clearance_m", number(m.minClearance)},
+      {"ticks", std::to_string(m.ticks)},
+      {"optimisations", std::to_string(m.optimisations)},
+      {"exec_time_s", number(result.execTime)},
+  };
+}
+
+ReplaySource ReplaySourceOf(const engine::Recording& recording, const std::string& file) {
+  const auto& metadata = recording.header.metadata;
+  auto require = [&](const char* key) {
+    const auto value = engine::Lookup(metadata, key);
+    if (!value) throw engine::InputError(file, 0, 0, std::string("recording lacks ") + key);
+    return *value;
+  };
+  if (require("format") != kFormatName) {
+    throw engine::InputError(file, 0, 0, "not a dbugsim run recording");
+  }
+  // Errors in the embedded scenario name it as part of the recording.
+  ReplaySource source{ParseScenario(require("scenario_text"), file + " (embedded scenario)"),
+                      require("planner"), 0};
+  const std::string seed = require("seed");
+  const auto [end, error] = std::from_chars(seed.data(), seed.data() + seed.size(), source.seed);
+  if (error != std::errc() || end != seed.data() + seed.size()) {
+    throw engine::InputError(file, 0, 0, "bad seed '" + seed + "'");
+  }
+  DecodePlannerSettings(metadata, file, source.scenario.planner);
+  const auto names = PlannerNames();
+  if (std::find(names.begin(), names.end(), source.planner) == names.end()) {
+    throw engine::InputError(file, 0, 0, "unknown planner '" + source.planner + "'");
+  }
+  return source;
+}
+
+RecordedRows Resimulate(const ReplaySource& source) {
+  RecordedRows rows{RecordingFields(source.scenario.obstacles.size()), {}};
+  RunScenario(source.scenario, source.planner, source.seed,
+              [&](Simulation& simulation, engine::Entity robot) {
+                const auto row = StateRow(simulation, robot);
+                rows.values.insert(rows.values.end(), row.begin(), row.end());
+              });
+  return rows;
+}
+
+std::optional<Mismatch> FirstMismatch(const engine::Recording& recording,
+                                      const RecordedRows& again) {
+  const auto& fields = recording.header.fields;
+  if (fields != again.fields) {
+    return Mismatch{0, "fields", std::to_string(fields.size()) + " fields",
+                    std::to_string(again.fields.size()) + " fields"};
+  }
+  const std::vector<engine::Value>& replayed = again.values;
+  const std::size_t width = fields.size();
+  const std::size_t rows = std::min(recording.values.size(), replayed.size()) / width;
+  for (std::size_t row = 0; row < rows; ++row) {
+    for (std::size_t f = 0; f < width; ++f) {
+      const engine::Value recorded = recording.values[row * width + f];
+      const engine::Value again = replayed[row * width + f];
+      if (recorded != again) {
+        return Mismatch{row, fields[f].name, FormatValue(fields[f], recorded),
+                        FormatValue(fields[f], again)};
+      }
+    }
+  }
+  if (recording.values.size() != replayed.size()) {
+    return Mismatch{rows, "row count", std::to_string(recording.RowCount()),
+                    std::to_string(replayed.size() / width)};
+  }
+  return std::nullopt;
+}
+
+std::string FormatValue(const engine::Field& field, engine::Value value) {
+  if (field.type == engine::FieldType::I64) return std::to_string(value.AsI64());
+  const double number = value.AsF64();
+  if (std::isnan(number)) return "nan";
+  if (std::isinf(number)) return number > 0 ? "inf" : "-inf";
+  char text[40];
+  const auto result = std::to_chars(text, text + sizeof text, number);  // shortest exact
+  return std::string(text, result.ptr);
+}
+
+}  // namespace game
