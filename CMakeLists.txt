@@ -24,8 +24,19 @@ find_package(CLI11 2.1 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET GLOBAL stb)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+
+# e.g. -DDBUGSIM_SANITIZE=address,undefined: every target built with those sanitizers, and
+# any report fails (no recovery).
+set(DBUGSIM_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list, empty for none")
+if(DBUGSIM_SANITIZE)
+  add_compile_options(-fsanitize=${DBUGSIM_SANITIZE} -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${DBUGSIM_SANITIZE})
+endif()
 
 add_subdirectory(engine)
 add_subdirectory(game)

@@ -10,6 +10,7 @@ add_library(game STATIC
   src/recorder.cpp
   src/rollout.cpp
   src/scenario.cpp
+  src/scene_view.cpp
   src/simulation.cpp
   src/trajectory.cpp
 )

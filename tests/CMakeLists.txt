@@ -12,16 +12,17 @@ add_executable(dbugsim_tests
   game/kinematics_test.cpp
   game/recorder_test.cpp
   game/scenario_test.cpp
+  game/scene_view_test.cpp
   game/simulation_test.cpp
 )
-target_link_libraries(dbugsim_tests PRIVATE game GTest::gtest_main)
+target_link_libraries(dbugsim_tests PRIVATE game GTest::gtest_main PkgConfig::STB)
 target_compile_definitions(dbugsim_tests PRIVATE
   DBUGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DBUGSIM_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 gtest_discover_tests(dbugsim_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 add_executable(dbugsim_cli_tests cli/cli_test.cpp)
-target_link_libraries(dbugsim_cli_tests PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(dbugsim_cli_tests PRIVATE engine GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(dbugsim_cli_tests PRIVATE
   DBUGSIM_BINARY="$<TARGET_FILE:dbugsim>"
   DBUGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

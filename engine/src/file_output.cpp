@@ -22,7 +22,10 @@ namespace {
 
 void WriteFileAtomically(const std::filesystem::path& path, std::string_view content) {
   const std::filesystem::path folder = path.has_parent_path() ? path.parent_path() : ".";
-  std::string pattern = (folder / ("." + path.filename().string() + ".tmp-XXXXXX")).string();
+  std::string hidden = ".";  // built by appending: GCC 12 warns falsely on "." + string
+  hidden += path.filename().string();
+  hidden += ".tmp-XXXXXX";
+  const std::string pattern = (folder / hidden).string();
   std::vector<char> name(pattern.begin(), pattern.end());
   name.push_back('\0');
   const int fd = ::mkstemp(name.data());

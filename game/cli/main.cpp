@@ -272,6 +272,15 @@ int main(int argc, char** argv) {
                             "Write the per-tick log as CSV with a header row (modes: 0 none, "
                             "1 goal, 2 avoid; row k holds the command that led to state k)");
   replayCommand->add_flag("--info", replay.info, "Print the header and the summary");
+  replayCommand->add_option("--frames", replay.frames,
+                            "Write one PNG per --every seconds (default 0.1) into DIR");
+  replayCommand->add_option("--sheet", replay.sheet,
+                            "Write one PNG of panels at t = 0, --every (default 1.5), ... in the "
+                            "layout of the paper's Figures 2-4");
+  replayCommand->add_option("--gif", replay.gif,
+                            "Write a looping GIF animation, a frame per --every seconds "
+                            "(default 0.1)");
+  replayCommand->add_option("--every", replay.every, "Seconds between pictures");
   replayCommand->add_flag("--partial", replay.partial,
                           "Accept a recording cut off by a stopped run and use its complete "
                           "blocks");
@@ -289,8 +298,11 @@ int main(int argc, char** argv) {
     if (*runCommand) return Run(run);
     if (*experimentCommand) return Experiment(experiment);
     if (*replayCommand) {
-      if (!replay.verify && !replay.info && !replay.csv) {
-        throw UsageError("replay: nothing to do; give --verify, --info or --csv");
+      if (!replay.verify && !replay.info && !replay.csv && !replay.frames && !replay.sheet &&
+          !replay.gif) {
+        throw UsageError(
+            "replay: nothing to do; give --verify, --info, --csv, --frames, "
+            "--sheet or --gif");
       }
       return cli::Replay(replay);
     }

@@ -1,13 +1,18 @@
 // `dbugsim replay`: check, export and show a recording.
 #include "replay_command.h"
 
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
+#include "engine/canvas.h"
 #include "engine/file_output.h"
 #include "engine/input_error.h"
 #include "engine/recording.h"
 #include "game/recorder.h"
+#include "game/scene_view.h"
 
 namespace cli {
 
@@ -50,6 +55,49 @@ void PrintInfo(const engine::Recording& recording) {
   }
 }
 
+std::string Title(const engine::Recording& recording, const game::Scenario& scenario) {
+  const auto planner = engine::Lookup(recording.header.metadata, "planner").value_or("?");
+  const auto seed = engine::Lookup(recording.header.metadata, "seed").value_or("?");
+  return scenario.name + ": " + planner + (planner == "dbug0" ? " (seed " + seed + ")" : "");
+}
+
+void Draw(const ReplayOptions& options, const engine::Recording& recording) {
+  namespace fs = std::filesystem;
+  const game::Scenario scenario = game::ReplaySourceOf(recording, options.recording).scenario;
+  if (options.every && !(*options.every > 0.0 && std::isfinite(*options.every))) {
+    throw engine::InputError("--every", 0, 0, "must be a positive number of seconds");
+  }
+  const double animationStep = options.every.value_or(0.1);
+  if (options.sheet) {
+    engine::WritePng(*options.sheet,
+                     game::RenderSheet(recording, scenario, options.every.value_or(1.5),
+                                       Title(recording, scenario), options.recording));
+  }
+  if (options.frames) {
+    std::error_code error;
+    fs::create_directories(*options.frames, error);
+    if (error || !fs::is_directory(*options.frames)) {
+      throw engine::OutputError(*options.frames + ": cannot create output folder");
+    }
+    const auto times = game::SampleTimes(animationStep, scenario.duration);
+    for (std::size_t i = 0; i < times.size(); ++i) {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05zu.png", i);
+      engine::WritePng(fs::path(*options.frames) / name,
+                       game::RenderFrame(scenario, game::StateAt(recording, scenario, times[i],
+                                                                 options.recording)));
+    }
+  }
+  if (options.gif) {
+    std::vector<engine::Image> frames;
+    for (const double t : game::SampleTimes(animationStep, scenario.duration)) {
+      frames.push_back(
+          game::RenderFrame(scenario, game::StateAt(recording, scenario, t, options.recording)));
+    }
+    engine::WriteGif(*options.gif, frames, animationStep);
+  }
+}
+
 }  // namespace
 
 int Replay(const ReplayOptions& options) {
@@ -75,6 +123,7 @@ int Replay(const ReplayOptions& options) {
               << " states identical to a fresh run (" << source.planner << ", seed " << source.seed
               << ")\n";
   }
+  if (options.frames || options.sheet || options.gif) Draw(options, recording);
   return 0;
 }
 

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 #include <numbers>
-#include <regex>
+#include <string>
 
 namespace game {
 
@@ -21,6 +21,16 @@ int FindAssignment(const std::string& text) {
     return static_cast<int>(i);
   }
   return -1;
+}
+
+// The caller names the place, so drop muparser's own trailing "at position N".
+std::string WithoutPosition(const std::string& message) {
+  std::size_t cut = message.size();
+  for (const char* marker :
+       {" found at position ", " at expression position ", " at position ", " (position: "}) {
+    cut = std::min(cut, message.find(marker));
+  }
+  return message.substr(0, cut);
 }
 
 }  // namespace
@@ -44,11 +54,7 @@ struct Expression::Impl {
             0, "expected one expression, found " + std::to_string(parser.GetNumResults()));
       }
     } catch (const mu::Parser::exception_type& error) {
-      // The caller names the place; drop muparser's own "at position N" from its message.
-      static const std::regex kPosition(
-          R"( (\(position: \d+\)|(found )?at (expression )?position \d+)\.?)");
-      throw ExpressionError(std::max(0, error.GetPos()),
-                            std::regex_replace(error.GetMsg(), kPosition, ""));
+      throw ExpressionError(std::max(0, error.GetPos()), WithoutPosition(error.GetMsg()));
     }
   }
 };

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <string>
 
+#include "engine/recording.h"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -208,6 +210,143 @@ TEST(Cli, PaperExperimentReproducesTheClaimsOfTheAuthors) {
   EXPECT_LT(dbug0["path_length_m"]["std"].get<double>(),
             0.01 * dbug0["path_length_m"]["mean"].get<double>());  // claim 4
   fs::remove_all(out);
+}
+
+// A scratch folder for one test, removed afterwards.
+class Scratch {
+ public:
+  explicit Scratch(const std::string& name)
+      : m_path(fs::temp_directory_path() / ("dbugsim_" + name + "_" + std::to_string(::getpid()))) {
+    fs::remove_all(m_path);
+    fs::create_directories(m_path);
+  }
+  ~Scratch() { fs::remove_all(m_path); }
+  std::string operator/(const std::string& name) const { return (m_path / name).string(); }
+
+ private:
+  fs::path m_path;
+};
+
+TEST(Cli, RecordingsVerifyExportAndDescribeThemselves) {
+  const Scratch scratch("replay");
+  const std::string rec = scratch / "run.rec";
+  const Outcome run =
+      Dbugsim("run scenarios/paper.yaml --planner bug0- --json --record '" + rec + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  EXPECT_FALSE(fs::exists(rec + ".partial"));
+  const int ticks = nlohmann::json::parse(run.out)["ticks"];
+
+  const Outcome verify = Dbugsim("replay '" + rec + "' --verify");
+  EXPECT_EQ(verify.status, 0) << verify.err;
+  EXPECT_EQ(verify.out, rec + ": verified, " + std::to_string(ticks + 1) +
+                            " states identical to a fresh run (bug0-, seed 1)\n");
+
+  const Outcome csv = Dbugsim("replay '" + rec + "' --csv '" + (scratch / "run.csv") + "'");
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  const std::string table = Slurp(scratch / "run.csv");
+  EXPECT_EQ(table.rfind("tick,time_s,x_m,y_m,theta_rad,v_mps,omega_radps,wheel_left_radps,"
+                        "wheel_right_radps,mode,s,g1,g2,optimised,d_obs_m,theta_obs_rad,"
+                        "obstacle1_x_m,",
+                        0),
+            0u);
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 1 + ticks + 1);
+  EXPECT_NE(table.find("\n0,0,0,0,0,0,0,0,0,0,0,0,0,0,inf,0,1,0,0,"), std::string::npos);
+
+  const Outcome info = Dbugsim("replay '" + rec + "' --info");
+  EXPECT_EQ(info.status, 0);
+  for (const char* text : {"planner = bug0-", "seed = 1", "planner.dbug0.population = 20",
+                           "summary:", "reached = true", "  | name: paper"}) {
+    EXPECT_NE(info.out.find(text), std::string::npos) << text << " not in\n" << info.out;
+  }
+}
+
+TEST(Cli, DamagedRecordingsGiveAClearMessageAndStatusTwo) {
+  const Scratch scratch("damaged");
+  const std::string rec = scratch / "run.rec";
+  ASSERT_EQ(Dbugsim("run scenarios/paper.yaml --planner bug0+ --record '" + rec + "'").status, 0);
+  const std::string original = Slurp(rec);
+  auto save = [&](const std::string& name, const std::string& bytes) {
+    std::ofstream(scratch / name, std::ios::binary) << bytes;
+    return scratch / name;
+  };
+  std::string flipped = original;
+  flipped[original.size() / 2] ^= 0x01;
+  std::string newer = original;
+  newer[8] = 2;
+  const std::pair<std::string, std::string> cases[] = {
+      {save("flipped.rec", flipped), "is corrupt (checksum mismatch)"},
+      {save("cut.rec", original.substr(0, original.size() / 2)), "is cut off inside block"},
+      {save("magic.rec", "PK" + original.substr(2)),
+       "not a dbugsim recording (wrong magic number)"},
+      {save("newer.rec", newer), "recording format version 2 is newer than this dbugsim reads"},
+      {save("empty.rec", ""), "not a dbugsim recording"},
+  };
+  for (const auto& [file, message] : cases) {
+    for (const char* action : {"--verify", "--csv x.csv", "--info", "--sheet x.png"}) {
+      const Outcome replay = Dbugsim("replay '" + file + "' " + action, DBUGSIM_SOURCE_DIR);
+      EXPECT_EQ(replay.status, 2) << file << " " << action;
+      EXPECT_EQ(replay.err.rfind(file + ": ", 0), 0u) << replay.err;
+      EXPECT_NE(replay.err.find(message), std::string::npos) << replay.err;
+    }
+  }
+  EXPECT_FALSE(fs::exists(fs::path(DBUGSIM_SOURCE_DIR) / "x.csv"));
+  // A cut-off recording still gives what it has, if asked.
+  const Outcome partial = Dbugsim("replay '" + (scratch / "cut.rec") + "' --partial --csv '" +
+                                  (scratch / "cut.csv") + "'");
+  EXPECT_EQ(partial.status, 0) << partial.err;
+  EXPECT_EQ(partial.err.rfind("warning: ", 0), 0u);
+  const std::string cut = Slurp(scratch / "cut.csv");
+  EXPECT_GT(std::count(cut.begin(), cut.end(), '\n'), 64);
+}
+
+TEST(Cli, VerifyNamesTheFirstTickThatAnEditedScenarioChanges) {
+  const Scratch scratch("edited");
+  const std::string rec = scratch / "run.rec";
+  ASSERT_EQ(
+      Dbugsim("run scenarios/paper.yaml --planner dbug0 --seed 3 --record '" + rec + "'").status,
+      0);
+  engine::Recording recording = engine::ReadRecording(rec).recording;
+  for (auto& [key, value] : recording.header.metadata) {
+    if (key == "scenario_text") value.replace(value.find("0.1*cos(t/2)"), 12, "0.1*cos(t/2.001)");
+  }
+  engine::WriteRecording(rec, recording);
+  const Outcome verify = Dbugsim("replay '" + rec + "' --verify");
+  EXPECT_EQ(verify.status, 1);
+  EXPECT_EQ(verify.out.rfind(rec + ": tick 1: obstacle3_y_m differs: recorded ", 0), 0u)
+      << verify.out;
+}
+
+TEST(Cli, ARunThatFailsLeavesAnEarlierRecordingUntouched) {
+  const Scratch scratch("keep");
+  const std::string rec = scratch / "run.rec";
+  std::ofstream(rec) << "precious";
+  EXPECT_EQ(
+      Dbugsim("run scenarios/paper.yaml --planner dbug0 --population 3 --record '" + rec + "'")
+          .status,
+      2);
+  EXPECT_EQ(Dbugsim("run no/such.yaml --planner dbug0 --record '" + rec + "'").status, 2);
+  EXPECT_EQ(Slurp(rec), "precious");
+  const Outcome nowhere = Dbugsim("run scenarios/paper.yaml --planner bug0+ --record '" +
+                                  (scratch / "no/dir/run.rec") + "'");
+  EXPECT_EQ(nowhere.status, 2);
+  EXPECT_NE(nowhere.err.find("no/dir/run.rec.partial: cannot create"), std::string::npos)
+      << nowhere.err;
+}
+
+TEST(Cli, ReplayDrawsSheetsFramesAndAnimations) {
+  const Scratch scratch("pictures");
+  const std::string rec = scratch / "run.rec";
+  ASSERT_EQ(Dbugsim("run scenarios/paper.yaml --planner bug0+ --record '" + rec + "'").status, 0);
+  const Outcome draw =
+      Dbugsim("replay '" + rec + "' --sheet '" + (scratch / "sheet.png") + "' --gif '" +
+              (scratch / "run.gif") + "' --frames '" + (scratch / "frames") + "' --every 2.5");
+  ASSERT_EQ(draw.status, 0) << draw.err;
+  EXPECT_EQ(Slurp(scratch / "sheet.png").substr(0, 8), "\x89PNG\r\n\x1a\n");
+  EXPECT_EQ(Slurp(scratch / "run.gif").substr(0, 6), "GIF89a");
+  // t = 0, 2.5, ..., 12.5 before the 15 s end.
+  EXPECT_EQ(std::distance(fs::directory_iterator(scratch / "frames"), fs::directory_iterator()), 6);
+  EXPECT_TRUE(fs::exists(scratch / "frames/frame_00005.png"));
+  EXPECT_EQ(Dbugsim("replay '" + rec + "' --sheet x.png --every 0").status, 2);
 }
 
 TEST(Cli, EveryBadScenarioFixtureGivesItsMessageAndStatusTwoWithoutTouchingTheFile) {

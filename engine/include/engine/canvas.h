@@ -1,0 +1,85 @@
+// Offscreen 2D drawing through SDL2's software renderer (no display, no GPU), and writing
+// the result as PNG or animated GIF. Coordinates are output pixels, y down.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "engine/math.h"
+
+namespace engine {
+
+/// An sRGB colour with alpha.
+struct Colour {
+  std::uint8_t r = 0, g = 0, b = 0, a = 255;
+  friend constexpr bool operator==(Colour, Colour) = default;
+};
+
+/// An RGBA image, rows top to bottom.
+struct Image {
+  int width = 0;
+  int height = 0;
+  std::vector<std::uint8_t> rgba;
+
+  /// The colour at pixel (x, y).
+  Colour At(int x, int y) const {
+    const std::size_t i = 4 * (static_cast<std::size_t>(y) * width + x);
+    return {rgba[i], rgba[i + 1], rgba[i + 2], rgba[i + 3]};
+  }
+};
+
+/// Where text sits relative to its anchor point.
+enum class TextAlign { Left, Centre, Right };
+
+/// A drawing surface. Shapes are drawn at `supersample` times the size and averaged down,
+/// which smooths edges; the centre of a shape keeps its exact colour.
+class Canvas {
+ public:
+  /// Throws std::runtime_error if SDL or the font cannot be set up.
+  Canvas(int width, int height, int supersample = 2);
+  ~Canvas();
+  Canvas(const Canvas&) = delete;
+  Canvas& operator=(const Canvas&) = delete;
+
+  int Width() const { return m_width; }
+  int Height() const { return m_height; }
+
+  void Clear(Colour colour);
+  void FillCircle(Vec2 centre, double radius, Colour colour);
+  void StrokeCircle(Vec2 centre, double radius, double width, Colour colour);
+  void Line(Vec2 from, Vec2 to, double width, Colour colour);
+  /// A joined line through points (round joins).
+  void Polyline(std::span<const Vec2> points, double width, Colour colour);
+  void FillRect(Vec2 min, Vec2 max, Colour colour);
+  /// Text of pointSize (in output pixels) with its top at anchor.y, aligned on anchor.x.
+  void Text(const std::string& text, Vec2 anchor, int pointSize, Colour colour,
+            TextAlign align = TextAlign::Left);
+  /// Width and height of text in output pixels.
+  Vec2 TextSize(const std::string& text, int pointSize);
+
+  /// What has been drawn, at output size.
+  Image Snapshot() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> m_impl;
+  int m_width;
+  int m_height;
+};
+
+/// The font every picture uses (from Debian's fonts-dejavu-core).
+const std::filesystem::path& FontPath();
+
+/// Writes image as a PNG, atomically. Throws OutputError.
+void WritePng(const std::filesystem::path& path, const Image& image);
+
+/// Writes frames of equal size as a looping GIF animation, frameSeconds apart, atomically.
+/// Colours are mapped to a fixed 256-colour palette. Throws OutputError.
+void WriteGif(const std::filesystem::path& path, std::span<const Image> frames,
+              double frameSeconds);
+
+}  // namespace engine

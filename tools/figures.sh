@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The paper's Figures 2-4 in one command: runs D-Bug0 (seed 1), Bug0+ and Bug0- on the paper's
+# scenario with recording, checks each recording re-simulates bit for bit, and draws one sheet
+# per planner (snapshots every 1.5 s). Recordings go to out/figures/, sheets to assets/figures/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash tools/build.sh --target dbugsim
+mkdir -p out/figures assets/figures
+for planner in dbug0 bug0+ bug0-; do
+  name=${planner/+/_plus}
+  name=${name/-/_minus}
+  build/dbugsim run scenarios/paper.yaml --planner "$planner" --seed 1 --record "out/figures/$name.rec"
+  build/dbugsim replay "out/figures/$name.rec" --verify
+  build/dbugsim replay "out/figures/$name.rec" --sheet "assets/figures/$name.png" --every 1.5
+done
