@@ -16,6 +16,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 option(DBUGSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DBUGSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs in tools/" ON)
+option(DBUGSIM_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies sanitizers)" OFF)
 
 find_package(box2d 2.4 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
@@ -32,6 +33,16 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # e.g. -DDBUGSIM_SANITIZE=address,undefined: every target built with those sanitizers, and
 # any report fails (no recovery).
 set(DBUGSIM_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list, empty for none")
+if(DBUGSIM_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "DBUGSIM_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # Coverage for the fuzzer in every library; the targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+  if(NOT DBUGSIM_SANITIZE)
+    set(DBUGSIM_SANITIZE "address,undefined")
+  endif()
+endif()
 if(DBUGSIM_SANITIZE)
   add_compile_options(-fsanitize=${DBUGSIM_SANITIZE} -fno-sanitize-recover=all
                       -fno-omit-frame-pointer)
@@ -44,6 +55,9 @@ if(DBUGSIM_BUILD_BENCHMARKS)
   add_subdirectory(tools)
 endif()
 
+if(DBUGSIM_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 if(DBUGSIM_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

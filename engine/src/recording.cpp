@@ -123,7 +123,7 @@ class PayloadReader {
   std::size_t m_at = 0;
 };
 
-std::uint32_t ReadU32(const std::vector<std::uint8_t>& bytes, std::size_t at) {
+std::uint32_t ReadU32(std::span<const std::uint8_t> bytes, std::size_t at) {
   std::uint32_t value = 0;
   for (int i = 0; i < 4; ++i) value |= static_cast<std::uint32_t>(bytes[at + i]) << (8 * i);
   return value;
@@ -141,11 +141,6 @@ std::optional<std::string> Lookup(const Metadata& metadata, const std::string& k
 RecordingRead ReadRecording(const std::filesystem::path& path) {
   RecordingRead read;
   const std::string file = path.string();
-  auto fail = [&](std::size_t at, const std::string& problem) {
-    read.problem = InputError(file, 0, 0, "byte " + std::to_string(at) + ": " + problem);
-    return read;
-  };
-
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     read.problem = InputError(file, 0, 0, "cannot open recording");
@@ -169,7 +164,19 @@ RecordingRead ReadRecording(const std::filesystem::path& path) {
     read.problem = InputError(file, 0, 0, "cannot read recording");
     return read;
   }
+  return ParseRecording(bytes, file);
+}
 
+RecordingRead ParseRecording(std::span<const std::uint8_t> bytes, const std::string& file) {
+  RecordingRead read;
+  auto fail = [&](std::size_t at, const std::string& problem) {
+    read.problem = InputError(file, 0, 0, "byte " + std::to_string(at) + ": " + problem);
+    return read;
+  };
+  if (bytes.size() > kMaxFileBytes) {
+    read.problem = InputError(file, 0, 0, "recording is larger than this dbugsim reads");
+    return read;
+  }
   if (bytes.size() < 12 || !std::equal(std::begin(kMagic), std::end(kMagic), bytes.begin())) {
     read.problem = InputError(file, 0, 0, "not a dbugsim recording (wrong magic number)");
     return read;
@@ -215,7 +222,7 @@ RecordingRead ReadRecording(const std::filesystem::path& path) {
     const auto computed =
         static_cast<std::uint32_t>(crc32(0L, bytes.data() + at, static_cast<uInt>(8 + length)));
     if (stored != computed) return fail(at, block + " is corrupt (checksum mismatch)");
-    PayloadReader payload(std::span<const std::uint8_t>(bytes).subspan(at + 8, length));
+    PayloadReader payload(bytes.subspan(at + 8, length));
     const std::size_t width = recording.header.fields.size();
 
     if (kind == kHeaderBlock) {

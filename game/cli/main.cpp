@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <csignal>
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
@@ -164,8 +165,10 @@ struct ExperimentOptions {
 };
 
 int Experiment(const ExperimentOptions& options) {
-  if (options.runs < 1) throw UsageError("--runs: must be at least 1");
-  if (options.jobs < 1) throw UsageError("--jobs: must be at least 1");
+  if (options.runs < 1 || options.runs > 100000) {
+    throw UsageError("--runs: must be between 1 and 100000");
+  }
+  if (options.jobs < 1 || options.jobs > 256) throw UsageError("--jobs: must be between 1 and 256");
   const game::Scenario scenario = LoadWithOverrides(options.scenario, options.dbug0);
   namespace fs = std::filesystem;
   if (options.out) {
@@ -202,6 +205,9 @@ int Experiment(const ExperimentOptions& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file size limit (or a full quota) then makes write() fail, which we report, instead of
+  // killing the process halfway through a file.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"dbugsim " DBUGSIM_VERSION
                ": a 2D simulator of differential drive robots among moving obstacles, "
                "reference implementation of the D-Bug0 planner."};

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -25,6 +26,14 @@ struct Place {
   int line = 0;
   int column = 0;
 };
+
+// Limits that keep a hand-written or damaged file from hanging the program or exhausting
+// memory; a real scenario is far below each.
+constexpr std::size_t kMaxFileBytes = 1u << 20;
+constexpr std::size_t kMaxObstacles = 1000;
+constexpr std::uint64_t kMaxTicks = 1'000'000;
+constexpr std::uint64_t kMaxObstacleTicks = 10'000'000;  // what loading evaluates
+constexpr std::size_t kMaxExpressionLength = 1000;
 
 Place PlaceOf(const YAML::Node& node) {
   const YAML::Mark mark = node.Mark();
@@ -149,6 +158,11 @@ class MapReader {
 Expression ReadExpression(const MapReader& reader, const YAML::Node& value, const std::string& key,
                           const Scenario& scenario, std::uint64_t ticks) {
   if (!value.IsScalar()) reader.Fail(value, "'" + key + "' must be an expression of t");
+  if (value.Scalar().size() > kMaxExpressionLength) {
+    reader.Fail(value, "'" + key + "' is " + std::to_string(value.Scalar().size()) +
+                           " characters long; the limit is " +
+                           std::to_string(kMaxExpressionLength));
+  }
   const Place place = PlaceOf(value);
   // yaml-cpp tags quoted scalars "!"; their text starts one column after the quote.
   const int textColumn = place.column + (value.Tag() == "!" ? 1 : 0);
@@ -212,6 +226,15 @@ void ReadGoal(const YAML::Node& node, const std::string& file, Scenario& scenari
 void ReadObstacles(const YAML::Node& list, const MapReader& top, Scenario& scenario) {
   if (!list.IsSequence()) top.Fail(list, "'obstacles' must be a list");
   const std::uint64_t ticks = scenario.TickLimit();
+  if (list.size() > kMaxObstacles) {
+    top.Fail(list, std::to_string(list.size()) + " obstacles; the limit is " +
+                       std::to_string(kMaxObstacles));
+  }
+  if (list.size() * (ticks + 1) > kMaxObstacleTicks) {
+    top.Fail(list, std::to_string(list.size()) + " obstacles over " + std::to_string(ticks) +
+                       " ticks is more than this dbugsim simulates (" +
+                       std::to_string(kMaxObstacleTicks) + " obstacle-ticks)");
+  }
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string what = "obstacle " + std::to_string(i + 1);
     MapReader obstacle(list[i], top.File(), what, {"shape", "radius", "motion"});
@@ -329,6 +352,12 @@ std::uint64_t Scenario::TickLimit() const {
 Scenario LoadScenario(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, 0, "cannot open scenario file");
+  std::error_code error;
+  if (const auto size = std::filesystem::file_size(path, error); !error && size > kMaxFileBytes) {
+    throw InputError(path, 0, 0,
+                     "scenario file is " + std::to_string(size) + " bytes; the limit is " +
+                         std::to_string(kMaxFileBytes));
+  }
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(path, 0, 0, "cannot read scenario file");
@@ -336,6 +365,11 @@ Scenario LoadScenario(const std::string& path) {
 }
 
 Scenario ParseScenario(const std::string& text, const std::string& path) {
+  if (text.size() > kMaxFileBytes) {
+    throw InputError(path, 0, 0,
+                     "scenario is " + std::to_string(text.size()) + " bytes; the limit is " +
+                         std::to_string(kMaxFileBytes));
+  }
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -356,6 +390,9 @@ Scenario ParseScenario(const std::string& text, const std::string& path) {
   const YAML::Node duration = top.Required("duration");
   scenario.duration = top.Positive(duration, "duration");
   if (scenario.TickLimit() < 1) top.Fail(duration, "'duration' is shorter than one tick (dt)");
+  if (scenario.duration / scenario.dt > static_cast<double>(kMaxTicks)) {
+    top.Fail(duration, "'duration' / 'dt' is more than " + std::to_string(kMaxTicks) + " ticks");
+  }
   ReadRobot(top.Required("robot"), path, scenario);
   ReadGoal(top.Required("goal"), path, scenario);
   ReadObstacles(top.Required("obstacles"), top, scenario);

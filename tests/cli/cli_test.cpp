@@ -333,6 +333,37 @@ TEST(Cli, ARunThatFailsLeavesAnEarlierRecordingUntouched) {
       << nowhere.err;
 }
 
+// A write that fails (here: a 1 KiB file size limit, as a full disk would) is reported and
+// leaves every earlier file as it was.
+TEST(Cli, FailedWritesLeaveEarlierFilesUntouched) {
+  const Scratch scratch("limit");
+  const std::string rec = scratch / "run.rec";
+  ASSERT_EQ(Dbugsim("run scenarios/paper.yaml --planner bug0+ --record '" + rec + "'").status, 0);
+  const std::string recorded = Slurp(rec);
+  for (const char* name : {"old.csv", "old.png", "old.gif", "old.rec"}) {
+    std::ofstream(scratch / name) << "earlier " << name;
+  }
+  const std::string limit = "ulimit -f 1 && exec '" DBUGSIM_BINARY "' ";
+  auto limited = [&](const std::string& arguments) {
+    return std::system(
+        ("cd '" DBUGSIM_SOURCE_DIR "' && (" + limit + arguments + ") >/dev/null 2>&1").c_str());
+  };
+  for (const std::string& action :
+       {"--csv '" + (scratch / "old.csv") + "'", "--sheet '" + (scratch / "old.png") + "'",
+        "--gif '" + (scratch / "old.gif") + "' --every 1"}) {
+    const int raw = limited("replay '" + rec + "' " + action);
+    EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 2) << action;
+  }
+  const int raw =
+      limited("run scenarios/paper.yaml --planner bug0+ --record '" + (scratch / "old.rec") + "'");
+  EXPECT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 2);
+  for (const char* name : {"old.csv", "old.png", "old.gif", "old.rec"}) {
+    EXPECT_EQ(Slurp(scratch / name), std::string("earlier ") + name) << name;
+  }
+  EXPECT_EQ(Slurp(rec), recorded);
+  EXPECT_EQ(std::distance(fs::directory_iterator(scratch / ""), fs::directory_iterator()), 5);
+}
+
 TEST(Cli, ReplayDrawsSheetsFramesAndAnimations) {
   const Scratch scratch("pictures");
   const std::string rec = scratch / "run.rec";

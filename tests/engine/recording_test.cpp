@@ -175,3 +175,31 @@ TEST_F(RecordingTest, WriteRecordingWritesWhatReadRecordingReads) {
 }
 
 }  // namespace
+
+namespace {
+
+// Each folder under fixtures/recordings holds recording.rec; the invalid ones also hold
+// expected.txt, the one line reading must give (with the file named "recording.rec").
+TEST(RecordingFixtures, EachDamagedRecordingGivesItsMessage) {
+  const fs::path root = fs::path(DBUGSIM_FIXTURES_DIR) / "recordings";
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(root)) {
+    const std::vector<char> bytes = Bytes(entry.path() / "recording.rec");
+    const auto read = engine::ParseRecording(
+        std::span(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size()),
+        "recording.rec");
+    if (entry.path().filename() == "valid") {
+      EXPECT_FALSE(read.problem) << read.problem->what();
+      continue;
+    }
+    std::ifstream in(entry.path() / "expected.txt");
+    std::string expected;
+    std::getline(in, expected);
+    ASSERT_TRUE(read.problem) << entry.path();
+    EXPECT_EQ(read.problem->what(), expected) << entry.path();
+    ++checked;
+  }
+  EXPECT_GE(checked, 7);
+}
+
+}  // namespace

@@ -96,6 +96,9 @@ struct RecordingRead {
 /// Reads a recording; never throws for what is in the file (a missing file is a problem too).
 RecordingRead ReadRecording(const std::filesystem::path& path);
 
+/// Parses the bytes of a recording; file names it in problems.
+RecordingRead ParseRecording(std::span<const std::uint8_t> bytes, const std::string& file);
+
 /// Writes a recording as it is made: to `path.partial` first, block by block, renamed to path
 /// by Finish. Throws OutputError when it cannot write; an unfinished writer removes its
 /// partial file, leaving any earlier file at path untouched.

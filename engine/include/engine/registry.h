@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <type_traits>
 #include <typeindex>
 #include <unordered_map>
 #include <utility>
@@ -43,7 +44,12 @@ class Pool final : public PoolBase {
     if (index >= m_sparse.size()) m_sparse.resize(index + 1, kAbsent);
     m_sparse[index] = static_cast<std::uint32_t>(m_dense.size());
     m_denseIndex.push_back(index);
-    m_dense.emplace_back(std::forward<Args>(args)...);
+    if constexpr (std::is_aggregate_v<T>) {
+      // Braces: clang 14 has no parenthesised aggregate initialisation (P0960).
+      m_dense.push_back(T{std::forward<Args>(args)...});
+    } else {
+      m_dense.emplace_back(std::forward<Args>(args)...);
+    }
     return m_dense.back();
   }
 
