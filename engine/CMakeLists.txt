@@ -19,3 +19,16 @@ target_link_libraries(engine PRIVATE box2d::box2d ZLIB::ZLIB GIF::GIF SDL2::SDL2
 set(DBUGSIM_FONT_PATH "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
     "TrueType font for text in pictures")
 target_compile_definitions(engine PRIVATE DBUGSIM_FONT_PATH="${DBUGSIM_FONT_PATH}")
+
+# The interactive window (SDL2 + Dear ImGui), a separate target: only the editor links it.
+# Debian's Dear ImGui 1.86: libimgui.a has the core and the SDL2 platform backend; the
+# SDL_Renderer backend ships only as source.
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET GLOBAL imgui)
+set(IMGUI_SDLRENDERER_SOURCE
+    /usr/share/doc/libimgui-dev/examples/backends/imgui_impl_sdlrenderer.cpp CACHE FILEPATH
+    "Dear ImGui's SDL_Renderer backend source")
+add_library(engine_ui STATIC src/window.cpp ${IMGUI_SDLRENDERER_SOURCE})
+target_include_directories(engine_ui PUBLIC include PRIVATE src /usr/include/imgui/backends)
+target_link_libraries(engine_ui PUBLIC engine PkgConfig::IMGUI PRIVATE SDL2::SDL2)
+# Third-party source: not ours to warn about.
+set_source_files_properties(${IMGUI_SDLRENDERER_SOURCE} PROPERTIES COMPILE_OPTIONS "-w")

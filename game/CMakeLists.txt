@@ -10,6 +10,7 @@ add_library(game STATIC
   src/recorder.cpp
   src/rollout.cpp
   src/scenario.cpp
+  src/scenario_writer.cpp
   src/scene_view.cpp
   src/simulation.cpp
   src/trajectory.cpp
@@ -24,3 +25,5 @@ target_compile_options(game PRIVATE -fno-math-errno)
 add_executable(dbugsim cli/main.cpp cli/replay_command.cpp cli/report.cpp)
 target_link_libraries(dbugsim PRIVATE game CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(dbugsim PRIVATE DBUGSIM_VERSION="${PROJECT_VERSION}")
+
+add_subdirectory(editor)

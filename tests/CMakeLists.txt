@@ -13,6 +13,7 @@ add_executable(dbugsim_tests
   game/kinematics_test.cpp
   game/recorder_test.cpp
   game/scenario_test.cpp
+  game/scenario_writer_test.cpp
   game/scene_view_test.cpp
   game/simulation_test.cpp
 )
@@ -30,3 +31,9 @@ target_compile_definitions(dbugsim_cli_tests PRIVATE
   DBUGSIM_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
 add_dependencies(dbugsim_cli_tests dbugsim)
 gtest_discover_tests(dbugsim_cli_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
+add_executable(dbugsim_editor_tests editor/editor_test.cpp)
+target_link_libraries(dbugsim_editor_tests PRIVATE editor GTest::gtest_main)
+target_compile_definitions(dbugsim_editor_tests PRIVATE DBUGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(dbugsim_editor_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                     PROPERTIES ENVIRONMENT SDL_VIDEODRIVER=dummy)

@@ -2,8 +2,10 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <csignal>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <optional>
@@ -202,6 +204,20 @@ int Experiment(const ExperimentOptions& options) {
   return 0;
 }
 
+// The editor links SDL and Dear ImGui; it is its own binary beside this one, so the headless
+// CLI links neither.
+int Edit(const std::vector<std::string>& arguments) {
+  std::error_code error;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
+  const std::filesystem::path editor =
+      (error ? std::filesystem::path(".") : self.parent_path()) / "dbugsim-editor";
+  std::vector<char*> argv{const_cast<char*>("dbugsim-editor")};
+  for (const auto& argument : arguments) argv.push_back(const_cast<char*>(argument.c_str()));
+  argv.push_back(nullptr);
+  ::execv(editor.c_str(), argv.data());
+  throw UsageError("edit: cannot run " + editor.string() + ": " + std::strerror(errno));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -293,6 +309,13 @@ int main(int argc, char** argv) {
   replayCommand->footer(
       "Exit status: 0 on success, 1 if --verify finds a difference, 2 for a bad recording.\n");
 
+  CLI::App* editCommand = app.add_subcommand(
+      "edit",
+      "Open the interactive editor: dbugsim edit [SCENARIO] [--script FILE --screenshot "
+      "OUT.png] (see dbugsim edit --help)");
+  editCommand->prefix_command();  // everything after `edit` belongs to the editor
+  editCommand->set_help_flag();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -303,6 +326,7 @@ int main(int argc, char** argv) {
   try {
     if (*runCommand) return Run(run);
     if (*experimentCommand) return Experiment(experiment);
+    if (*editCommand) return Edit(editCommand->remaining());
     if (*replayCommand) {
       if (!replay.verify && !replay.info && !replay.csv && !replay.frames && !replay.sheet &&
           !replay.gif) {

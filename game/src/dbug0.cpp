@@ -140,8 +140,25 @@ BrainDecision Dbug0Brain::Decide(const BrainInput& input) {
                        input.robotRadius, input.sensorRange, m_obstacleDistance};
     Forecast(*input.obstacles, input.time, input.dt, m_settings.prediction, m_settings.horizonSteps,
              m_problem.forecast);
-    m_params = ParamsFromDesign(OptimiseBug0(m_problem, m_settings, m_random).best);
+    const DeResult<3> result = OptimiseBug0(m_problem, m_settings, m_random);
+    m_params = ParamsFromDesign(result.best);
     decision.optimised = true;
+    if (m_tracing) {
+      Dbug0Trace trace;
+      trace.tick = input.tick;
+      std::vector<double> scratch;
+      auto rollout = [&](const Dbug0Settings::Vector& p) {
+        std::vector<engine::Pose2> path;
+        Rollout(m_problem.pose, ParamsFromDesign(p), m_problem.model, m_problem.forecast, scratch,
+                &path);
+        return path;
+      };
+      for (const auto& candidate : result.initial) trace.candidates.push_back(rollout(candidate));
+      for (const auto& candidate : result.population)
+        trace.candidates.push_back(rollout(candidate));
+      trace.chosen = rollout(result.best);
+      m_trace = std::move(trace);
+    }
   }
   const Bug0Command command = Bug0Law(input.pose, input.goal, input.nearest, m_params, m_dMin);
   decision.twist = command.twist;

@@ -235,6 +235,8 @@ engine::Vec2 Simulation::Obstacles::ObservedVelocity(std::size_t i) const {
   return m_simulation.m_world.GetVelocity(State(i).body);
 }
 
+Brain& Simulation::BrainOf(engine::Entity robot) { return *m_registry.Get<BrainSlot>(robot).brain; }
+
 std::vector<std::size_t> Simulation::ObstaclesTouching(engine::Entity robot) {
   std::vector<std::size_t> touching;
   for (const engine::BodyId body : m_world.Touching(m_registry.Get<RobotState>(robot).body)) {

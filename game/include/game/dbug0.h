@@ -84,6 +84,14 @@ DeResult<3> OptimiseBug0(const Dbug0Problem& problem, const Dbug0Settings& setti
 void Forecast(const ObstacleView& obstacles, double time, double dt, Prediction prediction,
               int steps, ObstacleForecast& forecast);
 
+/// What the last optimisation looked at, for display: the rollout of every member of DE's
+/// initial (random) and final populations, and of the one chosen.
+struct Dbug0Trace {
+  std::uint64_t tick = 0;
+  std::vector<std::vector<engine::Pose2>> candidates;
+  std::vector<engine::Pose2> chosen;
+};
+
 /// The D-Bug0 brain: optimises while d_obs < d_min; otherwise keeps the last optimised p,
 /// starting from the fixed Bug0 defaults (spec 3, our reading).
 class Dbug0Brain final : public Brain {
@@ -92,6 +100,11 @@ class Dbug0Brain final : public Brain {
              engine::DistanceMode obstacleDistance, std::uint64_t seed);
   BrainDecision Decide(const BrainInput& input) override;
 
+  /// Keep a Dbug0Trace of each optimisation (costs a rollout per candidate; off by default).
+  void SetTracing(bool on) { m_tracing = on; }
+  /// The trace of the last optimisation, if tracing was on for it.
+  const std::optional<Dbug0Trace>& LastTrace() const { return m_trace; }
+
  private:
   Dbug0Settings m_settings;
   Bug0Params m_params;
@@ -99,6 +112,8 @@ class Dbug0Brain final : public Brain {
   engine::DistanceMode m_obstacleDistance;
   Random m_random;
   Dbug0Problem m_problem;  // reused every tick so its buffers are allocated once
+  bool m_tracing = false;
+  std::optional<Dbug0Trace> m_trace;
 };
 
 }  // namespace game

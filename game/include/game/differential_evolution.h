@@ -50,6 +50,7 @@ struct DeResult {
   Evaluation evaluation;  ///< its evaluation
   std::uint64_t evaluations = 0;
   std::vector<Vector> population;  ///< the final population, best included
+  std::vector<Vector> initial;     ///< the random initial population
 };
 
 /// Minimises objective over [lower, upper] with DE rand/1/bin (spec 3, eqs. 15-16).
@@ -72,6 +73,7 @@ DeResult<Dim> MinimiseDe(Objective&& objective, const Eigen::Matrix<double, Dim,
     scores[i] = objective(population[i]);
   }
   result.evaluations = np;
+  result.initial = population;
 
   std::vector<Vector> next(np);
   std::vector<Evaluation> nextScores(np);

@@ -81,6 +81,9 @@ class Simulation {
   /// Obstacle positions of the current state, in scenario order.
   std::vector<engine::Vec2> ObstaclePositions();
 
+  /// The robot's brain.
+  Brain& BrainOf(engine::Entity robot);
+
   /// Indices (scenario order) of the obstacles the robot touches in the current state.
   std::vector<std::size_t> ObstaclesTouching(engine::Entity robot);
 

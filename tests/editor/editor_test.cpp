@@ -1,0 +1,163 @@
+// The editor, driven headless (SDL's dummy video driver) by scripts through SDL's event
+// queue, checked by what it saves, what it simulates and what it shows.
+#include "editor.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+
+#include "game/scenario_writer.h"
+#include "game/simulation.h"
+#include "script.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kPaper = std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/paper.yaml";
+
+class EditorTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ::setenv("SDL_VIDEODRIVER", "dummy", 0);
+    editor::EditorOptions options;
+    options.scenarioPath = kPaper;
+    options.frameSeconds = 1.0 / 60.0;
+    m_editor = std::make_unique<editor::Editor>(options);
+    m_editor->Frame();
+    m_saved =
+        fs::temp_directory_path() / ("dbugsim_editor_" + std::to_string(::getpid()) + ".yaml");
+  }
+  void TearDown() override { fs::remove(m_saved); }
+
+  void Play(const std::string& script) {
+    editor::PlayScript(*m_editor, editor::ParseScript(script, "test script"));
+  }
+  engine::Vec2 Screen(engine::Vec2 metres) const { return m_editor->View().ToScreen(metres); }
+  game::Scenario SaveAndLoad() {
+    m_editor->SaveAs(m_saved.string());
+    return game::LoadScenario(m_saved.string());
+  }
+  // Ctrl+click on the time slider turns it into a text field; type a time there.
+  void ScrubTo(const std::string& seconds) {
+    Play("keydown Left Ctrl\nclick_widget time\nkeyup Left Ctrl\nkey ctrl+A\ntype " + seconds +
+         "\nkey Return\nframes 2\n");
+  }
+
+  std::unique_ptr<editor::Editor> m_editor;
+  fs::path m_saved;
+};
+
+std::string Text(double x, double y) {
+  return std::to_string(static_cast<int>(x)) + " " + std::to_string(static_cast<int>(y));
+}
+
+TEST_F(EditorTest, DraggingAnObstacleShiftsItsTrajectoryByTheDraggedMetres) {
+  const game::Scenario original = game::LoadScenario(kPaper);
+  const engine::Vec2 at = Screen(original.obstacles[0].motion.At(0.0));
+  const double ppm = m_editor->View().pixelsPerMetre;
+  Play("drag left " + Text(at.x, at.y) + " " + Text(at.x + 40, at.y - 25) + " 8\n");
+  const game::Scenario saved = SaveAndLoad();
+
+  // Whole pixels were dragged: 40 right, 25 up (window y points down).
+  const double dx = static_cast<int>(at.x + 40) - static_cast<int>(at.x);
+  const double dy = -(static_cast<int>(at.y - 25) - static_cast<int>(at.y));
+  for (double t : {0.0, 1.0, 7.5, 15.0}) {
+    const engine::Vec2 before = original.obstacles[0].motion.At(t);
+    const engine::Vec2 after = saved.obstacles[0].motion.At(t);
+    EXPECT_NEAR(after.x - before.x, dx / ppm, 1e-6) << "t = " << t;
+    EXPECT_NEAR(after.y - before.y, dy / ppm, 1e-6) << "t = " << t;
+  }
+  // Everything else is as it was.
+  game::Scenario expected = original;
+  expected.obstacles[0] = saved.obstacles[0];
+  EXPECT_EQ(game::ScenarioToYaml(saved), game::ScenarioToYaml(expected));
+  EXPECT_FALSE(m_editor->Dirty());
+}
+
+TEST_F(EditorTest, UndoAfterADragRestoresTheScenarioExactly) {
+  const game::Scenario original = game::LoadScenario(kPaper);
+  const engine::Vec2 at = Screen(original.obstacles[2].motion.At(0.0));
+  Play("drag left " + Text(at.x, at.y) + " " + Text(at.x - 30, at.y + 50) + "\n");
+  ASSERT_TRUE(m_editor->Dirty());
+  ASSERT_NE(game::ScenarioToYaml(m_editor->Scenario()), game::ScenarioToYaml(original));
+  Play("key ctrl+Z\n");
+  EXPECT_EQ(game::ScenarioToYaml(SaveAndLoad()), game::ScenarioToYaml(original));
+  Play("key ctrl+Y\n");
+  EXPECT_NE(game::ScenarioToYaml(m_editor->Scenario()), game::ScenarioToYaml(original));
+}
+
+TEST_F(EditorTest, ABrokenExpressionShowsItsErrorAndTheLastValidOneIsKept) {
+  const game::Scenario original = game::LoadScenario(kPaper);
+  const engine::Vec2 at = Screen(original.obstacles[0].motion.At(0.0));
+  Play("click " + Text(at.x, at.y) +
+       "\nclick_widget x(t)\nkey ctrl+A\ntype 1.0 +* t\nkey Return\nframes 3\n");
+  EXPECT_NE(m_editor->ExpressionError().find("x(t)"), std::string::npos)
+      << m_editor->ExpressionError();
+  Play("frames 30\n");  // still running
+  EXPECT_EQ(SaveAndLoad().obstacles[0].motion.X().Text(), "1.0");
+
+  // A good expression then takes its place.
+  Play("click_widget x(t)\nkey ctrl+A\ntype 1.25 + 0.1*t\nkey Return\nframes 2\n");
+  EXPECT_TRUE(m_editor->ExpressionError().empty()) << m_editor->ExpressionError();
+  EXPECT_EQ(SaveAndLoad().obstacles[0].motion.X().Text(), "1.25 + 0.1*t");
+}
+
+TEST_F(EditorTest, ScrubbingShowsTheRobotWhereAHeadlessRunPutsIt) {
+  ScrubTo("6");
+  ASSERT_EQ(m_editor->Time(), 200 * 0.03);
+  const game::Scenario scenario = game::LoadScenario(kPaper);
+  engine::Pose2 headless;
+  game::RunScenario(scenario, m_editor->Planner(), m_editor->Seed(),
+                    [&](game::Simulation& simulation, engine::Entity robot) {
+                      if (simulation.TickCount() == 200) headless = simulation.Robot(robot).pose;
+                    });
+  EXPECT_EQ(m_editor->RobotPose(), headless);
+  // Back in time re-simulates from the start and lands on the same state.
+  ScrubTo("2");
+  ScrubTo("6");
+  EXPECT_EQ(m_editor->RobotPose(), headless);
+}
+
+int CountPixels(const engine::Image& image, engine::Vec2 centre, int radius, auto matches) {
+  int count = 0;
+  for (int y = static_cast<int>(centre.y) - radius; y <= static_cast<int>(centre.y) + radius; ++y) {
+    for (int x = static_cast<int>(centre.x) - radius; x <= static_cast<int>(centre.x) + radius;
+         ++x) {
+      if (x >= 0 && y >= 0 && x < image.width && y < image.height && matches(image.At(x, y)))
+        ++count;
+    }
+  }
+  return count;
+}
+
+TEST_F(EditorTest, AScreenshotOfDbug0AtThreeSecondsShowsObstaclesRobotAndRollouts) {
+  ASSERT_EQ(m_editor->Planner(), "dbug0");
+  ScrubTo("3");
+  const engine::Image shot = m_editor->Window().Screenshot();
+  ASSERT_EQ(shot.width, 1280);
+  const game::Scenario scenario = game::LoadScenario(kPaper);
+  for (const auto& obstacle : scenario.obstacles) {
+    EXPECT_EQ(shot.At(static_cast<int>(Screen(obstacle.motion.At(3.0)).x),
+                      static_cast<int>(Screen(obstacle.motion.At(3.0)).y)),
+              (engine::Colour{214, 39, 40, 255}));
+  }
+  const engine::Vec2 robot = Screen(m_editor->RobotPose().Position());
+  const engine::Vec2 below = robot + engine::Vec2{0, 0.04 * m_editor->View().pixelsPerMetre};
+  EXPECT_EQ(shot.At(static_cast<int>(below.x), static_cast<int>(below.y)),
+            (engine::Colour{0, 0, 0, 255}));
+  // Thin blue candidate rollouts and the bold orange chosen one, around the robot.
+  const int reach = static_cast<int>(0.4 * m_editor->View().pixelsPerMetre);
+  EXPECT_GT(
+      CountPixels(shot, robot, reach, [](engine::Colour c) { return c.b > c.r + 40 && c.b > 150; }),
+      20);
+  EXPECT_GT(
+      CountPixels(shot, robot, reach,
+                  [](engine::Colour c) { return c.r > 200 && c.g > 90 && c.g < 170 && c.b < 60; }),
+      5);
+}
+
+}  // namespace

@@ -1,0 +1,69 @@
+// Saving a scenario: what is written loads back to every field exactly, and saving again
+// writes the same text.
+#include "game/scenario_writer.h"
+
+#include <gtest/gtest.h>
+
+namespace {
+
+void ExpectSameScenario(const game::Scenario& a, const game::Scenario& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.dt, b.dt);
+  EXPECT_EQ(a.duration, b.duration);
+  EXPECT_EQ(a.robot.start, b.robot.start);
+  EXPECT_EQ(a.robot.drive.axleLength, b.robot.drive.axleLength);
+  EXPECT_EQ(a.robot.drive.wheelRadius, b.robot.drive.wheelRadius);
+  EXPECT_EQ(a.robot.radius, b.robot.radius);
+  EXPECT_EQ(a.robot.sensorRange, b.robot.sensorRange);
+  EXPECT_EQ(a.goal.position, b.goal.position);
+  EXPECT_EQ(a.goal.tolerance, b.goal.tolerance);
+  ASSERT_EQ(a.obstacles.size(), b.obstacles.size());
+  for (std::size_t k = 0; k < a.obstacles.size(); ++k) {
+    EXPECT_EQ(engine::BoundingRadius(a.obstacles[k].shape),
+              engine::BoundingRadius(b.obstacles[k].shape));
+    EXPECT_EQ(a.obstacles[k].motion.X().Text(), b.obstacles[k].motion.X().Text());
+    EXPECT_EQ(a.obstacles[k].motion.Y().Text(), b.obstacles[k].motion.Y().Text());
+  }
+  const auto& p = a.planner;
+  const auto& q = b.planner;
+  EXPECT_EQ(p.dMin, q.dMin);
+  EXPECT_EQ(p.obstacleDistance, q.obstacleDistance);
+  EXPECT_EQ(p.bug0G1, q.bug0G1);
+  EXPECT_EQ(p.bug0G2, q.bug0G2);
+  EXPECT_EQ(p.dbug0.de.populationSize, q.dbug0.de.populationSize);
+  EXPECT_EQ(p.dbug0.de.generations, q.dbug0.de.generations);
+  EXPECT_EQ(p.dbug0.de.F, q.dbug0.de.F);
+  EXPECT_EQ(p.dbug0.de.CR, q.dbug0.de.CR);
+  EXPECT_EQ(p.dbug0.de.repair, q.dbug0.de.repair);
+  EXPECT_EQ(p.dbug0.horizonSteps, q.dbug0.horizonSteps);
+  EXPECT_EQ(p.dbug0.lower, q.dbug0.lower);
+  EXPECT_EQ(p.dbug0.upper, q.dbug0.upper);
+  EXPECT_EQ(p.dbug0.prediction, q.dbug0.prediction);
+  EXPECT_EQ(p.dbug0.seed, q.dbug0.seed);
+}
+
+TEST(ScenarioWriter, ThePaperScenarioRoundTripsEveryField) {
+  const game::Scenario paper =
+      game::LoadScenario(std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/paper.yaml");
+  const std::string text = game::ScenarioToYaml(paper);
+  const game::Scenario again = game::ParseScenario(text, "saved.yaml");
+  ExpectSameScenario(paper, again);
+  EXPECT_EQ(game::ScenarioToYaml(again), text);
+}
+
+TEST(ScenarioWriter, EveryNonDefaultSettingRoundTrips) {
+  const game::Scenario custom = game::ParseScenario(
+      "name: \"odd: name # with\"\ndt: 0.01\nduration: 2.5\n"
+      "robot: {start: {x: -1.25, y: 0.1, theta: 3.0}, axle_length: 0.2, wheel_radius: 0.03,\n"
+      "        radius: 0.11, sensor_range: 1.5}\n"
+      "goal: {x: 0.3, y: -0.7, tolerance: 0.05}\n"
+      "obstacles:\n  - {shape: circle, radius: 0.2, motion: {x: \"1 + 0.5*t\", y: \"sin(pi*t)\"}}\n"
+      "planner:\n  d_min: 0.35\n  obstacle_distance: surface\n  bug0: {g1: 0.1, g2: 0.3}\n"
+      "  dbug0: {population: 9, generations: 7, F: 0.8, CR: 0.25, horizon: 4, seed: 77,\n"
+      "          repair: clip, prediction: constant_velocity,\n"
+      "          bounds: {s: [-0.5, 0.5], g1: [0.1, 0.9], g2: [1.5, 2.5]}}\n",
+      "custom.yaml");
+  ExpectSameScenario(custom, game::ParseScenario(game::ScenarioToYaml(custom), "saved.yaml"));
+}
+
+}  // namespace
