@@ -29,7 +29,7 @@ target_compile_definitions(dbugsim_cli_tests PRIVATE
   DBUGSIM_BINARY="$<TARGET_FILE:dbugsim>"
   DBUGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DBUGSIM_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
-add_dependencies(dbugsim_cli_tests dbugsim)
+add_dependencies(dbugsim_cli_tests dbugsim dbugsim-editor)
 gtest_discover_tests(dbugsim_cli_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 add_executable(dbugsim_editor_tests editor/editor_test.cpp)

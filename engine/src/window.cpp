@@ -8,6 +8,8 @@
 
 #include <stdexcept>
 
+#include "engine/assert.h"
+
 namespace engine {
 
 struct Window::Impl {
@@ -24,6 +26,9 @@ struct Window::Impl {
 };
 
 namespace {
+
+// SDL video and the ImGui context are process-wide: one window at a time.
+bool g_windowOpen = false;
 
 int ImGuiButton(Uint8 sdlButton) {
   switch (sdlButton) {
@@ -42,6 +47,8 @@ int ImGuiButton(Uint8 sdlButton) {
 
 Window::Window(const std::string& title, int width, int height, double frameSeconds)
     : m_impl(std::make_unique<Impl>()) {
+  ENGINE_ASSERT(!g_windowOpen);
+  g_windowOpen = true;
   if (SDL_Init(SDL_INIT_VIDEO | SDL_INIT_EVENTS) != 0) {
     throw std::runtime_error(std::string("SDL: ") + SDL_GetError() +
                              " (with no display, set SDL_VIDEODRIVER=dummy)");
@@ -73,6 +80,7 @@ Window::~Window() {
   SDL_DestroyRenderer(m_impl->renderer);
   SDL_DestroyWindow(m_impl->window);
   SDL_Quit();
+  g_windowOpen = false;
 }
 
 void Window::Push(const InputEvent& input) {

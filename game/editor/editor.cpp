@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 
 #include "engine/file_output.h"
@@ -172,24 +173,14 @@ void Editor::Commit(const Snapshot& before) {
   Rebuild(m_simulation->TickCount());
 }
 
-void Editor::Undo() {
-  if (m_undo.empty()) return;
-  m_redo.push_back(Current());
-  const Snapshot snapshot = m_undo.back();
-  m_undo.pop_back();
-  m_scenario = snapshot.scenario;
-  m_planner = snapshot.planner;
-  m_seed = snapshot.seed;
-  m_dirty = true;
-  m_draftFor.reset();
-  Rebuild(m_simulation->TickCount());
-}
+void Editor::Undo() { Restore(m_undo, m_redo); }
+void Editor::Redo() { Restore(m_redo, m_undo); }
 
-void Editor::Redo() {
-  if (m_redo.empty()) return;
-  m_undo.push_back(Current());
-  const Snapshot snapshot = m_redo.back();
-  m_redo.pop_back();
+void Editor::Restore(std::vector<Snapshot>& from, std::vector<Snapshot>& to) {
+  if (from.empty()) return;
+  to.push_back(Current());
+  const Snapshot snapshot = from.back();
+  from.pop_back();
   m_scenario = snapshot.scenario;
   m_planner = snapshot.planner;
   m_seed = snapshot.seed;
@@ -533,14 +524,21 @@ void Editor::DrawWorld() {
 
 void Editor::DrawMenu() {
   if (!ImGui::BeginMainMenuBar()) return;
-  if (ImGui::BeginMenu("File")) {
-    if (ImGui::MenuItem("Open scenario...")) m_pendingPopup = "Open scenario";
-    if (ImGui::MenuItem("Save", "Ctrl+S", false, !m_path.empty())) SaveAs(m_path);
-    if (ImGui::MenuItem("Save as...")) m_pendingPopup = "Save scenario as";
-    if (ImGui::MenuItem("Record run...")) m_pendingPopup = "Record run";
-    if (ImGui::MenuItem("Open recording...")) m_pendingPopup = "Open recording";
-    if (ImGui::MenuItem("Quit"))
+  const bool fileOpen = ImGui::BeginMenu("File");
+  RememberWidget("File");
+  if (fileOpen) {
+    // Each item opens its dialog, named as the item without its dots.
+    for (const char* item :
+         {"Open scenario...", "Save as...", "Record run...", "Open recording..."}) {
+      if (ImGui::MenuItem(item)) m_pendingPopup = std::string(item, std::strlen(item) - 3);
+      RememberWidget(item);
+    }
+    if (ImGui::MenuItem("Save", nullptr, false, !m_path.empty())) SaveAs(m_path);
+    RememberWidget("Save");
+    if (ImGui::MenuItem("Quit")) {
       m_window->Push(engine::InputEvent::Of(engine::InputEvent::Kind::Quit));
+    }
+    RememberWidget("Quit");
     ImGui::EndMenu();
   }
   if (ImGui::BeginMenu("Edit")) {
@@ -784,39 +782,48 @@ void Editor::DrawPopups() {
     if (!ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
     ImGui::SetNextItemWidth(420);
     ImGui::InputText("path", &m_fileDialogPath);
-    if (ImGui::Button(action) && !m_fileDialogPath.empty()) {
+    RememberWidget("path");
+    const bool confirmed = ImGui::Button(action);
+    RememberWidget(action);
+    if (confirmed && !m_fileDialogPath.empty()) {
       run(m_fileDialogPath);
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
     if (ImGui::Button("Cancel")) ImGui::CloseCurrentPopup();
+    RememberWidget("Cancel");
     ImGui::EndPopup();
   };
   fileDialog("Open scenario", "Open", [&](const std::string& path) { LoadScenario(path); });
-  fileDialog("Save scenario as", "Save", [&](const std::string& path) { SaveAs(path); });
+  fileDialog("Save as", "Save", [&](const std::string& path) {
+    SaveAs(path);
+    if (m_closeAfterSave && !m_dirty) m_closed = true;
+  });
   fileDialog("Record run", "Record", [&](const std::string& path) { RecordRun(path); });
   fileDialog("Open recording", "Open", [&](const std::string& path) { OpenRecording(path); });
 
   ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, {0.5f, 0.5f});
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("%s has unsaved changes.", m_path.empty() ? "This scenario" : m_path.c_str());
-    if (ImGui::Button("Save and close", {140, 0})) {
+    const bool save = ImGui::Button("Save and close", {140, 0});
+    RememberWidget("Save and close");
+    ImGui::SameLine();
+    const bool discard = ImGui::Button("Discard", {100, 0});
+    RememberWidget("Discard");
+    ImGui::SameLine();
+    const bool cancel = ImGui::Button("Cancel", {100, 0});
+    RememberWidget("Cancel");
+    if (save) {
       if (m_path.empty()) {
-        ImGui::CloseCurrentPopup();
-        m_pendingPopup = "Save scenario as";
+        m_closeAfterSave = true;
+        m_pendingPopup = "Save as";
       } else {
         SaveAs(m_path);
         m_closed = !m_dirty;
-        ImGui::CloseCurrentPopup();
       }
     }
-    ImGui::SameLine();
-    if (ImGui::Button("Discard", {100, 0})) {
-      m_closed = true;
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel", {100, 0})) ImGui::CloseCurrentPopup();
+    if (discard) m_closed = true;
+    if (save || discard || cancel) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
 }

@@ -95,6 +95,8 @@ class Editor {
   void Commit(const Snapshot& before);
   void Undo();
   void Redo();
+  /// Moves the newest snapshot of from into the editor, the present one onto to.
+  void Restore(std::vector<Snapshot>& from, std::vector<Snapshot>& to);
   void FitView();
   void HandleWorldInput();
   void CommitDrag();
@@ -145,6 +147,7 @@ class Editor {
   std::map<std::string, Rect> m_widgets;
   std::string m_fileDialogPath;
   std::string m_pendingPopup;
+  bool m_closeAfterSave = false;  // "Save and close" of an untitled scenario
 };
 
 }  // namespace editor

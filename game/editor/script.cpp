@@ -2,6 +2,7 @@
 #include "script.h"
 
 #include <charconv>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -65,6 +66,7 @@ std::vector<ScriptCommand> ParseScript(const std::string& text, const std::strin
     const std::size_t first = line.find_first_not_of(" \t");
     if (first == std::string::npos || line[first] == '#') continue;
     ScriptCommand command;
+    command.file = file;
     command.line = number;
     std::istringstream words(line.substr(first));
     words >> command.verb;
@@ -106,7 +108,7 @@ void PlayScript(Editor& editor, const std::vector<ScriptCommand>& commands) {
   };
   for (const ScriptCommand& c : commands) {
     const auto& w = c.words;
-    auto number = [&](std::size_t i) { return Number(c, w[i], "script"); };
+    auto number = [&](std::size_t i) { return Number(c, w[i], c.file); };
     if (c.verb == "move") {
       mouse(Kind::MouseMove, number(0), number(1));
       frame();
@@ -156,11 +158,15 @@ void PlayScript(Editor& editor, const std::vector<ScriptCommand>& commands) {
       frame();
     } else if (c.verb == "wheel") {
       mouse(Kind::MouseMove, number(1), number(2));
+      // A wheel sends one event per notch.
+      const double notches = number(0);
       engine::InputEvent event;
       event.kind = Kind::Wheel;
-      event.wheel = number(0);
-      window.Push(event);
-      frame();
+      event.wheel = notches > 0 ? 1.0 : -1.0;
+      for (int i = 0; i < static_cast<int>(std::abs(notches)); ++i) {
+        window.Push(event);
+        frame();
+      }
     } else if (c.verb == "key") {
       std::string name = w[0];
       engine::InputEvent event;

@@ -25,6 +25,7 @@ namespace editor {
 
 /// One parsed line.
 struct ScriptCommand {
+  std::string file;  ///< the script it came from, for messages
   int line = 0;
   std::string verb;
   std::vector<std::string> words;  ///< arguments split on spaces

@@ -33,9 +33,9 @@ Outcome Dbugsim(const std::string& arguments, const fs::path& cwd = DBUGSIM_SOUR
   const fs::path scratch =
       fs::temp_directory_path() / ("dbugsim_cli_" + std::to_string(::getpid()));
   fs::create_directories(scratch);
-  const std::string command = "cd '" + cwd.string() + "' && '" DBUGSIM_BINARY "' " + arguments +
-                              " >'" + (scratch / "out").string() + "' 2>'" +
-                              (scratch / "err").string() + "'";
+  const std::string command =
+      "cd '" + cwd.string() + "' && SDL_VIDEODRIVER=dummy '" DBUGSIM_BINARY "' " + arguments +
+      " >'" + (scratch / "out").string() + "' 2>'" + (scratch / "err").string() + "'";
   const int raw = std::system(command.c_str());
   Outcome outcome;
   outcome.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
@@ -378,6 +378,30 @@ TEST(Cli, ReplayDrawsSheetsFramesAndAnimations) {
   EXPECT_EQ(std::distance(fs::directory_iterator(scratch / "frames"), fs::directory_iterator()), 6);
   EXPECT_TRUE(fs::exists(scratch / "frames/frame_00005.png"));
   EXPECT_EQ(Dbugsim("replay '" + rec + "' --sheet x.png --every 0").status, 2);
+}
+
+TEST(Cli, EditRunsTheEditorHeadlessWithAScriptAndWritesAScreenshot) {
+  const Scratch scratch("edit");
+  std::ofstream(scratch / "session.script")
+      << "# a short session\nframes 3\nkey space\nframes 30\n";
+  const Outcome edit =
+      Dbugsim("edit scenarios/paper.yaml --script '" + (scratch / "session.script") +
+              "' --screenshot '" + (scratch / "shot.png") + "'");
+  ASSERT_EQ(edit.status, 0) << edit.err;
+  EXPECT_EQ(Slurp(scratch / "shot.png").substr(0, 8), "\x89PNG\r\n\x1a\n");
+
+  std::ofstream(scratch / "bad.script") << "frames 1\nwiggle 3 4\n";
+  const Outcome bad =
+      Dbugsim("edit scenarios/paper.yaml --script '" + (scratch / "bad.script") + "'");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.err, (scratch / "bad.script") + ":2:1: unknown command 'wiggle'\n");
+  const Outcome missing =
+      Dbugsim("edit no/such.yaml --script '" + (scratch / "session.script") + "'");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_EQ(missing.err, "no/such.yaml: cannot open scenario file\n");
+  const Outcome help = Dbugsim("edit --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("--screenshot"), std::string::npos) << help.out;
 }
 
 TEST(Cli, EveryBadScenarioFixtureGivesItsMessageAndStatusTwoWithoutTouchingTheFile) {

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <numbers>
 
+#include "engine/recording.h"
+#include "game/recorder.h"
 #include "game/scenario_writer.h"
 #include "game/simulation.h"
 #include "script.h"
@@ -158,6 +160,52 @@ TEST_F(EditorTest, AScreenshotOfDbug0AtThreeSecondsShowsObstaclesRobotAndRollout
       CountPixels(shot, robot, reach,
                   [](engine::Colour c) { return c.r > 200 && c.g > 90 && c.g < 170 && c.b < 60; }),
       5);
+}
+
+TEST_F(EditorTest, ClosingWithUnsavedEditsAsksFirst) {
+  Play("quit\n");
+  EXPECT_TRUE(m_editor->Closed());  // nothing to lose
+
+  m_editor.reset();  // one window at a time
+  editor::EditorOptions options;
+  options.scenarioPath = kPaper;
+  options.frameSeconds = 1.0 / 60.0;
+  m_editor = std::make_unique<editor::Editor>(options);
+  m_editor->Frame();
+  const engine::Vec2 at = Screen(game::LoadScenario(kPaper).obstacles[1].motion.At(0.0));
+  Play("drag left " + Text(at.x, at.y) + " " + Text(at.x + 20, at.y) + "\nquit\nframes 2\n");
+  ASSERT_TRUE(m_editor->Dirty());
+  EXPECT_FALSE(m_editor->Closed());
+  ASSERT_TRUE(m_editor->WidgetRect("Discard"));
+  Play("click_widget Cancel\nframes 2\n");
+  EXPECT_FALSE(m_editor->Closed());
+  Play("quit\nframes 2\nclick_widget Discard\nframes 2\n");
+  EXPECT_TRUE(m_editor->Closed());
+}
+
+TEST_F(EditorTest, TheLiveRunIsRecordedAndARecordingCanBeWatched) {
+  const fs::path rec =
+      fs::temp_directory_path() / ("dbugsim_editor_" + std::to_string(::getpid()) + ".rec");
+  fs::remove(rec);
+  Play(
+      "click_widget File\nframes 2\nclick_widget Record run...\nframes 2\nclick_widget path\n"
+      "key ctrl+A\ntype " +
+      rec.string() + "\nframes 1\nclick_widget Record\nframes 2\n");
+  ASSERT_TRUE(fs::exists(rec)) << m_editor->Status();
+  const auto read = engine::ReadRecording(rec);
+  ASSERT_FALSE(read.problem);
+  EXPECT_FALSE(game::FirstMismatch(
+      read.recording, game::Resimulate(game::ReplaySourceOf(read.recording, rec.string()))));
+
+  Play(
+      "click_widget File\nframes 2\nclick_widget Open recording...\nframes 2\nclick_widget path\n"
+      "key ctrl+A\ntype " +
+      rec.string() + "\nframes 1\nclick_widget Open\nframes 2\n");
+  EXPECT_NE(m_editor->Status().find("watching"), std::string::npos) << m_editor->Status();
+  ScrubTo("6");
+  const auto row = read.recording.Row(200);
+  EXPECT_EQ(m_editor->RobotPose(), (engine::Pose2{row[2].AsF64(), row[3].AsF64(), row[4].AsF64()}));
+  fs::remove(rec);
 }
 
 }  // namespace
