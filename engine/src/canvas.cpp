@@ -68,25 +68,20 @@ struct Canvas::Impl {
 
   static SDL_Vertex Vertex(float x, float y, Colour c) { return {{x, y}, ToSdl(c), {0, 0}}; }
 
-  // A ring (or a disc when inner is 0) between two radii, in supersampled pixels.
-  void Ring(Vec2 centre, double outer, double inner, Colour colour) {
-    const int segments = std::clamp(static_cast<int>(outer * 0.8) + 16, 16, 256);
+  // A filled disc of radius (supersampled pixels) as a fan of triangles.
+  void Disc(Vec2 centre, double radius, Colour colour) {
+    const int segments = std::clamp(static_cast<int>(radius * 0.8) + 16, 16, 256);
     std::vector<SDL_Vertex> vertices;
     const float cx = S(centre.x), cy = S(centre.y);
+    const auto r = static_cast<float>(radius);
     for (int i = 0; i < segments; ++i) {
       const double a0 = 2 * std::numbers::pi * i / segments;
       const double a1 = 2 * std::numbers::pi * (i + 1) / segments;
-      const float ox0 = static_cast<float>(std::cos(a0)), oy0 = static_cast<float>(std::sin(a0));
-      const float ox1 = static_cast<float>(std::cos(a1)), oy1 = static_cast<float>(std::sin(a1));
-      const float ro = static_cast<float>(outer), ri = static_cast<float>(inner);
-      vertices.push_back(Vertex(cx + ro * ox0, cy + ro * oy0, colour));
-      vertices.push_back(Vertex(cx + ro * ox1, cy + ro * oy1, colour));
-      vertices.push_back(Vertex(cx + ri * ox0, cy + ri * oy0, colour));
-      if (inner > 0) {
-        vertices.push_back(Vertex(cx + ri * ox0, cy + ri * oy0, colour));
-        vertices.push_back(Vertex(cx + ro * ox1, cy + ro * oy1, colour));
-        vertices.push_back(Vertex(cx + ri * ox1, cy + ri * oy1, colour));
-      }
+      vertices.push_back(Vertex(cx, cy, colour));
+      vertices.push_back(Vertex(cx + r * static_cast<float>(std::cos(a0)),
+                                cy + r * static_cast<float>(std::sin(a0)), colour));
+      vertices.push_back(Vertex(cx + r * static_cast<float>(std::cos(a1)),
+                                cy + r * static_cast<float>(std::sin(a1)), colour));
     }
     Triangles(vertices);
   }
@@ -113,12 +108,7 @@ void Canvas::Clear(Colour colour) {
 }
 
 void Canvas::FillCircle(Vec2 centre, double radius, Colour colour) {
-  m_impl->Ring(centre, radius * m_impl->scale, 0.0, colour);
-}
-
-void Canvas::StrokeCircle(Vec2 centre, double radius, double width, Colour colour) {
-  const double s = m_impl->scale;
-  m_impl->Ring(centre, (radius + width / 2) * s, std::max(0.0, radius - width / 2) * s, colour);
+  m_impl->Disc(centre, radius * m_impl->scale, colour);
 }
 
 void Canvas::Line(Vec2 from, Vec2 to, double width, Colour colour) {
@@ -138,19 +128,6 @@ void Canvas::Polyline(std::span<const Vec2> points, double width, Colour colour)
   if (width > 2.0) {
     for (std::size_t i = 1; i + 1 < points.size(); ++i) FillCircle(points[i], width / 2, colour);
   }
-}
-
-void Canvas::FillRect(Vec2 min, Vec2 max, Colour colour) {
-  const SDL_FRect rect{m_impl->S(min.x), m_impl->S(min.y), m_impl->S(max.x - min.x),
-                       m_impl->S(max.y - min.y)};
-  SDL_SetRenderDrawColor(m_impl->renderer, colour.r, colour.g, colour.b, colour.a);
-  SDL_RenderFillRectF(m_impl->renderer, &rect);
-}
-
-Vec2 Canvas::TextSize(const std::string& text, int pointSize) {
-  int w = 0, h = 0;
-  TTF_SizeUTF8(m_impl->Font(pointSize), text.c_str(), &w, &h);
-  return {static_cast<double>(w) / m_impl->scale, static_cast<double>(h) / m_impl->scale};
 }
 
 void Canvas::Text(const std::string& text, Vec2 anchor, int pointSize, Colour colour,

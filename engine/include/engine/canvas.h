@@ -50,16 +50,12 @@ class Canvas {
 
   void Clear(Colour colour);
   void FillCircle(Vec2 centre, double radius, Colour colour);
-  void StrokeCircle(Vec2 centre, double radius, double width, Colour colour);
   void Line(Vec2 from, Vec2 to, double width, Colour colour);
   /// A joined line through points (round joins).
   void Polyline(std::span<const Vec2> points, double width, Colour colour);
-  void FillRect(Vec2 min, Vec2 max, Colour colour);
   /// Text of pointSize (in output pixels) with its top at anchor.y, aligned on anchor.x.
   void Text(const std::string& text, Vec2 anchor, int pointSize, Colour colour,
             TextAlign align = TextAlign::Left);
-  /// Width and height of text in output pixels.
-  Vec2 TextSize(const std::string& text, int pointSize);
 
   /// What has been drawn, at output size.
   Image Snapshot() const;

@@ -90,8 +90,6 @@ class Simulation {
   /// What the robot's brain will be given on the next tick: its state now and what it senses.
   BrainInput NextBrainInput(engine::Entity robot);
 
-  /// The physics world (for queries and contacts).
-  const engine::PhysicsWorld& World() const { return m_world; }
 
  private:
   Perception Perceive(const RobotState& robot) const;
