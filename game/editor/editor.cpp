@@ -213,18 +213,22 @@ void Editor::LoadScenario(const std::string& path) {
     m_scenario = std::move(loaded);
     m_path = path;
     m_seed = m_scenario.planner.dbug0.seed;
-    m_dirty = false;
-    m_undo.clear();
-    m_redo.clear();
     m_recording.reset();
-    m_selected.reset();
-    m_draftFor.reset();
-    m_viewFitted = false;
-    m_status = "opened " + path;
-    Rebuild(0);
+    StartOver("opened " + path);
   } catch (const engine::InputError& error) {
     m_status = error.what();
   }
+}
+
+void Editor::StartOver(const std::string& status) {
+  m_dirty = false;
+  m_undo.clear();
+  m_redo.clear();
+  m_selected.reset();
+  m_draftFor.reset();
+  m_viewFitted = false;
+  m_status = status;
+  Rebuild(0);
 }
 
 void Editor::OpenRecording(const std::string& path) {
@@ -241,12 +245,7 @@ void Editor::OpenRecording(const std::string& path) {
     m_recording = read.recording;
     m_recordingPath = path;
     m_recordingTime = 0.0;
-    m_undo.clear();
-    m_redo.clear();
-    m_dirty = false;
-    m_viewFitted = false;
-    m_status = "watching " + path;
-    Rebuild(0);
+    StartOver("watching " + path);
   } catch (const engine::InputError& error) {
     m_status = error.what();
   }

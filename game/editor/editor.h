@@ -107,6 +107,8 @@ class Editor {
   void DrawPopups();
   void RememberWidget(const std::string& name);
   void OpenRecording(const std::string& path);
+  /// A fresh start on the document just opened: no history, nothing selected, view refitted.
+  void StartOver(const std::string& status);
   void RecordRun(const std::string& path);
   Snapshot Current() const { return {m_scenario, m_planner, m_seed}; }
 
