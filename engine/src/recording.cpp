@@ -77,6 +77,14 @@ std::vector<std::uint8_t> Preamble(std::uint32_t version) {
   return bytes;
 }
 
+// An unsigned integer stored little-endian at bytes[at]; the caller checked the bounds.
+template <typename T>
+T LittleEndian(std::span<const std::uint8_t> bytes, std::size_t at) {
+  T value = 0;
+  for (std::size_t i = 0; i < sizeof(T); ++i) value |= static_cast<T>(bytes[at + i]) << (8 * i);
+  return value;
+}
+
 // A bounds-checked reader over one block's payload.
 class PayloadReader {
  public:
@@ -86,20 +94,8 @@ class PayloadReader {
     value = m_bytes[m_at++];
     return true;
   }
-  bool U32(std::uint32_t& value) {
-    if (m_at + 4 > m_bytes.size()) return false;
-    value = 0;
-    for (int i = 0; i < 4; ++i) value |= static_cast<std::uint32_t>(m_bytes[m_at + i]) << (8 * i);
-    m_at += 4;
-    return true;
-  }
-  bool U64(std::uint64_t& value) {
-    if (m_at + 8 > m_bytes.size()) return false;
-    value = 0;
-    for (int i = 0; i < 8; ++i) value |= static_cast<std::uint64_t>(m_bytes[m_at + i]) << (8 * i);
-    m_at += 8;
-    return true;
-  }
+  bool U32(std::uint32_t& value) { return Unsigned(value); }
+  bool U64(std::uint64_t& value) { return Unsigned(value); }
   bool String(std::string& text) {
     std::uint32_t length;
     if (!U32(length) || length > m_bytes.size() - m_at) return false;
@@ -119,15 +115,17 @@ class PayloadReader {
   std::size_t Remaining() const { return m_bytes.size() - m_at; }
 
  private:
+  template <typename T>
+  bool Unsigned(T& value) {
+    if (m_at + sizeof(T) > m_bytes.size()) return false;
+    value = LittleEndian<T>(m_bytes, m_at);
+    m_at += sizeof(T);
+    return true;
+  }
+
   std::span<const std::uint8_t> m_bytes;
   std::size_t m_at = 0;
 };
-
-std::uint32_t ReadU32(std::span<const std::uint8_t> bytes, std::size_t at) {
-  std::uint32_t value = 0;
-  for (int i = 0; i < 4; ++i) value |= static_cast<std::uint32_t>(bytes[at + i]) << (8 * i);
-  return value;
-}
 
 }  // namespace
 
@@ -182,7 +180,7 @@ RecordingRead ParseRecording(std::span<const std::uint8_t> bytes, const std::str
     return read;
   }
   Recording& recording = read.recording;
-  recording.version = ReadU32(bytes, 8);
+  recording.version = LittleEndian<std::uint32_t>(bytes, 8);
   if (recording.version > kRecordingVersion) {
     read.problem = InputError(file, 0, 0,
                               "recording format version " + std::to_string(recording.version) +
@@ -211,14 +209,14 @@ RecordingRead ParseRecording(std::span<const std::uint8_t> bytes, const std::str
       return fail(at, "the recording is cut off inside " + block + " after " +
                           std::to_string(recording.RowCount()) + " readable ticks");
     }
-    const std::uint32_t kind = ReadU32(bytes, at);
-    const std::uint32_t length = ReadU32(bytes, at + 4);
+    const std::uint32_t kind = LittleEndian<std::uint32_t>(bytes, at);
+    const std::uint32_t length = LittleEndian<std::uint32_t>(bytes, at + 4);
     if (length > bytes.size() - at - 12) {
       read.truncated = true;
       return fail(at, "the recording is cut off inside " + block + " after " +
                           std::to_string(recording.RowCount()) + " readable ticks");
     }
-    const std::uint32_t stored = ReadU32(bytes, at + 8 + length);
+    const std::uint32_t stored = LittleEndian<std::uint32_t>(bytes, at + 8 + length);
     const auto computed =
         static_cast<std::uint32_t>(crc32(0L, bytes.data() + at, static_cast<uInt>(8 + length)));
     if (stored != computed) return fail(at, block + " is corrupt (checksum mismatch)");

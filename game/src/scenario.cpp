@@ -130,6 +130,17 @@ class MapReader {
     return number;
   }
 
+  // A named choice read by parse (which gives nullopt for an unknown name) into target.
+  template <typename T, typename Parse>
+  void Choice(const std::string& key, T& target, Parse parse, const char* expected) const {
+    const YAML::Node value = Optional(key);
+    if (!value.IsDefined()) return;
+    const std::string text = Text(value, key);
+    const auto parsed = parse(text);
+    if (!parsed) Fail(value, "unknown " + key + " '" + text + "' (expected: " + expected + ")");
+    target = *parsed;
+  }
+
   std::string Text(const YAML::Node& value, const std::string& key) const {
     if (!value.IsScalar()) Fail(value, "'" + key + "' must be a string");
     return value.Scalar();
@@ -285,22 +296,8 @@ void ReadDbug0(const YAML::Node& node, const std::string& file, Dbug0Settings& s
       settings.upper[j] = upper;
     }
   }
-  if (const YAML::Node value = dbug0.Optional("repair"); value.IsDefined()) {
-    const std::string text = dbug0.Text(value, "repair");
-    if (const auto repair = ParseBoundRepair(text)) {
-      settings.de.repair = *repair;
-    } else {
-      dbug0.Fail(value, "unknown repair '" + text + "' (expected: resample, clip)");
-    }
-  }
-  if (const YAML::Node value = dbug0.Optional("prediction"); value.IsDefined()) {
-    const std::string text = dbug0.Text(value, "prediction");
-    if (const auto prediction = ParsePrediction(text)) {
-      settings.prediction = *prediction;
-    } else {
-      dbug0.Fail(value, "unknown prediction '" + text + "' (expected: oracle, constant_velocity)");
-    }
-  }
+  dbug0.Choice("repair", settings.de.repair, ParseBoundRepair, "resample, clip");
+  dbug0.Choice("prediction", settings.prediction, ParsePrediction, "oracle, constant_velocity");
   if (const YAML::Node value = dbug0.Optional("seed"); value.IsDefined()) {
     unsigned long long seed;
     if (!value.IsScalar() || value.Scalar().starts_with('-') ||
@@ -315,14 +312,7 @@ void ReadPlanner(const YAML::Node& node, const std::string& file, Scenario& scen
   MapReader planner(node, file, "planner", {"d_min", "obstacle_distance", "bug0", "dbug0"});
   PlannerSpec& spec = scenario.planner;
   spec.dMin = planner.PositiveOr("d_min", spec.dMin);
-  if (const YAML::Node mode = planner.Optional("obstacle_distance"); mode.IsDefined()) {
-    const std::string text = planner.Text(mode, "obstacle_distance");
-    if (const auto parsed = ParseDistanceMode(text)) {
-      spec.obstacleDistance = *parsed;
-    } else {
-      planner.Fail(mode, "unknown obstacle_distance '" + text + "' (expected: centre, surface)");
-    }
-  }
+  planner.Choice("obstacle_distance", spec.obstacleDistance, ParseDistanceMode, "centre, surface");
   if (const YAML::Node dbug0 = planner.Optional("dbug0"); dbug0.IsDefined()) {
     ReadDbug0(dbug0, file, spec.dbug0);
   }
