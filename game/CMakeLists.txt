@@ -1,5 +1,6 @@
 # The robot side: kinematics, sensing, brains, scenarios, metrics, the CLI and the editor.
 add_library(game STATIC
+  src/agents.cpp
   src/experiment.cpp
   src/generator.cpp
   src/kinematics.cpp
@@ -43,15 +44,27 @@ target_compile_options(game_planners PRIVATE -fno-math-errno)
 # one is its own file and one line here.
 add_library(game_generators STATIC
   src/generators/corridor.cpp
+  src/generators/crowd_crossing.cpp
   src/generators/paper_perturbed.cpp
   src/generators/random_field.cpp
 )
 target_link_libraries(game_generators PUBLIC game)
-# What programs link: the core, every planner and every generator. Nothing names their
+# The agents' behaviours (game/agents.h). Each registers itself: adding one is its own file and
+# one line here.
+add_library(game_agents STATIC
+  src/agents/linear.cpp
+  src/agents/orca_agent.cpp
+  src/agents/social_force.cpp
+)
+target_link_libraries(game_agents PUBLIC game)
+target_compile_options(game_agents PRIVATE -fno-math-errno)
+
+# What programs link: the core, every planner, generator and agent behaviour. Nothing names their
 # symbols, so their archives are linked whole or the linker would drop their registrations.
 add_library(game_all INTERFACE)
 target_link_libraries(game_all INTERFACE game "$<LINK_LIBRARY:WHOLE_ARCHIVE,game_planners>"
-                      "$<LINK_LIBRARY:WHOLE_ARCHIVE,game_generators>")
+                      "$<LINK_LIBRARY:WHOLE_ARCHIVE,game_generators>"
+                      "$<LINK_LIBRARY:WHOLE_ARCHIVE,game_agents>")
 
 # The headless command line: its commands as objects and main, so that a test can build the
 # same program with a planner of its own (tests/CMakeLists.txt).

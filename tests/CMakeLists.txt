@@ -10,6 +10,7 @@ add_executable(dbugsim_tests
   engine/recording_test.cpp
   engine/registry_test.cpp
   engine/tick_loop_test.cpp
+  game/agents_test.cpp
   game/bug0_test.cpp
   game/dbug0_test.cpp
   game/differential_evolution_test.cpp

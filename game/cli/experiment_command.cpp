@@ -1,11 +1,13 @@
 // `dbugsim experiment`.
 #include "experiment_command.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <thread>
 
 #include "engine/file_output.h"
+#include "engine/input_error.h"
 #include "game/experiment.h"
 #include "game/planner.h"
 #include "progress.h"
@@ -15,6 +17,36 @@
 namespace cli {
 
 namespace {
+
+// The scenario files named: a folder stands for its *.yaml files in name order. A folder
+// without any is an error (a wrong path, most likely), as is the same file twice.
+std::vector<std::string> ScenarioFiles(const std::vector<std::string>& named) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  for (const std::string& name : named) {
+    std::error_code error;
+    if (!fs::is_directory(name, error)) {
+      files.push_back(name);
+      continue;
+    }
+    std::vector<std::string> found;
+    for (const auto& entry : fs::directory_iterator(name, error)) {
+      if (entry.path().extension() == ".yaml" && !entry.is_directory()) {
+        found.push_back(entry.path().string());
+      }
+    }
+    if (error) throw engine::InputError(name, 0, 0, "cannot read the folder: " + error.message());
+    if (found.empty()) throw engine::InputError(name, 0, 0, "the folder holds no .yaml files");
+    std::sort(found.begin(), found.end());
+    files.insert(files.end(), found.begin(), found.end());
+  }
+  std::vector<std::string> sorted = files;
+  std::sort(sorted.begin(), sorted.end());
+  if (const auto twice = std::adjacent_find(sorted.begin(), sorted.end()); twice != sorted.end()) {
+    throw UsageError("SCENARIO", *twice + " is named twice");
+  }
+  return files;
+}
 
 int Cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
@@ -31,7 +63,11 @@ CLI::App* AddExperimentCommand(CLI::App& app, ExperimentOptions& options) {
       "experiment",
       "Run every planner many times with seeds seed-base + run index and print tables in the "
       "layout of the paper's Tables II-IV.");
-  command->add_option("SCENARIO", options.scenario, "Scenario file (YAML)")->required();
+  command
+      ->add_option("SCENARIO", options.scenarios,
+                   "Scenario files (YAML), or folders whose *.yaml files are each one (in name "
+                   "order), e.g. the output of `dbugsim generate`")
+      ->required();
   command->add_option("--runs", options.runs, "Runs per planner")->capture_default_str();
   command
       ->add_option("--planners", options.planners,
@@ -68,13 +104,19 @@ int Experiment(const ExperimentOptions& options) {
               << " cores here; using " << Cores() << "\n";
     jobs = Cores();
   }
-  const game::Scenario scenario = LoadWithOverrides(options.scenario, options.settings);
+  const std::vector<std::string> files = ScenarioFiles(options.scenarios);
+  std::vector<game::Scenario> scenes;
+  for (const std::string& file : files) scenes.push_back(LoadWithOverrides(file, options.settings));
+  std::vector<const game::Scenario*> scenePointers;
+  for (const game::Scenario& scene : scenes) scenePointers.push_back(&scene);
   game::ExperimentPlan plan;
   plan.planners = options.planners.empty() ? game::PaperPlanners() : options.planners;
   plan.runs = options.runs;
   plan.seedBase = seedBase;
   plan.jobs = jobs;
-  for (const auto& planner : plan.planners) CheckWork(scenario, planner, options.settings);
+  for (const auto& planner : plan.planners) {
+    for (const game::Scenario& scene : scenes) CheckWork(scene, planner, options.settings);
+  }
   namespace fs = std::filesystem;
   if (options.out) {
     std::error_code error;
@@ -85,18 +127,22 @@ int Experiment(const ExperimentOptions& options) {
     }
   }
 
-  Progress progress("experiment", plan.planners.size() * static_cast<std::size_t>(plan.runs));
+  Progress progress("experiment",
+                    plan.planners.size() * scenes.size() * static_cast<std::size_t>(plan.runs));
   const auto runs = game::RunExperiment(
-      scenario, plan, [&](std::size_t done, std::size_t) { progress.Update(done); });
+      scenePointers, plan, [&](std::size_t done, std::size_t) { progress.Update(done); });
   progress.Done();
 
-  std::cout << ExperimentTables(plan.planners, runs);
+  std::cout << ExperimentTables(plan.planners, runs, scenes.size());
   if (options.out) {
     // Both files or neither: a failed write leaves the earlier pair as it was.
     const fs::path out(*options.out);
     engine::OutputBatch batch;
-    batch.Add(out / "runs.csv", RunsCsv(runs));
-    batch.Add(out / "summary.json", SummaryJson(scenario.name, plan, runs).dump(2) + "\n");
+    batch.Add(out / "runs.csv", RunsCsv(runs, files));
+    batch.Add(out / "summary.json",
+              SummaryJson(scenes.size() == 1 ? std::vector{scenes.front().name} : files, plan, runs)
+                      .dump(2) +
+                  "\n");
     batch.Commit();
   }
   return 0;

@@ -1,4 +1,5 @@
-// `dbugsim experiment`: every planner many times on one scenario, in parallel (spec 5).
+// `dbugsim experiment`: every planner many times on one scenario, or on each of many, in
+// parallel (spec 5).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -12,7 +13,7 @@ namespace cli {
 
 /// What `dbugsim experiment` was asked to do.
 struct ExperimentOptions {
-  std::string scenario;
+  std::vector<std::string> scenarios;  ///< files, and folders standing for their *.yaml
   int runs = 30;
   std::vector<std::string> planners;  ///< empty: the paper's planners
   std::string seedBase = "1";

@@ -89,7 +89,7 @@ int Generate(const GenerateOptions& options) {
   }
   const std::uint64_t seed = ParseSeed("--seed", options.seed);
   const game::GeneratorDescriptor& family = game::GeneratorOf(options.family);
-  game::GeneratorParameters parameters(family.parameters);
+  game::ParameterValues parameters(family.parameters);
   for (const std::string& set : options.sets) {
     const auto equals = set.find('=');
     if (equals == std::string::npos) {

@@ -88,6 +88,9 @@ game::Scenario LoadWithOverrides(const std::string& path, const SettingOverrides
   load.unlimitedWork = overrides.unlimitedWork;
   game::Scenario scenario = game::LoadScenario(path, load);
   ApplyOverrides(overrides, scenario.planner);
+  if (const auto problem = game::OracleProblem(scenario, scenario.planner)) {
+    throw UsageError("--set", *problem);
+  }
   for (const auto& warning : scenario.warnings) std::cerr << warning << "\n";
   return scenario;
 }

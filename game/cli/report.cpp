@@ -210,6 +210,15 @@ game::Statistics ColumnStatistics(const Column& column,
   return game::Summarise(values);
 }
 
+// A text cell of a CSV file: quoted (quotes doubled) when it holds a comma, quote or line break
+// (RFC 4180).
+std::string CsvText(const std::string& text) {
+  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
 std::string Cell(std::optional<double> value, int digits) {
   return value && std::isfinite(*value) ? Fixed(*value, digits) : "-";
 }
@@ -218,7 +227,7 @@ std::string Cell(std::optional<double> value, int digits) {
 
 nlohmann::ordered_json RunJson(const std::string& planner, std::uint64_t seed,
                                const game::RunResult& result) {
-  const game::ExperimentRun run{planner, 0, seed, result};
+  const game::ExperimentRun run{planner, 0, 0, seed, result};
   nlohmann::ordered_json json;
   for (const Column& column : AllColumns()) {
     if (column.optimisingOnly && !game::PlannerOptimises(planner)) continue;
@@ -272,9 +281,9 @@ std::string RunSummary(const std::string& scenarioName, const std::string& plann
 }
 
 std::string ExperimentTables(const std::vector<std::string>& planners,
-                             const std::vector<game::ExperimentRun>& runs) {
+                             const std::vector<game::ExperimentRun>& runs, std::size_t scenes) {
   std::ostringstream out;
-  for (const auto& planner : planners) {
+  for (const auto& planner : scenes == 1 ? planners : std::vector<std::string>{}) {
     const auto selected = RunsOf(planner, runs);
     const auto columns = TableColumns(game::PlannerOptimises(planner));
     out << "### " << planner << " (" << selected.size() << " runs)\n\n| Run |";
@@ -309,7 +318,9 @@ std::string ExperimentTables(const std::vector<std::string>& planners,
     out << "\n";
   }
 
-  out << "### Comparison (mean ± std. over runs)\n\n"
+  out << "### Comparison (mean ± std. over runs";
+  if (scenes > 1) out << ", " << scenes << " scenes";
+  out << ")\n\n"
       << "| Planner | Reached | Collision-free at ticks | Collision-free | Success / collision / "
          "timeout | Path length (m) | Collisions (ticks) | Arrival time (s) | Speed (m/s) | "
          "Execution time (s) |\n"
@@ -332,12 +343,16 @@ std::string ExperimentTables(const std::vector<std::string>& planners,
   return out.str();
 }
 
-std::string RunsCsv(const std::vector<game::ExperimentRun>& runs) {
+std::string RunsCsv(const std::vector<game::ExperimentRun>& runs,
+                    const std::vector<std::string>& scenes) {
   std::ostringstream out;
   const auto& columns = AllColumns();
+  const bool named = scenes.size() > 1;
+  if (named) out << "scenario,";
   for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c].key;
   out << "\n";
   for (const auto& run : runs) {
+    if (named) out << CsvText(scenes[run.scene]) << ",";
     for (std::size_t c = 0; c < columns.size(); ++c) {
       out << (c ? "," : "") << CsvCell(columns[c], run);
     }
@@ -346,12 +361,16 @@ std::string RunsCsv(const std::vector<game::ExperimentRun>& runs) {
   return out.str();
 }
 
-nlohmann::ordered_json SummaryJson(const std::string& scenarioName,
+nlohmann::ordered_json SummaryJson(const std::vector<std::string>& scenarios,
                                    const game::ExperimentPlan& plan,
                                    const std::vector<game::ExperimentRun>& runs) {
   nlohmann::ordered_json json;
-  json["scenario"] = scenarioName;
-  json["runs_per_planner"] = plan.runs;
+  if (scenarios.size() == 1) {
+    json["scenario"] = scenarios.front();
+  } else {
+    json["scenarios"] = scenarios;
+  }
+  json[scenarios.size() == 1 ? "runs_per_planner" : "runs_per_scene"] = plan.runs;
   json["seed_base"] = plan.seedBase;
   json["planners"] = nlohmann::ordered_json::object();
   for (const auto& planner : plan.planners) {

@@ -24,16 +24,20 @@ std::string RunSummary(const std::string& scenarioName, const std::string& plann
                        std::uint64_t seed, const game::RunResult& result);
 
 /// One Markdown table per planner in the layout of the paper's Tables II-IV (a row per run,
-/// then Mean, Std., Max., Min.), then a comparison table.
+/// then Mean, Std., Max., Min.), then a comparison table; over several scenes only the
+/// comparison (a row per run would be thousands).
 std::string ExperimentTables(const std::vector<std::string>& planners,
-                             const std::vector<game::ExperimentRun>& runs);
+                             const std::vector<game::ExperimentRun>& runs, std::size_t scenes = 1);
 
 /// runs.csv: a header row, then a row per planner and run. exec_time_s is the last column so
-/// the rest can be compared between machines and job counts.
-std::string RunsCsv(const std::vector<game::ExperimentRun>& runs);
+/// the rest can be compared between machines and job counts. Over several scenes (files as
+/// given, indexed by ExperimentRun::scene) a first column `scenario` names each run's.
+std::string RunsCsv(const std::vector<game::ExperimentRun>& runs,
+                    const std::vector<std::string>& scenes = {});
 
-/// summary.json: the plan and per planner the statistics of every column.
-nlohmann::ordered_json SummaryJson(const std::string& scenarioName,
+/// summary.json: the plan and per planner the statistics of every column; `scenario` is the
+/// scene's name, or over several scenes `scenarios` lists their files.
+nlohmann::ordered_json SummaryJson(const std::vector<std::string>& scenarios,
                                    const game::ExperimentPlan& plan,
                                    const std::vector<game::ExperimentRun>& runs);
 

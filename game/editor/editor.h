@@ -111,6 +111,7 @@ class Editor {
   void DrawMenu();       // menu_bar.cpp
   void DrawRunPanel();   // run_panel.cpp
   void DrawInspector();  // inspector_panel.cpp
+  void DrawAgentFields(game::Scenario& scenario, bool& changed);
   void DrawPopups();     // dialogs.cpp
 
   void RememberWidget(const std::string& name);

@@ -70,6 +70,63 @@ bool SettingWidget(const game::SettingsBlock& block, const game::SettingSpec& sp
 
 }  // namespace
 
+// An agent's fields; an edit that makes no agent (a linear one's goal on its start) is refused
+// with its reason.
+void Editor::DrawAgentFields(game::Scenario& scenario, bool& changed) {
+  auto number = [&](const char* label, double& value, double lo, double hi) {
+    double edited = value;
+    ImGui::InputDouble(label, &edited, 0.0, 0.0, "%.6g");
+    RememberWidget(label);
+    if (ImGui::IsItemDeactivatedAfterEdit() && std::isfinite(edited)) {
+      value = std::clamp(edited, lo, hi);
+    }
+  };
+  game::ObstacleSpec& obstacle = scenario.obstacles[*m_selected];
+  game::AgentSpec agent = *obstacle.agent;
+  ImGui::Text("%s: %s", scenario.ObstacleName(*m_selected).c_str(), agent.behaviour.c_str());
+  if (ImGui::BeginCombo("behaviour", agent.behaviour.c_str())) {
+    for (const std::string& name : game::AgentBehaviourNames()) {
+      if (ImGui::Selectable(name.c_str(), name == agent.behaviour) && name != agent.behaviour) {
+        agent.behaviour = name;
+        agent.parameters = game::ParameterValues(game::FindAgentBehaviour(name)->parameters);
+      }
+    }
+    ImGui::EndCombo();
+  }
+  RememberWidget("behaviour");
+  number("radius", agent.radius, 1e-6, 1e3);
+  number("preferred speed", agent.preferredSpeed, 1e-6, 1000.0);
+  number("start x", agent.start.x, -1e6, 1e6);
+  number("start y", agent.start.y, -1e6, 1e6);
+  for (const auto& [label, flag] :
+       {std::pair{"sees robot", &agent.seesRobot}, {"loop", &agent.loop}}) {
+    ImGui::Checkbox(label, flag);
+    RememberWidget(label);
+  }
+  for (std::size_t i = 0; i < agent.goals.size(); ++i) {
+    const std::string x = "goal " + std::to_string(i + 1) + " x";
+    const std::string y = "goal " + std::to_string(i + 1) + " y";
+    number(x.c_str(), agent.goals[i].x, -1e6, 1e6);
+    number(y.c_str(), agent.goals[i].y, -1e6, 1e6);
+  }
+  // A new goal a metre on along x from the last.
+  if (ImGui::Button("add goal")) agent.goals.push_back(agent.goals.back() + engine::Vec2{1.0, 0.0});
+  RememberWidget("add goal");
+  ImGui::SameLine();
+  if (ImGui::Button("remove goal") && agent.goals.size() > 1) agent.goals.pop_back();
+  RememberWidget("remove goal");
+  if (agent == *obstacle.agent) return;
+  game::ObstacleSpec rebuilt = game::AgentObstacleSpec(std::move(agent));
+  if (const auto& path = rebuilt.motion.Path()) {
+    if (const std::string problem = game::WaypointProblem(*path); !problem.empty()) {
+      m_status = "not an agent's path: " + problem;
+      return;
+    }
+  }
+  obstacle = std::move(rebuilt);
+  changed = true;
+}
+
 void Editor::DrawInspector() {
   const engine::Vec2 size = m_window->Size();
   ImGui::SetNextWindowPos({static_cast<float>(size.x) - kInspectorWidth, kMenuHeight});
@@ -94,10 +151,15 @@ void Editor::DrawInspector() {
   if (ImGui::CollapsingHeader("Obstacles", ImGuiTreeNodeFlags_DefaultOpen)) {
     const engine::Vec2 at = m_view.centre;
     auto add = [&](game::ShapeSpec description, game::Trajectory motion) {
-      game::ObstacleSpec obstacle{
-          description, std::get<engine::Shape>(game::MakeShape(description)), std::move(motion)};
-      scenario.obstacles.push_back(std::move(obstacle));
-      m_selected = scenario.obstacles.size() - 1;
+      game::ObstacleSpec obstacle{description,
+                                  std::get<engine::Shape>(game::MakeShape(description)),
+                                  std::move(motion),
+                                  {}};
+      // Before the agents, which come after every obstacle (as a saved file reads back).
+      const std::size_t at = scenario.ObstacleCount();
+      scenario.obstacles.insert(scenario.obstacles.begin() + static_cast<std::ptrdiff_t>(at),
+                                std::move(obstacle));
+      m_selected = at;
       changed = true;
     };
     if (ImGui::Button("Add obstacle")) {
@@ -141,7 +203,22 @@ void Editor::DrawInspector() {
       m_draftFor.reset();
       changed = true;
     }
-    if (m_selected && *m_selected < scenario.obstacles.size()) {
+    if (ImGui::Button("Add agent")) {
+      // An ORCA pedestrian walking two metres along x; agents come after every obstacle.
+      game::AgentSpec agent;
+      agent.start = at;
+      agent.goals = {at + engine::Vec2{2.0, 0.0}};
+      agent.behaviour = "orca";
+      agent.parameters = game::ParameterValues(game::FindAgentBehaviour("orca")->parameters);
+      scenario.obstacles.push_back(game::AgentObstacleSpec(std::move(agent)));
+      m_selected = scenario.obstacles.size() - 1;
+      changed = true;
+    }
+    RememberWidget("Add agent");
+    if (m_selected && *m_selected < scenario.obstacles.size() &&
+        scenario.obstacles[*m_selected].agent) {
+      DrawAgentFields(scenario, changed);
+    } else if (m_selected && *m_selected < scenario.obstacles.size()) {
       auto& obstacle = scenario.obstacles[*m_selected];
       // The shape's own numbers; an edit that makes no shape is refused with its reason.
       game::ShapeSpec description = obstacle.description;

@@ -180,7 +180,28 @@ void Editor::CommitDrag() {
       m_dragOffset = {};
       return;
     }
-    obstacle.motion = game::Trajectory(std::move(path));
+    if (obstacle.agent) {
+      // A linear agent's path is its start, then its goals.
+      game::AgentSpec agent = *obstacle.agent;
+      agent.start = path.points.front();
+      agent.goals.assign(path.points.begin() + 1, path.points.end());
+      obstacle = game::AgentObstacleSpec(std::move(agent));
+    } else {
+      obstacle.motion = game::Trajectory(std::move(path));
+    }
+  } else if (target == DragTarget::Obstacle && m_selected &&
+             scenario.obstacles[*m_selected].agent) {
+    // An agent moves its start; its goals stay where they are.
+    auto& obstacle = scenario.obstacles[*m_selected];
+    game::AgentSpec agent = *obstacle.agent;
+    agent.start = agent.start + m_dragOffset;
+    game::ObstacleSpec moved = game::AgentObstacleSpec(std::move(agent));
+    if (const auto& path = moved.motion.Path(); path && !game::WaypointProblem(*path).empty()) {
+      m_status = "cannot move that agent: " + game::WaypointProblem(*path);
+      m_dragOffset = {};
+      return;
+    }
+    obstacle = std::move(moved);
   } else if (target == DragTarget::Obstacle && m_selected) {
     auto& obstacle = scenario.obstacles[*m_selected];
     if (!obstacle.motion.Moves()) {
@@ -308,7 +329,8 @@ void Editor::DrawWorld() {
       pose.y += m_dragOffset.y;
     }
     const engine::Shape& shape = scenario.obstacles[k].shape;
-    const ImU32 colour = Colour(game::palette::kObstacle);
+    const ImU32 colour =
+        Colour(scenario.obstacles[k].agent ? game::palette::kAgent : game::palette::kObstacle);
     if (std::holds_alternative<engine::CircleShape>(shape)) {
       const ImVec2 centre = Im(v.ToScreen(pose.Position()));
       const float radius = static_cast<float>(engine::BoundingRadius(shape)) * ppm;

@@ -9,13 +9,20 @@
 
 namespace game {
 
-std::vector<ExperimentRun> RunExperiment(
-    const Scenario& scenario, const ExperimentPlan& plan,
-    const std::function<void(std::size_t done, std::size_t total)>& progress) {
+std::vector<ExperimentRun> RunExperiment(const Scenario& scenario, const ExperimentPlan& plan,
+                                         const ExperimentProgress& progress) {
+  return RunExperiment(std::vector<const Scenario*>{&scenario}, plan, progress);
+}
+
+std::vector<ExperimentRun> RunExperiment(const std::vector<const Scenario*>& scenes,
+                                         const ExperimentPlan& plan,
+                                         const ExperimentProgress& progress) {
   std::vector<ExperimentRun> runs;
   for (const auto& planner : plan.planners) {
-    for (int i = 0; i < plan.runs; ++i) {
-      runs.push_back({planner, i, plan.seedBase + static_cast<std::uint64_t>(i), {}});
+    for (std::size_t scene = 0; scene < scenes.size(); ++scene) {
+      for (int i = 0; i < plan.runs; ++i) {
+        runs.push_back({planner, scene, i, plan.seedBase + static_cast<std::uint64_t>(i), {}});
+      }
     }
   }
 
@@ -26,7 +33,7 @@ std::vector<ExperimentRun> RunExperiment(
     // Runs only read the shared scenario: each Simulation compiles its own copy of the
     // expressions (whose parsers keep evaluation state) from their text.
     for (std::size_t job = next++; job < runs.size(); job = next++) {
-      runs[job].result = RunScenario(scenario, runs[job].planner, runs[job].seed);
+      runs[job].result = RunScenario(*scenes[runs[job].scene], runs[job].planner, runs[job].seed);
       if (progress) {
         const std::lock_guard lock(progressMutex);
         progress(++done, runs.size());

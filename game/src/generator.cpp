@@ -16,50 +16,7 @@ std::vector<std::unique_ptr<GeneratorDescriptor>>& Registry() {
   return registry;
 }
 
-const SettingSpec* Find(const std::vector<SettingSpec>& table, std::string_view key) {
-  for (const SettingSpec& spec : table) {
-    if (spec.key == key) return &spec;
-  }
-  return nullptr;
-}
-
 }  // namespace
-
-GeneratorParameters::GeneratorParameters(const std::vector<SettingSpec>& table) : m_table(&table) {
-  for (const SettingSpec& spec : table) m_values.emplace(spec.key, spec.defaultValue);
-}
-
-double GeneratorParameters::Real(std::string_view key) const {
-  return std::get<double>(m_values.find(key)->second);
-}
-
-std::int64_t GeneratorParameters::Integer(std::string_view key) const {
-  return std::get<std::int64_t>(m_values.find(key)->second);
-}
-
-std::optional<std::string> GeneratorParameters::Set(std::string_view key, std::string_view text) {
-  const SettingSpec* spec = Find(*m_table, key);
-  if (spec == nullptr) {
-    std::string known;
-    for (const SettingSpec& s : *m_table) known += (known.empty() ? "" : ", ") + s.key;
-    return "unknown parameter '" + std::string(key) + "' (this family has: " + known + ")";
-  }
-  auto parsed = ParseSetting(*spec, text);
-  if (const auto* problem = std::get_if<std::string>(&parsed)) return *problem;
-  const SettingValue value = std::get<SettingValue>(parsed);
-  if (auto problem = CheckSetting(*spec, value)) return problem;
-  m_values[spec->key] = value;
-  return std::nullopt;
-}
-
-std::string GeneratorParameters::Describe() const {
-  std::string text;
-  for (const SettingSpec& spec : *m_table) {
-    text += (text.empty() ? "" : " ") + spec.key + "=" +
-            FormatSetting(spec, m_values.find(spec.key)->second);
-  }
-  return text;
-}
 
 bool RegisterGenerator(GeneratorDescriptor descriptor) {
   for (const auto& known : Registry()) {

@@ -383,12 +383,14 @@ void ReadObstacles(const YAML::Node& list, const MapReader& top, const LoadOptio
         at = {pose.Coordinate(pose.Required("x"), "x"), pose.Coordinate(pose.Required("y"), "y"),
               engine::WrapAngle(pose.CoordinateOr("theta", 0.0))};
       }
-      scenario.obstacles.push_back({description, std::move(shape), Trajectory(at)});
+      scenario.obstacles.push_back({description, std::move(shape), Trajectory(at), {}});
       continue;
     }
     if (motionNode.IsMap() && motionNode["waypoints"].IsDefined()) {
-      scenario.obstacles.push_back(
-          {description, std::move(shape), Trajectory(ReadWaypoints(motionNode, top.File(), what))});
+      scenario.obstacles.push_back({description,
+                                    std::move(shape),
+                                    Trajectory(ReadWaypoints(motionNode, top.File(), what)),
+                                    {}});
       continue;
     }
     const MapReader motion(motionNode, top.File(), what + " motion", {"x", "y", "theta"});
@@ -401,8 +403,10 @@ void ReadObstacles(const YAML::Node& list, const MapReader& top, const LoadOptio
     if (auto warning = SpeedWarning(xs, ys, scenario.dt, what, top.File(), PlaceOf(motionNode))) {
       scenario.warnings.push_back(std::move(*warning));
     }
-    scenario.obstacles.push_back(
-        {description, std::move(shape), Trajectory(std::move(x), std::move(y), std::move(theta))});
+    scenario.obstacles.push_back({description,
+                                  std::move(shape),
+                                  Trajectory(std::move(x), std::move(y), std::move(theta)),
+                                  {}});
   }
 }
 
@@ -493,6 +497,85 @@ void ReadSettingsMap(const YAML::Node& node, const std::string& file, const Sett
   }
 }
 
+// The agents (`agents:`), appended to the obstacles.
+void ReadAgents(const YAML::Node& list, const MapReader& top, Scenario& scenario) {
+  if (!list.IsSequence()) top.Fail(list, "'agents' must be a list");
+  const std::size_t total = scenario.obstacles.size() + list.size();
+  if (total > kMaxObstacles) {
+    top.Fail(list, std::to_string(total) + " obstacles and agents; the limit is " +
+                       std::to_string(kMaxObstacles));
+  }
+  if (total * (scenario.DurationTicks() + 1) > kMaxObstacleTicks) {
+    top.Fail(list, std::to_string(total) + " obstacles and agents over " +
+                       std::to_string(scenario.DurationTicks()) +
+                       " ticks is more than this dbugsim simulates (" +
+                       std::to_string(kMaxObstacleTicks) + " obstacle-ticks)");
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string what = "agent " + std::to_string(i + 1);
+    const MapReader reader(list[i], top.File(), what,
+                           {"start", "goal", "goals", "loop", "radius", "preferred_speed",
+                            "behaviour", "sees_robot", "parameters"});
+    AgentSpec agent;
+    agent.start = ReadPoint(reader, reader.Required("start"), "start");
+    const YAML::Node goal = reader.Optional("goal"), goals = reader.Optional("goals");
+    if (goal.IsDefined() == goals.IsDefined()) {
+      reader.Fail(goal.IsDefined() ? goals : list[i],
+                  what + " needs either 'goal' [x, y] or 'goals' (a list of [x, y]), not both");
+    }
+    if (goal.IsDefined()) {
+      agent.goals = {ReadPoint(reader, goal, "goal")};
+    } else {
+      agent.goals = ReadPoints(reader, goals, "goals");
+      if (agent.goals.empty()) reader.Fail(goals, "'goals' must hold at least one point");
+    }
+    if (const YAML::Node loop = reader.Optional("loop"); loop.IsDefined()) {
+      agent.loop = reader.Boolean(loop, "loop");
+    }
+    agent.radius = reader.SizeOr("radius", agent.radius);
+    if (const YAML::Node speed = reader.Optional("preferred_speed"); speed.IsDefined()) {
+      agent.preferredSpeed = reader.AtMost(
+          speed, "preferred_speed", reader.Positive(speed, "preferred_speed"), kMaxWaypointSpeed);
+    }
+    agent.behaviour = "orca";
+    if (const YAML::Node behaviour = reader.Optional("behaviour"); behaviour.IsDefined()) {
+      agent.behaviour = reader.Choice(behaviour, "behaviour", AgentBehaviourNames());
+    }
+    if (const YAML::Node sees = reader.Optional("sees_robot"); sees.IsDefined()) {
+      agent.seesRobot = reader.Boolean(sees, "sees_robot");
+    }
+    const AgentBehaviourDescriptor& behaviour = *FindAgentBehaviour(agent.behaviour);
+    agent.parameters = ParameterValues(behaviour.parameters);
+    if (const YAML::Node parameters = reader.Optional("parameters"); parameters.IsDefined()) {
+      std::vector<std::string> keys;
+      for (const SettingSpec& spec : behaviour.parameters) keys.push_back(spec.key);
+      if (keys.empty() && parameters.IsMap() && parameters.size() > 0) {
+        reader.Fail(parameters, what + ": behaviour '" + agent.behaviour + "' has no parameters");
+      }
+      const MapReader values(parameters, top.File(), what + "'s " + agent.behaviour + " parameters",
+                             keys);
+      for (const auto& entry : parameters) {
+        const std::string key = entry.first.Scalar();
+        const SettingSpec& spec = *agent.parameters.Spec(key);
+        agent.parameters.SetValue(key, ReadSetting(values, entry.second, spec, key));
+      }
+    }
+    // A linear agent's path is its start and goals: two in a row the same make no leg.
+    if (!AgentReacts(agent)) {
+      for (std::size_t g = 0; g < agent.goals.size(); ++g) {
+        const engine::Vec2 from = g == 0 ? agent.start : agent.goals[g - 1];
+        if (agent.goals[g] == from) {
+          reader.Fail(goal.IsDefined() ? goal : goals[g],
+                      what + " (linear) has goal " + std::to_string(g + 1) + " where " +
+                          (g == 0 ? "it starts" : "goal " + std::to_string(g) + " is"));
+        }
+      }
+    }
+    ObstacleSpec obstacle = AgentObstacleSpec(agent);
+    scenario.obstacles.push_back(std::move(obstacle));
+  }
+}
+
 }  // namespace
 
 std::variant<engine::Shape, std::string> MakeShape(const ShapeSpec& spec) {
@@ -506,6 +589,54 @@ std::variant<engine::Shape, std::string> MakeShape(const ShapeSpec& spec) {
   auto polygon = engine::MakePolygon(std::get<PolygonSpec>(spec).points);
   if (auto* problem = std::get_if<std::string>(&polygon)) return std::move(*problem);
   return std::get<engine::PolygonShape>(std::move(polygon));
+}
+
+ObstacleSpec AgentObstacleSpec(AgentSpec agent) {
+  const CircleSpec circle{agent.radius};
+  if (AgentReacts(agent)) {
+    Trajectory standing(engine::Pose2{agent.start.x, agent.start.y, 0.0});
+    return {circle, engine::CircleShape{agent.radius}, std::move(standing), std::move(agent)};
+  }
+  WaypointPath path;
+  path.points.push_back(agent.start);
+  path.points.insert(path.points.end(), agent.goals.begin(), agent.goals.end());
+  path.speed = agent.preferredSpeed;
+  // Once through its goals, or round them and back to the start for ever.
+  if (agent.loop) path.mode = WaypointPath::Mode::Loop;
+  return {circle, engine::CircleShape{agent.radius}, Trajectory(std::move(path)), std::move(agent)};
+}
+
+std::size_t Scenario::ObstacleCount() const {
+  return static_cast<std::size_t>(
+      std::find_if(obstacles.begin(), obstacles.end(),
+                   [](const ObstacleSpec& obstacle) { return obstacle.agent.has_value(); }) -
+      obstacles.begin());
+}
+
+std::string Scenario::ObstacleName(std::size_t k) const {
+  const std::size_t first = ObstacleCount();
+  return k < first ? "obstacle " + std::to_string(k + 1) : "agent " + std::to_string(k - first + 1);
+}
+
+std::optional<std::string> OracleProblem(const Scenario& scenario, const PlannerSettings& planner) {
+  std::optional<std::size_t> reacting;
+  for (std::size_t k = 0; k < scenario.obstacles.size() && !reacting; ++k) {
+    if (scenario.obstacles[k].Reacts()) reacting = k;
+  }
+  if (!reacting) return std::nullopt;
+  for (const SettingsBlock* block : SettingsBlocks()) {
+    for (const SettingSpec& spec : block->settings) {
+      if (spec.key != "prediction") continue;
+      const std::string key = block->path + "." + spec.key;
+      if (planner.Choice(key) != "oracle") continue;
+      const ObstacleSpec& agent = scenario.obstacles[*reacting];
+      return key + " is 'oracle', but " + scenario.ObstacleName(*reacting) + " (" +
+             agent.agent->behaviour +
+             ") decides where it goes as it goes, so no script foretells it; use "
+             "constant_velocity";
+    }
+  }
+  return std::nullopt;
 }
 
 std::uint64_t Scenario::DurationTicks() const {
@@ -539,9 +670,9 @@ Scenario ParseScenario(const std::string& text, const std::string& path,
   Scenario scenario;
   scenario.path = path;
   scenario.sourceText = text;
-  MapReader top(
-      root, path, "the scenario",
-      {"name", "dt", "duration", "robot", "goal", "obstacles", "map", "episode", "planner"});
+  MapReader top(root, path, "the scenario",
+                {"name", "dt", "duration", "robot", "goal", "obstacles", "agents", "map", "episode",
+                 "planner"});
   const YAML::Node name = top.Required("name");
   scenario.name = top.Text(name, "name");
   if (scenario.name.empty()) top.Fail(name, "'name' must not be empty");
@@ -566,6 +697,9 @@ Scenario ParseScenario(const std::string& text, const std::string& path,
   ReadRobot(top.Required("robot"), path, scenario);
   ReadGoal(top.Required("goal"), path, scenario);
   ReadObstacles(top.Required("obstacles"), top, options, scenario);
+  if (const YAML::Node agents = top.Optional("agents"); agents.IsDefined()) {
+    ReadAgents(agents, top, scenario);
+  }
   if (const YAML::Node map = top.Optional("map"); map.IsDefined()) ReadMap(map, path, scenario);
   // A robot that starts inside something that never moves can only be stuck.
   for (std::size_t k = 0; k < scenario.obstacles.size(); ++k) {
@@ -587,8 +721,35 @@ Scenario ParseScenario(const std::string& text, const std::string& path,
     const Place place = PlaceOf(top.Required("robot")["start"]);
     throw InputError(path, place.line, place.column, "the robot starts inside the map's walls");
   }
+  // Where agents decide as they go, planners extrapolate what they observe unless told
+  // otherwise, and may not be told to read scripts that do not exist.
+  const bool reacting = std::any_of(scenario.obstacles.begin(), scenario.obstacles.end(),
+                                    [](const ObstacleSpec& obstacle) { return obstacle.Reacts(); });
+  if (reacting) {
+    for (const SettingsBlock* block : SettingsBlocks()) {
+      for (const SettingSpec& spec : block->settings) {
+        if (spec.key == "prediction") {
+          scenario.planner.Set(block->path + "." + spec.key, std::string("constant_velocity"));
+        }
+      }
+    }
+  }
   if (const YAML::Node planner = top.Optional("planner"); planner.IsDefined()) {
     ReadSettingsMap(planner, path, FindSettingsBlock("planner"), "planner", "", scenario.planner);
+    if (const auto problem = OracleProblem(scenario, scenario.planner)) {
+      // At the setting that says oracle: planner.dbug0.prediction is under planner: dbug0:.
+      const std::string key = problem->substr(0, problem->find(' '));
+      YAML::Node node = planner;
+      std::size_t from = std::string("planner.").size();
+      while (from <= key.size()) {
+        const std::size_t dot = std::min(key.find('.', from), key.size());
+        // reset, not =, which would assign into the tree.
+        node.reset(static_cast<const YAML::Node&>(node)[key.substr(from, dot - from)]);
+        from = dot + 1;
+      }
+      const Place place = PlaceOf(node);
+      throw InputError(path, place.line, place.column, *problem);
+    }
   }
   return scenario;
 }

@@ -117,6 +117,36 @@ void WriteSetting(YAML::Emitter& out, const SettingSpec& spec, const SettingValu
   }
 }
 
+// An agent on one line, its parameters only where they differ from their defaults.
+void WriteAgent(YAML::Emitter& out, const AgentSpec& agent) {
+  out << YAML::Flow << YAML::BeginMap;
+  Point(out, "start", agent.start);
+  if (agent.goals.size() == 1) {
+    Point(out, "goal", agent.goals.front());
+  } else {
+    out << YAML::Key << "goals" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (const engine::Vec2 p : agent.goals) {
+      out << YAML::Flow << YAML::BeginSeq << Number(p.x) << Number(p.y) << YAML::EndSeq;
+    }
+    out << YAML::EndSeq;
+  }
+  if (agent.loop) out << YAML::Key << "loop" << YAML::Value << true;
+  Pair(out, "radius", agent.radius);
+  Pair(out, "preferred_speed", agent.preferredSpeed);
+  out << YAML::Key << "behaviour" << YAML::Value << agent.behaviour;
+  out << YAML::Key << "sees_robot" << YAML::Value << agent.seesRobot;
+  bool any = false;
+  for (const SettingSpec& spec : agent.parameters.Table()) {
+    if (agent.parameters.Value(spec.key) == spec.defaultValue) continue;
+    if (!any) out << YAML::Key << "parameters" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    any = true;
+    out << YAML::Key << spec.key << YAML::Value;
+    WriteSetting(out, spec, agent.parameters.Value(spec.key));
+  }
+  if (any) out << YAML::EndMap;
+  out << YAML::EndMap;
+}
+
 // A mapping of a few values fits on one line; one holding mappings does not.
 void WriteSettings(YAML::Emitter& out, const SettingsNode& node, const PlannerSettings& settings) {
   bool flat = node.children.size() <= 3;
@@ -185,6 +215,7 @@ std::string ScenarioToYaml(const Scenario& s) {
 
   out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
   for (const auto& obstacle : s.obstacles) {
+    if (obstacle.agent) continue;
     out << YAML::Flow << YAML::BeginMap;
     WriteShape(out, obstacle.description);
     const Trajectory& motion = obstacle.motion;
@@ -217,6 +248,14 @@ std::string ScenarioToYaml(const Scenario& s) {
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
+
+  if (s.ObstacleCount() < s.obstacles.size()) {
+    out << YAML::Key << "agents" << YAML::Value << YAML::BeginSeq;
+    for (const auto& obstacle : s.obstacles) {
+      if (obstacle.agent) WriteAgent(out, *obstacle.agent);
+    }
+    out << YAML::EndSeq;
+  }
 
   if (s.map) {
     out << YAML::Key << "map" << YAML::Value << YAML::Flow << YAML::BeginMap;

@@ -114,6 +114,11 @@ void IncludeScripts(const Scenario& scenario, std::uint64_t first, BoxBuilder& b
                   RadiusOf(obstacle.shape));
     }
   }
+  // An agent that reacts has no script: where it is going.
+  for (const auto& obstacle : scenario.obstacles) {
+    if (!obstacle.Reacts()) continue;
+    for (const engine::Vec2 goal : obstacle.agent->goals) box.Include(goal, obstacle.agent->radius);
+  }
 }
 
 }  // namespace
@@ -192,7 +197,9 @@ SceneState RecordedRun::StateAt(double t) const {
   }
   const std::size_t count = scenario.obstacles.size();
   for (std::size_t k = 0; k < count; ++k) {
-    if (row == last && static_cast<double>(row) * scenario.dt < t) {
+    // After the end, what has a script goes on along it; an agent that reacts stays.
+    if (row == last && static_cast<double>(row) * scenario.dt < t &&
+        !scenario.obstacles[k].Reacts()) {
       state.obstacles.push_back(scenario.obstacles[k].motion.PoseAt(t));
     } else {
       state.obstacles.push_back(m_obstacles[row * count + k]);
@@ -295,7 +302,7 @@ PanelMap DrawPanel(engine::Canvas& canvas, engine::Vec2 origin, const Scenario& 
     const engine::Shape& shape = scenario.obstacles[k].shape;
     if (std::holds_alternative<engine::CircleShape>(shape)) {
       canvas.FillCircle(map.ToPixel(state.obstacles[k].Position()), RadiusOf(shape) * ppm,
-                        kObstacle);
+                        scenario.obstacles[k].agent ? kAgent : kObstacle);
       continue;
     }
     for (auto& part : WorldParts(shape, state.obstacles[k])) {

@@ -293,4 +293,62 @@ std::optional<std::string> PlannerSettings::Set(std::string_view fullKey,
   return std::nullopt;
 }
 
+ParameterValues::ParameterValues() {
+  static const std::vector<SettingSpec> kEmpty;
+  m_table = &kEmpty;
+}
+
+ParameterValues::ParameterValues(const std::vector<SettingSpec>& table) : m_table(&table) {
+  for (const SettingSpec& spec : table) m_values.emplace(spec.key, spec.defaultValue);
+}
+
+double ParameterValues::Real(std::string_view key) const {
+  return std::get<double>(m_values.find(key)->second);
+}
+
+std::int64_t ParameterValues::Integer(std::string_view key) const {
+  return std::get<std::int64_t>(m_values.find(key)->second);
+}
+
+const SettingSpec* ParameterValues::Spec(std::string_view key) const {
+  for (const SettingSpec& spec : *m_table) {
+    if (spec.key == key) return &spec;
+  }
+  return nullptr;
+}
+
+std::optional<std::string> ParameterValues::Set(std::string_view key, std::string_view text) {
+  const SettingSpec* spec = Spec(key);
+  if (spec == nullptr) {
+    std::string known;
+    for (const SettingSpec& s : *m_table) known += (known.empty() ? "" : ", ") + s.key;
+    return "unknown parameter '" + std::string(key) + "' (known: " + known + ")";
+  }
+  auto parsed = ParseSetting(*spec, text);
+  if (const auto* problem = std::get_if<std::string>(&parsed)) return *problem;
+  return SetValue(key, std::get<SettingValue>(parsed));
+}
+
+std::optional<std::string> ParameterValues::SetValue(std::string_view key,
+                                                     const SettingValue& value) {
+  const SettingSpec* spec = Spec(key);
+  ENGINE_ASSERT(spec != nullptr);
+  if (auto problem = CheckSetting(*spec, value)) return problem;
+  m_values.find(key)->second = value;
+  return std::nullopt;
+}
+
+const SettingValue& ParameterValues::Value(std::string_view key) const {
+  return m_values.find(key)->second;
+}
+
+std::string ParameterValues::Describe() const {
+  std::string text;
+  for (const SettingSpec& spec : *m_table) {
+    text += (text.empty() ? "" : " ") + spec.key + "=" +
+            FormatSetting(spec, m_values.find(spec.key)->second);
+  }
+  return text;
+}
+
 }  // namespace game

@@ -47,9 +47,11 @@ Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
     ObstacleState& state = m_registry.Emplace<ObstacleState>(entity, i, spec.motion);
     state.pose = state.motion.PoseAt(0.0);
     state.previous = state.pose;
+    state.agent = spec.agent;
+    state.reacts = spec.Reacts();
     def.pose = state.pose;
     // What never moves is a static body: Box2D never revisits it.
-    if (!state.motion.Moves()) def.kind = engine::BodyKind::Static;
+    if (!state.motion.Moves() && !state.agent) def.kind = engine::BodyKind::Static;
     def.category = kObstacleCategory;
     def.mask = kRobotCategory;
     def.owner = entity;
@@ -107,6 +109,7 @@ Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
 
   m_loop.AddSystem("sensing", [this](const engine::TickInfo& tick) { Sense(tick); });
   m_loop.AddSystem("brains", [this](const engine::TickInfo& tick) { Decide(tick); });
+  m_loop.AddSystem("agents", [this](const engine::TickInfo& tick) { DecideAgents(tick); });
   m_loop.AddSystem("kinematics", [this](const engine::TickInfo& tick) { Drive(tick); });
   m_loop.AddSystem("trajectories", [this](const engine::TickInfo& tick) { MoveObstacles(tick); });
   m_loop.AddSystem("physics", [this](const engine::TickInfo& tick) { StepPhysics(tick); });
@@ -256,7 +259,80 @@ void Simulation::Drive(const engine::TickInfo& tick) {
   });
 }
 
-void Simulation::MoveObstacles(const engine::TickInfo& tick) { PlaceObstacles(tick.nextTime); }
+// Every agent that reacts decides on the state at t, as the robots do: what it sees of the
+// others is where they are now and the velocity they moved with over the last tick.
+void Simulation::DecideAgents(const engine::TickInfo& tick) {
+  std::vector<AgentNeighbour> agents;    // every reacting agent, in scenario order
+  std::vector<AgentObstacle> obstacles;  // everything else but the robots
+  std::vector<ObstacleState*> deciding;
+  for (const engine::Entity entity : m_obstacles) {
+    ObstacleState& obstacle = m_registry.Get<ObstacleState>(entity);
+    if (obstacle.agent) {
+      // One that does not react is still a pedestrian to the others, one that will not give way.
+      const engine::Vec2 velocity =
+          obstacle.reacts ? obstacle.velocity : m_world.GetVelocity(obstacle.body);
+      agents.push_back(
+          {obstacle.pose.Position(), velocity, obstacle.agent->radius, obstacle.reacts});
+      deciding.push_back(obstacle.reacts ? &obstacle : nullptr);
+    } else {
+      obstacles.push_back(
+          {&m_world.GetShape(obstacle.body), obstacle.pose, m_world.GetVelocity(obstacle.body)});
+    }
+  }
+  if (std::none_of(deciding.begin(), deciding.end(), [](auto* agent) { return agent; })) return;
+  std::vector<AgentNeighbour> robots;
+  for (const engine::Entity entity : m_robots) {
+    const RobotState& robot = m_registry.Get<RobotState>(entity);
+    const double v = robot.finished ? 0.0 : robot.applied.v;
+    robots.push_back({robot.pose.Position(),
+                      v * engine::Vec2{std::cos(robot.pose.theta), std::sin(robot.pose.theta)},
+                      robot.spec.radius, true});
+  }
+  std::vector<AgentNeighbour> neighbours;
+  for (std::size_t i = 0; i < deciding.size(); ++i) {
+    if (deciding[i] == nullptr) continue;
+    ObstacleState& agent = *deciding[i];
+    const AgentSpec& spec = *agent.agent;
+    neighbours.clear();
+    for (std::size_t j = 0; j < agents.size(); ++j) {
+      if (j != i) neighbours.push_back(agents[j]);
+    }
+    if (spec.seesRobot) neighbours.insert(neighbours.end(), robots.begin(), robots.end());
+    AgentInput input;
+    input.spec = &spec;
+    input.position = agent.pose.Position();
+    input.velocity = agent.velocity;
+    input.goal = agent.goal < spec.goals.size() ? spec.goals[agent.goal] : spec.start;
+    input.dt = tick.dt;
+    input.neighbours = neighbours;
+    input.obstacles = obstacles;
+    agent.planned = FindAgentBehaviour(spec.behaviour)->velocity(input);
+  }
+}
+
+void Simulation::MoveAgents(double dt) {
+  m_registry.Each<ObstacleState>([&](engine::Entity, ObstacleState& obstacle) {
+    if (!obstacle.reacts) return;
+    const AgentSpec& spec = *obstacle.agent;
+    obstacle.previous = obstacle.pose;
+    obstacle.velocity = obstacle.planned;
+    const engine::Vec2 at = obstacle.pose.Position() + dt * obstacle.velocity;
+    obstacle.pose = {at.x, at.y, 0.0};
+    m_world.SetPose(obstacle.body, obstacle.pose, obstacle.velocity, 0.0);
+    // On to the next goal; after the last, back to the start if it loops, else stay.
+    const std::size_t stops = spec.goals.size() + (spec.loop ? 1 : 0);
+    const engine::Vec2 goal =
+        obstacle.goal < spec.goals.size() ? spec.goals[obstacle.goal] : spec.start;
+    if (AtGoal(at, goal, spec.radius) && (spec.loop || obstacle.goal + 1 < stops)) {
+      obstacle.goal = (obstacle.goal + 1) % stops;
+    }
+  });
+}
+
+void Simulation::MoveObstacles(const engine::TickInfo& tick) {
+  PlaceObstacles(tick.nextTime);
+  MoveAgents(tick.dt);
+}
 
 void Simulation::StepPhysics(const engine::TickInfo& tick) {
   m_registry.Each<RobotState>(
@@ -375,6 +451,8 @@ const engine::Shape& Simulation::Obstacles::ShapeOf(std::size_t i) const {
 }
 
 engine::Pose2 Simulation::Obstacles::ScriptedPose(std::size_t i, double t) const {
+  // An agent that reacts has no script (OracleProblem keeps oracles from asking): where it is.
+  if (State(i).reacts) return State(i).pose;
   return State(i).motion.PoseAt(t);
 }
 

@@ -137,6 +137,14 @@ class MapReader {
     return number;
   }
 
+  bool Boolean(const YAML::Node& value, const std::string& key) const {
+    bool result;
+    if (!value.IsScalar() || !YAML::convert<bool>::decode(value, result)) {
+      Fail(value, "'" + key + "' must be true or false");
+    }
+    return result;
+  }
+
   std::string Text(const YAML::Node& value, const std::string& key) const {
     if (!value.IsScalar()) Fail(value, "'" + key + "' must be a string");
     return value.Scalar();

@@ -358,6 +358,54 @@ TEST(Cli, GenerateWritesTheSameFilesForTheSameSeedAndNeverReplacesOne) {
       << crossed.err;
 }
 
+// An experiment over a folder of generated scenes: a row per planner, scene and run, each the
+// run that `run` gives for that scene, and an oracle refused where agents react.
+TEST(Cli, ExperimentsRunEverySceneOfAFolderAsRunDoes) {
+  const Scratch scratch("scenes");
+  const std::string scenes = scratch / "scenes";
+  ASSERT_EQ(Dbugsim("generate circle_crossing --count 3 --seed 4 --out '" + scenes + "'").status,
+            0);
+  const Outcome experiment = Dbugsim("experiment '" + scenes +
+                                     "' --runs 2 --planners orca,dbug0 --jobs 2 --out '" +
+                                     (scratch / "out") + "'");
+  ASSERT_EQ(experiment.status, 0) << experiment.err;
+  EXPECT_NE(experiment.out.find("### Comparison (mean ± std. over runs, 3 scenes)"),
+            std::string::npos)
+      << experiment.out;
+  EXPECT_EQ(experiment.out.find("### orca"), std::string::npos);  // no per-run tables
+  std::istringstream csv(Slurp(fs::path(scratch / "out") / "runs.csv"));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line.rfind("scenario,planner,seed,reached,", 0), 0u) << line;
+  std::vector<std::string> rows;
+  while (std::getline(csv, line)) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 2u * 3u * 2u);  // planners x scenes x runs
+  // Row 4 is orca on the second scene with seed 2 (planner, then scene, then run).
+  const std::string second = (fs::path(scenes) / "circle_crossing-0002.yaml").string();
+  EXPECT_EQ(rows[3].rfind(second + ",orca,2,", 0), 0u) << rows[3];
+  const Outcome alone = Dbugsim("run '" + second + "' --planner orca --seed 2 --json");
+  ASSERT_EQ(alone.status, 0) << alone.err;
+  const auto json = nlohmann::json::parse(alone.out);
+  char exact[64];
+  std::snprintf(exact, sizeof exact, "%.17g", json["path_length_m"].get<double>());
+  EXPECT_NE(rows[3].find(std::string(",") + exact + ","), std::string::npos)
+      << rows[3] << " vs " << exact;
+  const auto summary = nlohmann::json::parse(Slurp(fs::path(scratch / "out") / "summary.json"));
+  EXPECT_EQ(summary["scenarios"].size(), 3u);
+  EXPECT_EQ(summary["planners"]["orca"]["runs"], 6);
+  // The humans react: an oracle cannot foresee them, on the command line either.
+  const Outcome oracle = Dbugsim("run '" + second + "' --planner dbug0 --prediction oracle");
+  EXPECT_EQ(oracle.status, 2);
+  EXPECT_NE(oracle.err.find("planner.dbug0.prediction is 'oracle', but agent 1 (orca)"),
+            std::string::npos)
+      << oracle.err;
+  // A folder with no scenes is an error, not an empty experiment.
+  fs::create_directories(fs::path(scratch / "empty"));
+  const Outcome empty = Dbugsim("experiment '" + (scratch / "empty") + "' --runs 1");
+  EXPECT_EQ(empty.status, 2);
+  EXPECT_NE(empty.err.find("the folder holds no .yaml files"), std::string::npos) << empty.err;
+}
+
 // spec 6: the claims a faithful implementation reproduces, on the paper's 30 runs.
 TEST(Cli, PaperExperimentReproducesTheClaimsOfTheAuthors) {
   const fs::path out = fs::temp_directory_path() / ("dbugsim_paper_" + std::to_string(::getpid()));

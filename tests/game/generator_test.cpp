@@ -16,7 +16,7 @@ namespace {
 std::string Scene(const std::string& family, std::uint64_t seed, int index,
                   const std::vector<std::pair<std::string, std::string>>& sets = {}) {
   const game::GeneratorDescriptor& generator = game::GeneratorOf(family);
-  game::GeneratorParameters parameters(generator.parameters);
+  game::ParameterValues parameters(generator.parameters);
   for (const auto& [key, value] : sets) EXPECT_FALSE(parameters.Set(key, value)) << key;
   game::Random random(game::SceneSeed(seed, index));
   return generator.make(parameters, random, index);
@@ -24,7 +24,8 @@ std::string Scene(const std::string& family, std::uint64_t seed, int index,
 
 TEST(Generators, TheSameSeedGivesTheSameSceneAndAnotherSeedAnother) {
   ASSERT_EQ(game::GeneratorNames(),
-            (std::vector<std::string>{"corridor", "paper_perturbed", "random_field"}));
+            (std::vector<std::string>{"circle_crossing", "corridor", "paper_perturbed",
+                                      "random_field", "square_crossing"}));
   for (const std::string& family : game::GeneratorNames()) {
     EXPECT_EQ(Scene(family, 7, 3), Scene(family, 7, 3)) << family;
     EXPECT_NE(Scene(family, 7, 3), Scene(family, 8, 3)) << family;
@@ -46,6 +47,60 @@ TEST(Generators, EverySceneLoadsWithItsRobotStartingClear) {
                                         engine::DistanceMode::Surface),
                   0.0)
             << family << " scene " << i;
+      }
+    }
+  }
+}
+
+// CrowdNav's circle crossing (crowd_sim.py): starts on the circle of 4 m jittered by up to half
+// the preferred speed on each axis, goals straight across, starts and goals kept 2 radii plus
+// the discomfort distance apart; the invisible robot from (0, -4) to (0, 4); 25 s of 0.25 s.
+TEST(Generators, CircleCrossingIsCrowdNavs) {
+  for (int i = 0; i < 25; ++i) {
+    const game::Scenario scene = game::ParseScenario(Scene("circle_crossing", 3, i), "c.yaml");
+    EXPECT_EQ(scene.dt, 0.25);
+    EXPECT_EQ(scene.TickLimit(), 100u);
+    EXPECT_EQ(scene.episode.onCollision, game::EpisodeSpec::OnCollision::End);
+    EXPECT_EQ(scene.robot.start.Position(), (engine::Vec2{0.0, -4.0}));
+    EXPECT_EQ(scene.goal.position, (engine::Vec2{0.0, 4.0}));
+    EXPECT_EQ(scene.robot.radius, 0.3);
+    ASSERT_EQ(scene.obstacles.size(), 5u);
+    std::vector<engine::Vec2> taken{{0.0, -4.0}, {0.0, 4.0}};
+    for (const game::ObstacleSpec& obstacle : scene.obstacles) {
+      ASSERT_TRUE(obstacle.agent);
+      const game::AgentSpec& human = *obstacle.agent;
+      EXPECT_EQ(human.behaviour, "orca");
+      EXPECT_FALSE(human.seesRobot);
+      EXPECT_EQ(human.radius, 0.3);
+      EXPECT_EQ(human.preferredSpeed, 1.0);
+      ASSERT_EQ(human.goals.size(), 1u);
+      EXPECT_EQ(human.goals[0], -1.0 * human.start);
+      // Off the circle by at most the jitter: |x - 4 cos a| <= 0.5 and |y - 4 sin a| <= 0.5
+      // for some a puts the start within 4 +- 0.5 sqrt(2) of the centre.
+      const double r = engine::Length(human.start);
+      EXPECT_LE(std::abs(r - 4.0), 0.5 * std::sqrt(2.0) + 1e-12);
+      for (const engine::Vec2 other : taken) {
+        EXPECT_GE(engine::Distance(human.start, other), 0.3 + 0.3 + 0.2) << "scene " << i;
+      }
+      taken.push_back(human.start);
+      taken.push_back(human.goals[0]);
+    }
+  }
+}
+
+// Square crossing: each human starts in one half of the 10 m square (x of one sign) and walks
+// to a goal in the other.
+TEST(Generators, SquareCrossingCrossesTheSquare) {
+  for (int i = 0; i < 25; ++i) {
+    const game::Scenario scene =
+        game::ParseScenario(Scene("square_crossing", 3, i, {{"humans", "8"}}), "s.yaml");
+    ASSERT_EQ(scene.obstacles.size(), 8u);
+    for (const game::ObstacleSpec& obstacle : scene.obstacles) {
+      const game::AgentSpec& human = *obstacle.agent;
+      EXPECT_LE(human.start.x * human.goals[0].x, 0.0);
+      for (const engine::Vec2 p : {human.start, human.goals[0]}) {
+        EXPECT_LE(std::abs(p.x), 5.0);
+        EXPECT_LE(std::abs(p.y), 5.0);
       }
     }
   }
@@ -135,14 +190,14 @@ TEST(Generators, ADenseLargeFieldStaysWithinWhatAScenarioMayHold) {
       "large.yaml");
   EXPECT_EQ(scenario.obstacles.size(), 500u);  // the cap, below the loader's limit
   // Its worst case is what the command's work budget weighs: cells x 2 x draws.
-  game::GeneratorParameters parameters(game::GeneratorOf("random_field").parameters);
+  game::ParameterValues parameters(game::GeneratorOf("random_field").parameters);
   EXPECT_FALSE(parameters.Set("width", "30"));
   EXPECT_FALSE(parameters.Set("height", "30"));
   EXPECT_DOUBLE_EQ(game::GeneratorOf("random_field").work(parameters), 600.0 * 600.0 * 2 * 2000);
 }
 
 TEST(Generators, ParametersAreCheckedByTheirTables) {
-  game::GeneratorParameters parameters(game::GeneratorOf("corridor").parameters);
+  game::ParameterValues parameters(game::GeneratorOf("corridor").parameters);
   EXPECT_NE(parameters.Set("pedestrians", "-1")->find("pedestrians"), std::string::npos);
   EXPECT_NE(parameters.Set("lanes", "2")->find("unknown parameter 'lanes'"), std::string::npos);
   EXPECT_FALSE(parameters.Set("speed_min", "2"));

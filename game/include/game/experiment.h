@@ -1,4 +1,4 @@
-// Repeated seeded runs of several planners on one scenario (spec 5), in parallel.
+// Repeated seeded runs of several planners on one scenario (spec 5), or on many, in parallel.
 #pragma once
 
 #include <cstdint>
@@ -23,17 +23,25 @@ struct ExperimentPlan {
 /// One run of an experiment.
 struct ExperimentRun {
   std::string planner;
-  int index = 0;  ///< 0-based run index within its planner
+  std::size_t scene = 0;  ///< which of the experiment's scenarios, from 0
+  int index = 0;          ///< 0-based run index within its planner
   std::uint64_t seed = 0;
   RunResult result;
 };
 
+/// Called from worker threads, one at a time, after each run.
+using ExperimentProgress = std::function<void(std::size_t done, std::size_t total)>;
+
 /// Runs the plan on `jobs` threads. Results come in plan order (planner, then run index),
-/// identical for any number of jobs apart from execution times. progress(done, total) is
-/// called from worker threads, one at a time, after each run.
-std::vector<ExperimentRun> RunExperiment(
-    const Scenario& scenario, const ExperimentPlan& plan,
-    const std::function<void(std::size_t done, std::size_t total)>& progress = {});
+/// identical for any number of jobs apart from execution times.
+std::vector<ExperimentRun> RunExperiment(const Scenario& scenario, const ExperimentPlan& plan,
+                                         const ExperimentProgress& progress = {});
+
+/// Runs the plan on every scene (each planner `runs` times on each, seeds seedBase + run
+/// index). Results come in order of planner, then scene, then run index.
+std::vector<ExperimentRun> RunExperiment(const std::vector<const Scenario*>& scenes,
+                                         const ExperimentPlan& plan,
+                                         const ExperimentProgress& progress = {});
 
 /// Mean, sample standard deviation (n - 1), maximum and minimum of some values.
 struct Statistics {

@@ -25,22 +25,6 @@ class GeneratorError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// A family's parameter values: every parameter of its table, defaults first.
-class GeneratorParameters {
- public:
-  explicit GeneratorParameters(const std::vector<SettingSpec>& table);
-  double Real(std::string_view key) const;
-  std::int64_t Integer(std::string_view key) const;
-  /// Sets a parameter from text (`--set KEY=VALUE`), or returns the problem.
-  std::optional<std::string> Set(std::string_view key, std::string_view text);
-  /// KEY=VALUE for every parameter, in the table's order (for the files' first line).
-  std::string Describe() const;
-
- private:
-  const std::vector<SettingSpec>* m_table;
-  std::map<std::string, SettingValue, std::less<>> m_values;
-};
-
 /// One family of scenes.
 struct GeneratorDescriptor {
   std::string name;
@@ -48,10 +32,10 @@ struct GeneratorDescriptor {
   std::vector<SettingSpec> parameters;
   /// The YAML of scene `index` (0-based; numbers in it by engine::ShortestDecimal), its randomness
   /// all from random. It must load. Throws GeneratorError for parameters that do not go together.
-  std::function<std::string(const GeneratorParameters&, Random& random, int index)> make;
+  std::function<std::string(const ParameterValues&, Random& random, int index)> make;
   /// The most work one scene can take, in elementary steps (grid cells visited, say); empty
   /// for a family whose scenes are cheap whatever the parameters.
-  std::function<double(const GeneratorParameters&)> work = {};
+  std::function<double(const ParameterValues&)> work = {};
 };
 
 /// The most work a `generate` may take without --no-work-budget: some hours of one core.

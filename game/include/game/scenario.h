@@ -12,6 +12,7 @@
 
 #include "engine/geometry.h"
 #include "engine/math.h"
+#include "game/agents.h"
 #include "game/kinematics.h"
 #include "game/map_file.h"
 #include "game/settings.h"
@@ -94,12 +95,22 @@ using ShapeSpec = std::variant<CircleSpec, BoxSpec, PolygonSpec, WallSpec>;
 std::variant<engine::Shape, std::string> MakeShape(const ShapeSpec& spec);
 
 /// One obstacle: its shape in its own frame, and where that frame is over time (scripted, or
-/// standing still).
+/// standing still). An agent (`agents:`) is an obstacle too, a circle of its radius: one that
+/// reacts stands at its start in `motion` and walks by its behaviour in a run; one that does
+/// not follows its goals as a waypoint path.
 struct ObstacleSpec {
   ShapeSpec description;
   engine::Shape shape;  ///< MakeShape(description)
   Trajectory motion;
+  std::optional<AgentSpec> agent;
+
+  /// True for an agent that decides its own velocity: no script says where it will be.
+  bool Reacts() const { return agent && AgentReacts(*agent); }
 };
+
+/// The obstacle an agent is (agent.start, its goals, radius and behaviour): a circle, with the
+/// motion ObstacleSpec describes.
+ObstacleSpec AgentObstacleSpec(AgentSpec agent);
 
 /// A map of the static world (`map:`), loaded with the scenario.
 struct MapSpec {
@@ -133,6 +144,7 @@ struct Scenario {
   double duration = 15.0;
   RobotSpec robot;
   GoalSpec goal;
+  /// The `obstacles:` in order, then the `agents:` in order (every agent after every obstacle).
   std::vector<ObstacleSpec> obstacles;
   std::optional<MapSpec> map;
   EpisodeSpec episode;
@@ -141,11 +153,21 @@ struct Scenario {
   /// One line each (`file:line:col: warning: ...`): things that load but look like mistakes.
   std::vector<std::string> warnings;
 
+  /// How many of the obstacles are `obstacles:` (the rest are agents).
+  std::size_t ObstacleCount() const;
+  /// "obstacle 3" or "agent 2": obstacles[k] as the file numbers it.
+  std::string ObstacleName(std::size_t k) const;
+
   /// Number of ticks the scripts are defined over: duration / dt, rounded to the nearest tick.
   std::uint64_t DurationTicks() const;
   /// Number of ticks in a full run: the episode's time limit (default the duration) / dt.
   std::uint64_t TickLimit() const;
 };
+
+/// The problem with predicting this scenario's obstacles by the given planner settings: a
+/// `prediction: oracle` with an agent that reacts, which no script foretells. Names the setting
+/// and the agent; nullopt if there is none.
+std::optional<std::string> OracleProblem(const Scenario& scenario, const PlannerSettings& planner);
 
 /// How a scenario is loaded.
 struct LoadOptions {

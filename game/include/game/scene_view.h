@@ -1,5 +1,6 @@
 // Pictures of runs in the style of the paper's Figures 2-4: the plane in metres with labelled
-// axes, obstacles red, goal green, robot black, the start of the path blue, the path so far.
+// axes, obstacles red, agents orange, goal green, robot black, the start of the path blue, the path
+// so far.
 #pragma once
 
 #include <span>
@@ -16,6 +17,7 @@ namespace game {
 namespace palette {
 inline constexpr engine::Colour kBackground{255, 255, 255};
 inline constexpr engine::Colour kObstacle{214, 39, 40};
+inline constexpr engine::Colour kAgent{255, 127, 14};      ///< a pedestrian (`agents:`)
 inline constexpr engine::Colour kWall{90, 90, 90};         ///< a map's occupied cells
 inline constexpr engine::Colour kBeam{120, 170, 255};      ///< a lidar beam to its hit
 inline constexpr engine::Colour kBeamMiss{215, 230, 255};  ///< a beam that met nothing
@@ -72,8 +74,9 @@ struct SceneState {
 };
 
 /// A recorded run read once for drawing: the robot's path and the obstacles' positions, row by
-/// row. After the recording ends the robot stays where it stopped and the obstacles go on along
-/// their scripts. Throws engine::InputError naming file if the recording lacks a field it needs.
+/// row. After the recording ends the robot stays where it stopped, the obstacles go on along
+/// their scripts and agents that react stay where they were last. Throws engine::InputError naming
+/// file if the recording lacks a field it needs.
 class RecordedRun {
  public:
   RecordedRun(const engine::Recording& recording, const Scenario& scenario,

@@ -115,4 +115,31 @@ class PlannerSettings {
   std::map<std::string, SettingValue, std::less<>> m_values;
 };
 
+/// The values of one table of settings that is not the planner section's (a generator family's
+/// parameters, an agent behaviour's): every setting of the table, defaults first.
+class ParameterValues {
+ public:
+  /// The values of an empty table.
+  ParameterValues();
+  explicit ParameterValues(const std::vector<SettingSpec>& table);
+  double Real(std::string_view key) const;
+  std::int64_t Integer(std::string_view key) const;
+  const SettingValue& Value(std::string_view key) const;
+  /// The spec of a key, or nullptr if the table has none.
+  const SettingSpec* Spec(std::string_view key) const;
+  const std::vector<SettingSpec>& Table() const { return *m_table; }
+  /// Sets a value from text (`--set KEY=VALUE`), or returns the problem.
+  std::optional<std::string> Set(std::string_view key, std::string_view text);
+  /// Sets a value of a key the table has, or returns its problem (CheckSetting).
+  std::optional<std::string> SetValue(std::string_view key, const SettingValue& value);
+  /// KEY=VALUE for every parameter, in the table's order (for the files' first line).
+  std::string Describe() const;
+
+  friend bool operator==(const ParameterValues&, const ParameterValues&) = default;
+
+ private:
+  const std::vector<SettingSpec>* m_table;
+  std::map<std::string, SettingValue, std::less<>> m_values;
+};
+
 }  // namespace game

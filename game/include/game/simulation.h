@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "engine/entity.h"
@@ -54,13 +55,21 @@ struct ObstacleState {
   engine::Pose2 previous;  ///< the pose at the start of the last tick
   engine::BodyId body;
   bool map = false;  ///< the scenario's map (after its obstacles, index obstacles.size())
+  /// An agent: what it is; if it reacts, the goal it walks to now (an index into its goals,
+  /// then its start when it loops) and the velocity it decided for the coming tick.
+  std::optional<AgentSpec> agent;
+  bool reacts = false;
+  std::size_t goal = 0;
+  engine::Vec2 velocity;  ///< over the last tick
+  engine::Vec2 planned;
 };
 
-/// Runs a scenario tick by tick. Systems, in order (spec 1, 2):
-/// sensing -> brains -> kinematics -> trajectories -> physics -> contacts -> swept -> metrics.
-/// A tick takes the world from the state at t to the state at t + dt: robots sense and decide
-/// on the state at t, then robots and obstacles move to t + dt together and contacts, metrics
-/// and goal checks are made on that new state; the swept check looks at every moment between.
+/// Runs a scenario tick by tick. Systems, in order (spec 1, 2): sensing -> brains -> agents ->
+/// kinematics -> trajectories -> physics -> contacts -> swept -> metrics.
+/// A tick takes the world from the state at t to the state at t + dt: robots and agents sense
+/// and decide on the state at t, then robots, agents and obstacles move to t + dt together and
+/// contacts, metrics and goal checks are made on that new state; the swept check looks at every
+/// moment between.
 class Simulation {
  public:
   /// Builds the world at t = 0 with the scenario's obstacles and the given robots.
@@ -113,6 +122,7 @@ class Simulation {
   BrainInput InputFor(const RobotState& robot) const;
   void Sense(const engine::TickInfo& tick);
   void Decide(const engine::TickInfo& tick);
+  void DecideAgents(const engine::TickInfo& tick);
   void Drive(const engine::TickInfo& tick);
   void MoveObstacles(const engine::TickInfo& tick);
   void StepPhysics(const engine::TickInfo& tick);
@@ -120,6 +130,7 @@ class Simulation {
   void CheckSwept(const engine::TickInfo& tick);
   void Measure(std::uint64_t state, double stateTime);
   void PlaceObstacles(double t);
+  void MoveAgents(double dt);
   void Scan(RobotState& robot);
 
   // What brains may know of the obstacles, over this simulation's own state.

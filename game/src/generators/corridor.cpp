@@ -10,7 +10,7 @@
 namespace game {
 namespace {
 
-std::string Make(const GeneratorParameters& parameters, Random& random, int index) {
+std::string Make(const ParameterValues& parameters, Random& random, int index) {
   const double length = parameters.Real("length"), width = parameters.Real("width");
   const double radius = parameters.Real("radius");
   const double slow = parameters.Real("speed_min"), fast = parameters.Real("speed_max");

@@ -34,7 +34,7 @@ std::string Expression(const Term& term, double scale, double phase) {
          engine::ShortestDecimal(term.omega) + "*t + " + engine::ShortestDecimal(phase) + ")";
 }
 
-std::string Make(const GeneratorParameters& parameters, Random& random, int index) {
+std::string Make(const ParameterValues& parameters, Random& random, int index) {
   const double fraction = parameters.Real("fraction");
   std::ostringstream yaml;
   yaml << "name: paper_perturbed-" << index + 1 << "\ndt: 0.03\nduration: 15.0\n"

@@ -120,7 +120,7 @@ std::string Point(engine::Vec2 p) {
   return text;
 }
 
-std::string Make(const GeneratorParameters& parameters, Random& random, int index) {
+std::string Make(const ParameterValues& parameters, Random& random, int index) {
   const double width = parameters.Real("width"), height = parameters.Real("height");
   const double density = parameters.Real("density"), moving = parameters.Real("moving");
   const double speedMax = parameters.Real("speed_max");
@@ -214,7 +214,7 @@ std::string Make(const GeneratorParameters& parameters, Random& random, int inde
      RealSetting("duration", 30.0, 1.0, 300.0, "the scenario's duration, s")},
     Make,
     // Each draw may block cells near it and search the whole grid once.
-    [](const GeneratorParameters& parameters) {
+    [](const ParameterValues& parameters) {
       return parameters.Real("width") / kCell * parameters.Real("height") / kCell * 2.0 * kMaxDraws;
     },
 });

@@ -1,0 +1,75 @@
+// `orca`: each agent runs ORCA (van den Berg et al. 2011) as CrowdNav's humans do (Chen et al.,
+// "Crowd-Robot Interaction", ICRA 2019, with RVO2's parameters there): reciprocal with the
+// agents and robots it sees (each takes half of the avoidance, as RVO2 assumes of every
+// neighbour), all of it for what does not react, and hard lines for polygons and the map.
+#include <algorithm>
+#include <vector>
+
+#include "game/agents.h"
+#include "game/orca.h"
+
+namespace game {
+namespace {
+
+engine::Vec2 Velocity(const AgentInput& input) {
+  const ParameterValues& p = input.spec->parameters;
+  const double horizon = p.Real("time_horizon");
+  const double obstacleHorizon = p.Real("time_horizon_obstacles");
+  const double neighbourDistance = p.Real("neighbour_distance");
+  const auto most = static_cast<std::size_t>(p.Integer("max_neighbours"));
+  const double maxSpeed = input.spec->preferredSpeed;
+  const OrcaBody self{input.position, input.velocity, input.spec->radius + p.Real("safety_space")};
+
+  std::vector<OrcaLine> lines;
+  // RVO2's range for obstacles: what the agent can reach within the obstacle horizon.
+  const double reach = obstacleHorizon * maxSpeed + self.radius;
+  std::vector<OrcaPolygon> polygons;
+  for (const AgentObstacle& obstacle : input.obstacles) {
+    for (engine::ShapePiece& piece :
+         engine::NearbyPieces(self.position, *obstacle.shape, obstacle.pose, reach)) {
+      polygons.push_back({std::move(piece.vertices), obstacle.velocity});
+    }
+  }
+  OrcaPolygonLines(self, polygons, obstacleHorizon, lines);
+  const std::size_t hard = lines.size();
+  for (const AgentObstacle& obstacle : input.obstacles) {
+    const double radius = engine::CoreRadius(*obstacle.shape);
+    if (radius <= 0.0) continue;
+    const double gap = engine::Distance(self.position, obstacle.pose.Position()) - radius;
+    if (gap - self.radius > reach) continue;
+    lines.push_back(OrcaHalfPlane(self, {obstacle.pose.Position(), obstacle.velocity, radius},
+                                  obstacleHorizon, input.dt, 1.0));
+  }
+  // The nearest max_neighbours within neighbour_distance (centre to centre), as RVO2 keeps
+  // them; ties by order, so the choice is deterministic.
+  std::vector<std::pair<double, std::size_t>> near;
+  for (std::size_t k = 0; k < input.neighbours.size(); ++k) {
+    const double distance = engine::Distance(self.position, input.neighbours[k].position);
+    if (distance < neighbourDistance) near.emplace_back(distance, k);
+  }
+  std::sort(near.begin(), near.end());
+  if (near.size() > most) near.resize(most);
+  for (const auto& [distance, k] : near) {
+    const AgentNeighbour& other = input.neighbours[k];
+    lines.push_back(OrcaHalfPlane(self, {other.position, other.velocity, other.radius}, horizon,
+                                  input.dt, other.reacts ? 0.5 : 1.0));
+  }
+  return SolveOrca(lines, maxSpeed, PreferredVelocity(input), hard).velocity;
+}
+
+[[maybe_unused]] const bool kRegistered = RegisterAgentBehaviour({
+    "orca",
+    "ORCA among agents, robots it sees and obstacles (CrowdNav's humans)",
+    {RealSetting("neighbour_distance", 10.0, 0.0, 1e3,
+                 "agents and robots nearer than this (centre to centre) are avoided, m", "", true),
+     IntegerSetting("max_neighbours", 10, 0, 1000, "at most this many of them, the nearest"),
+     RealSetting("time_horizon", 5.0, 0.0, 1e3,
+                 "how far ahead collisions with agents and robots are avoided, s", "", true),
+     RealSetting("time_horizon_obstacles", 5.0, 0.0, 1e3,
+                 "how far ahead collisions with obstacles and the map are avoided, s", "", true),
+     RealSetting("safety_space", 0.0, 0.0, 10.0, "added to the agent's radius when it avoids, m")},
+    Velocity,
+});
+
+}  // namespace
+}  // namespace game
