@@ -16,3 +16,5 @@ sheet() {  # FAMILY PLANNER EVERY [VIEW]
 sheet paper_perturbed dbug0 3
 sheet random_field dwa 10
 sheet corridor orca 10 0,-1.5,12,1.5
+sheet circle_crossing orca 4 -5,-5,5,5
+sheet square_crossing mppi 5 -5.5,-5.5,5.5,5.5

@@ -415,7 +415,17 @@ void Editor::DrawInspector() {
   }
   ImGui::EndDisabled();
   ImGui::End();
-  if (changed) Commit(m_document.Current(), std::move(next));
+  if (!changed) return;
+  // An agent that reacts has no script: an oracle chosen for it is refused, and a scene that
+  // gains one extrapolates instead, as loading it would.
+  if (const auto problem = game::OracleProblem(next.scenario, next.scenario.planner)) {
+    if (game::HasReactingAgents(m_document.Scenario())) {
+      m_settingProblem = *problem;
+      return;
+    }
+    game::ObservedPredictionForAgents(next.scenario);
+  }
+  Commit(m_document.Current(), std::move(next));
 }
 
 }  // namespace editor

@@ -618,6 +618,23 @@ std::string Scenario::ObstacleName(std::size_t k) const {
   return k < first ? "obstacle " + std::to_string(k + 1) : "agent " + std::to_string(k - first + 1);
 }
 
+bool HasReactingAgents(const Scenario& scenario) {
+  return std::any_of(scenario.obstacles.begin(), scenario.obstacles.end(),
+                     [](const ObstacleSpec& obstacle) { return obstacle.Reacts(); });
+}
+
+void ObservedPredictionForAgents(Scenario& scenario) {
+  if (!HasReactingAgents(scenario)) return;
+  for (const SettingsBlock* block : SettingsBlocks()) {
+    for (const SettingSpec& spec : block->settings) {
+      const std::string key = block->path + "." + spec.key;
+      if (spec.key == "prediction" && scenario.planner.Choice(key) == "oracle") {
+        scenario.planner.Set(key, std::string("constant_velocity"));
+      }
+    }
+  }
+}
+
 std::optional<std::string> OracleProblem(const Scenario& scenario, const PlannerSettings& planner) {
   std::optional<std::size_t> reacting;
   for (std::size_t k = 0; k < scenario.obstacles.size() && !reacting; ++k) {
@@ -723,17 +740,7 @@ Scenario ParseScenario(const std::string& text, const std::string& path,
   }
   // Where agents decide as they go, planners extrapolate what they observe unless told
   // otherwise, and may not be told to read scripts that do not exist.
-  const bool reacting = std::any_of(scenario.obstacles.begin(), scenario.obstacles.end(),
-                                    [](const ObstacleSpec& obstacle) { return obstacle.Reacts(); });
-  if (reacting) {
-    for (const SettingsBlock* block : SettingsBlocks()) {
-      for (const SettingSpec& spec : block->settings) {
-        if (spec.key == "prediction") {
-          scenario.planner.Set(block->path + "." + spec.key, std::string("constant_velocity"));
-        }
-      }
-    }
-  }
+  ObservedPredictionForAgents(scenario);
   if (const YAML::Node planner = top.Optional("planner"); planner.IsDefined()) {
     ReadSettingsMap(planner, path, FindSettingsBlock("planner"), "planner", "", scenario.planner);
     if (const auto problem = OracleProblem(scenario, scenario.planner)) {

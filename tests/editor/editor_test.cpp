@@ -366,4 +366,37 @@ TEST_F(EditorTest, AnObstacleFollowsWaypointsThatAreDraggedAddedAndUndone) {
   EXPECT_TRUE(m_editor->Scenario().obstacles[0].motion.Scripted());
 }
 
+TEST_F(EditorTest, AnAgentIsAddedKeptAfterTheObstaclesDraggedEditedAndSaved) {
+  Play("click_widget Add agent\nframes 2\n");
+  ASSERT_EQ(m_editor->Scenario().obstacles.size(), 8u);
+  const game::ObstacleSpec agent = m_editor->Scenario().obstacles[7];
+  ASSERT_TRUE(agent.agent) << m_editor->Status();
+  EXPECT_EQ(agent.agent->behaviour, "orca");
+  // A box added now goes before the agent, where a saved file puts obstacles.
+  Play("click_widget Add box\nframes 2\n");
+  ASSERT_EQ(m_editor->Scenario().obstacles.size(), 9u);
+  EXPECT_FALSE(m_editor->Scenario().obstacles[7].agent);
+  EXPECT_TRUE(m_editor->Scenario().obstacles[8].agent);
+  // The agent dragged 30 pixels right moves its start 30 / ppm metres; its goal stays.
+  const engine::Vec2 at = Screen(agent.agent->start);
+  Play("drag left " + Text(at.x, at.y) + " " + Text(at.x + 30, at.y) + "\nframes 2\n");
+  // Its inspector: blind to the robot now.
+  Play("click_widget sees robot\nframes 2\n");
+  const game::Scenario saved = SaveAndLoad();
+  ASSERT_EQ(saved.obstacles.size(), 9u);
+  ASSERT_TRUE(saved.obstacles[8].agent);
+  const game::AgentSpec& walked = *saved.obstacles[8].agent;
+  EXPECT_NEAR(walked.start.x - agent.agent->start.x, 30.0 / m_editor->View().pixelsPerMetre, 1e-9);
+  EXPECT_NEAR(walked.start.y, agent.agent->start.y, 1e-9);
+  EXPECT_EQ(walked.goals, agent.agent->goals);
+  EXPECT_FALSE(walked.seesRobot);
+  // The scene's planners now extrapolate: the agent reacts.
+  EXPECT_EQ(saved.planner.Choice("planner.dbug0.prediction"), "constant_velocity");
+  // Undo: sees the robot again, then back where it was.
+  Play("key ctrl+Z\nframes 1\n");
+  EXPECT_TRUE(m_editor->Scenario().obstacles[8].agent->seesRobot);
+  Play("key ctrl+Z\nframes 1\n");
+  EXPECT_EQ(m_editor->Scenario().obstacles[8].agent->start, agent.agent->start);
+}
+
 }  // namespace

@@ -169,6 +169,13 @@ struct Scenario {
 /// and the agent; nullopt if there is none.
 std::optional<std::string> OracleProblem(const Scenario& scenario, const PlannerSettings& planner);
 
+/// True if some agent of the scenario reacts (ObstacleSpec::Reacts).
+bool HasReactingAgents(const Scenario& scenario);
+
+/// Where agents react, every planner's `prediction: oracle` becomes constant_velocity, what a
+/// scene with agents defaults to; otherwise nothing changes.
+void ObservedPredictionForAgents(Scenario& scenario);
+
 /// How a scenario is loaded.
 struct LoadOptions {
   /// Load even when evaluating the motion expressions costs more than the work budget.
