@@ -24,6 +24,7 @@ add_executable(dbugsim_tests
   game/mppi_test.cpp
   game/orca_test.cpp
   game/recorder_test.cpp
+  game/robots_test.cpp
   game/scenario_test.cpp
   game/scenario_writer_test.cpp
   game/scene_view_test.cpp

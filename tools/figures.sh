@@ -2,7 +2,8 @@
 # The paper's Figures 2-4 in one command: runs D-Bug0 (seed 1), Bug0+ and Bug0- on the paper's
 # scenario with recording, checks each recording re-simulates bit for bit, and draws one sheet
 # per planner (snapshots every 1.5 s); then D-Bug0 in the office map (snapshots every 6 s of its
-# 60 s, the lower 5.5 m of the office), and D-Bug0 in the corridor of pedestrians (every 2.5 s).
+# 60 s, the lower 5.5 m of the office), D-Bug0 in the corridor of pedestrians (every 2.5 s) and
+# two D-Bug0 robots swapping ends of the paper's course (every 1.5 s).
 # Recordings go to out/figures/, sheets to assets/figures/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,3 +25,6 @@ build/dbugsim run scenarios/corridor_crowd.yaml --planner dbug0 --seed 1 \
 build/dbugsim replay out/figures/dbug0_corridor_crowd.rec --verify
 build/dbugsim replay out/figures/dbug0_corridor_crowd.rec \
   --sheet assets/figures/dbug0_corridor_crowd.png --every 2.5 --view=-0.5,-1.8,12.5,1.8
+build/dbugsim run scenarios/two_robots.yaml --planner dbug0 --seed 1 --record out/figures/dbug0_two_robots.rec
+build/dbugsim replay out/figures/dbug0_two_robots.rec --verify
+build/dbugsim replay out/figures/dbug0_two_robots.rec --sheet assets/figures/dbug0_two_robots.png --every 1.5

@@ -30,7 +30,9 @@ CLI::App* AddRunCommand(CLI::App& app, RunOptions& options) {
   command->add_flag("--json", options.json,
                     "Print one JSON object with keys " + RunJsonKeys() +
                         "; optimising planners add optimisations (ticks on which they "
-                        "optimised); null where not defined");
+                        "optimised); null where not defined. A scene with several robots "
+                        "prints an object per robot, a line each, with a first key robot (1, "
+                        "2, ...)");
   command->add_option("--record", options.record,
                       "Record every tick to FILE (written to FILE.partial, moved into place "
                       "when the run is complete)");
@@ -63,10 +65,29 @@ int Run(const RunOptions& options) {
       });
   progress.Done();
   if (recorder) recorder->Finish(game::SummaryOf(result));
-  if (options.json) {
-    std::cout << RunJson(options.planner, seed, result).dump() << "\n";
-  } else {
-    std::cout << RunSummary(scenario.name, options.planner, seed, result);
+  if (scenario.otherRobots.empty()) {
+    if (options.json) {
+      std::cout << RunJson(options.planner, seed, result).dump() << "\n";
+    } else {
+      std::cout << RunSummary(scenario.name, options.planner, seed, result);
+    }
+    return 0;
+  }
+  // Several robots: each one's result, the first robot's first.
+  for (std::size_t k = 0; k <= result.others.size(); ++k) {
+    const std::string& planner = game::PlannerOfRobot(scenario, k, options.planner);
+    const std::uint64_t robotSeed = game::SeedOfRobot(seed, k);
+    game::RunResult own;
+    own.metrics = k == 0 ? result.metrics : result.others[k - 1];
+    own.execTime = result.execTime;
+    if (options.json) {
+      nlohmann::ordered_json json = {{"robot", k + 1}};
+      json.update(RunJson(planner, robotSeed, own));
+      std::cout << json.dump() << "\n";
+    } else {
+      std::cout << (k ? "\n" : "") << "robot " << k + 1 << "\n"
+                << RunSummary(scenario.name, planner, robotSeed, own);
+    }
   }
   return 0;
 }

@@ -86,7 +86,18 @@ class Editor {
   const std::string& Status() const { return m_status; }
 
  private:
-  enum class DragTarget { None, Obstacle, Vertex, Waypoint, Start, Goal, Pan };
+  // OtherStart and OtherGoal are those of scenario.otherRobots[m_vertex].
+  enum class DragTarget {
+    None,
+    Obstacle,
+    Vertex,
+    Waypoint,
+    Start,
+    Goal,
+    OtherStart,
+    OtherGoal,
+    Pan
+  };
 
   // Edits: next becomes the document's present state, the live run follows it.
   void Commit(const Document::Snapshot& before, Document::Snapshot next);
@@ -112,7 +123,8 @@ class Editor {
   void DrawRunPanel();   // run_panel.cpp
   void DrawInspector();  // inspector_panel.cpp
   void DrawAgentFields(game::Scenario& scenario, bool& changed);
-  void DrawPopups();     // dialogs.cpp
+  void DrawRobotsPanel(game::Scenario& scenario, bool& changed);
+  void DrawPopups();  // dialogs.cpp
 
   void RememberWidget(const std::string& name);
 

@@ -127,6 +127,63 @@ void Editor::DrawAgentFields(game::Scenario& scenario, bool& changed) {
   changed = true;
 }
 
+// The robots after the first: each one's start, goal and planner (its own, or the run's);
+// dragging their starts and goals in the view moves them too.
+void Editor::DrawRobotsPanel(game::Scenario& scenario, bool& changed) {
+  auto number = [&](const std::string& label, double& value, double lo, double hi) {
+    double edited = value;
+    ImGui::InputDouble(label.c_str(), &edited, 0.0, 0.0, "%.6g");
+    RememberWidget(label);
+    if (ImGui::IsItemDeactivatedAfterEdit() && std::isfinite(edited)) {
+      value = std::clamp(edited, lo, hi);
+      changed = true;
+    }
+  };
+  if (ImGui::Button("Add robot")) {
+    // Another of the first robot's build at the view's centre, its goal a metre along x.
+    game::OtherRobot robot{scenario.robot, scenario.goal, std::nullopt};
+    robot.robot.start = {m_view.centre.x, m_view.centre.y, 0.0};
+    robot.goal.position = m_view.centre + engine::Vec2{1.0, 0.0};
+    scenario.otherRobots.push_back(robot);
+    changed = true;
+  }
+  RememberWidget("Add robot");
+  for (std::size_t k = 0; k < scenario.otherRobots.size(); ++k) {
+    game::OtherRobot& other = scenario.otherRobots[k];
+    const std::string name = "robot " + std::to_string(k + 2);
+    ImGui::Separator();
+    ImGui::TextUnformatted(name.c_str());
+    number(name + " start x", other.robot.start.x, -1e6, 1e6);
+    number(name + " start y", other.robot.start.y, -1e6, 1e6);
+    number(name + " goal x", other.goal.position.x, -1e6, 1e6);
+    number(name + " goal y", other.goal.position.y, -1e6, 1e6);
+    const std::string label = name + " planner";
+    const std::string shown = other.planner.value_or("(the run's)");
+    if (ImGui::BeginCombo(label.c_str(), shown.c_str())) {
+      if (ImGui::Selectable("(the run's)", !other.planner) && other.planner) {
+        other.planner.reset();
+        changed = true;
+      }
+      for (const std::string& planner : game::PlannerNames()) {
+        if (ImGui::Selectable(planner.c_str(), other.planner == planner) &&
+            other.planner != planner) {
+          other.planner = planner;
+          changed = true;
+        }
+      }
+      ImGui::EndCombo();
+    }
+    RememberWidget(label);
+    const std::string remove = "remove " + name;
+    if (ImGui::Button(remove.c_str())) {
+      scenario.otherRobots.erase(scenario.otherRobots.begin() + static_cast<std::ptrdiff_t>(k));
+      changed = true;
+      break;
+    }
+    RememberWidget(remove);
+  }
+}
+
 void Editor::DrawInspector() {
   const engine::Vec2 size = m_window->Size();
   ImGui::SetNextWindowPos({static_cast<float>(size.x) - kInspectorWidth, kMenuHeight});
@@ -381,6 +438,7 @@ void Editor::DrawInspector() {
     number("goal x", scenario.goal.position.x, -1e6, 1e6);
     number("goal y", scenario.goal.position.y, -1e6, 1e6);
     number("tolerance", scenario.goal.tolerance, 1e-6, 100.0);
+    DrawRobotsPanel(scenario, changed);
   }
   if (ImGui::CollapsingHeader("Planner", ImGuiTreeNodeFlags_DefaultOpen)) {
     if (ImGui::BeginCombo("planner", next.planner.c_str())) {
@@ -419,11 +477,11 @@ void Editor::DrawInspector() {
   // An agent that reacts has no script: an oracle chosen for it is refused, and a scene that
   // gains one extrapolates instead, as loading it would.
   if (const auto problem = game::OracleProblem(next.scenario, next.scenario.planner)) {
-    if (game::HasReactingAgents(m_document.Scenario())) {
+    if (game::HasUnscriptedMotion(m_document.Scenario())) {
       m_settingProblem = *problem;
       return;
     }
-    game::ObservedPredictionForAgents(next.scenario);
+    game::ObservedPredictionWhereUnscripted(next.scenario);
   }
   Commit(m_document.Current(), std::move(next));
 }

@@ -10,14 +10,15 @@ namespace editor {
 
 void Playback::Rebuild(const Document& document, std::uint64_t tick) {
   const game::Scenario& scenario = document.Scenario();
-  std::vector<game::RobotSetup> robots;
-  robots.push_back({scenario.robot, scenario.goal,
-                    game::MakeBrain(document.Planner(), scenario.planner, document.Seed()),
-                    document.Seed()});
-  m_simulation = std::make_unique<game::Simulation>(scenario, std::move(robots));
+  m_simulation = std::make_unique<game::Simulation>(
+      scenario, game::RobotsOf(scenario, document.Planner(), document.Seed()));
   m_robot = m_simulation->Robots().front();
   m_simulation->BrainOf(m_robot).SetTracing(true);  // the world view shows what it thinks
   m_trail = {m_simulation->Robot(m_robot).pose.Position()};
+  m_otherTrails.clear();
+  for (std::size_t k = 1; k < m_simulation->Robots().size(); ++k) {
+    m_otherTrails.push_back({m_simulation->Robot(m_simulation->Robots()[k]).pose.Position()});
+  }
   m_duration = scenario.duration;
   m_dt = scenario.dt;
   StepTo(document, tick);
@@ -31,6 +32,10 @@ void Playback::StepTo(const Document& document, std::uint64_t tick) {
   while (m_simulation->TickCount() < tick && !m_simulation->Done()) {
     m_simulation->Tick();
     m_trail.push_back(m_simulation->Robot(m_robot).pose.Position());
+    for (std::size_t k = 1; k < m_simulation->Robots().size(); ++k) {
+      m_otherTrails[k - 1].push_back(
+          m_simulation->Robot(m_simulation->Robots()[k]).pose.Position());
+    }
   }
 }
 
@@ -99,6 +104,24 @@ std::vector<engine::Vec2> Playback::Trail() const {
 std::vector<engine::Pose2> Playback::Obstacles() const {
   if (m_recording) return m_recordedRun->StateAt(m_recordingTime).obstacles;
   return m_simulation->ObstaclePoses();
+}
+
+std::vector<engine::Pose2> Playback::OtherRobots() const {
+  if (m_recording) return m_recordedRun->StateAt(m_recordingTime).others;
+  std::vector<engine::Pose2> poses;
+  for (std::size_t k = 1; k < m_simulation->Robots().size(); ++k) {
+    poses.push_back(m_simulation->Robot(m_simulation->Robots()[k]).pose);
+  }
+  return poses;
+}
+
+std::vector<std::vector<engine::Vec2>> Playback::OtherTrails() const {
+  if (!m_recording) return m_otherTrails;
+  std::vector<std::vector<engine::Vec2>> trails;
+  for (const auto path : m_recordedRun->StateAt(m_recordingTime).otherPaths) {
+    trails.emplace_back(path.begin(), path.end());
+  }
+  return trails;
 }
 
 std::vector<double> Playback::Scan() const {

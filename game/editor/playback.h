@@ -49,6 +49,9 @@ class Playback {
   /// The robot's path so far and the obstacles' positions in the state shown.
   std::vector<engine::Vec2> Trail() const;
   std::vector<engine::Pose2> Obstacles() const;
+  /// The other robots' poses and paths so far in the state shown (scenario.otherRobots order).
+  std::vector<engine::Pose2> OtherRobots() const;
+  std::vector<std::vector<engine::Vec2>> OtherTrails() const;
   /// The robot's lidar ranges in the state shown (empty without a lidar).
   std::vector<double> Scan() const;
 
@@ -58,6 +61,7 @@ class Playback {
 
  private:
   std::unique_ptr<game::Simulation> m_simulation;
+  std::vector<std::vector<engine::Vec2>> m_otherTrails;  // the live run's, per other robot
   engine::Entity m_robot;
   std::vector<engine::Vec2> m_trail;  // the robot's positions so far
   double m_accumulator = 0.0;

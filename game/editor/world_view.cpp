@@ -124,12 +124,27 @@ void Editor::HandleWorldInput() {
       } else if (hit) {
         m_selected = hit;
         m_drag = DragTarget::Obstacle;
-      } else if (engine::Distance(world, scenario.goal.position) < robotReach) {
-        m_drag = DragTarget::Goal;
-      } else if (engine::Distance(world, scenario.robot.start.Position()) < robotReach) {
-        m_drag = DragTarget::Start;
       } else {
+        // The nearest start or goal within reach of the click, of any robot.
         m_selected.reset();
+        double nearest = INFINITY;
+        const auto consider = [&](engine::Vec2 at, double reach, DragTarget target,
+                                  std::size_t index) {
+          const double distance = engine::Distance(world, at);
+          if (distance < reach && distance < nearest) {
+            nearest = distance;
+            m_drag = target;
+            m_vertex = index;
+          }
+        };
+        consider(scenario.goal.position, robotReach, DragTarget::Goal, 0);
+        consider(scenario.robot.start.Position(), robotReach, DragTarget::Start, 0);
+        for (std::size_t k = 0; k < scenario.otherRobots.size(); ++k) {
+          const game::OtherRobot& other = scenario.otherRobots[k];
+          const double reach = other.robot.radius + grab;
+          consider(other.goal.position, reach, DragTarget::OtherGoal, k);
+          consider(other.robot.start.Position(), reach, DragTarget::OtherStart, k);
+        }
       }
       m_dragStartWorld = world;
       m_dragOffset = {};
@@ -231,6 +246,13 @@ void Editor::CommitDrag() {
     scenario.robot.start.y += m_dragOffset.y;
   } else if (target == DragTarget::Goal) {
     scenario.goal.position = scenario.goal.position + m_dragOffset;
+  } else if (target == DragTarget::OtherStart && m_vertex < scenario.otherRobots.size()) {
+    game::RobotSpec& robot = scenario.otherRobots[m_vertex].robot;
+    robot.start.x += m_dragOffset.x;
+    robot.start.y += m_dragOffset.y;
+  } else if (target == DragTarget::OtherGoal && m_vertex < scenario.otherRobots.size()) {
+    game::GoalSpec& goal = scenario.otherRobots[m_vertex].goal;
+    goal.position = goal.position + m_dragOffset;
   }
   m_dragOffset = {};
   Commit(before, std::move(next));
@@ -393,6 +415,36 @@ void Editor::DrawWorld() {
   if (!m_playback.Watching()) {
     WorldCanvas canvas(draw, v);
     m_playback.Simulation().BrainOf(m_playback.Robot()).Draw(canvas, robot);
+  }
+
+  // The other robots: goal, start, path so far and where each is, in their own colour.
+  const std::vector<engine::Pose2> others = m_playback.OtherRobots();
+  const std::vector<std::vector<engine::Vec2>> otherTrails = m_playback.OtherTrails();
+  for (std::size_t k = 0; k < scenario.otherRobots.size(); ++k) {
+    const game::OtherRobot& other = scenario.otherRobots[k];
+    const float radius = static_cast<float>(other.robot.radius) * ppm;
+    const auto shift = [&](DragTarget target) {
+      return m_drag == target && m_vertex == k ? m_dragOffset : engine::Vec2{};
+    };
+    draw->AddCircleFilled(Im(v.ToScreen(other.goal.position + shift(DragTarget::OtherGoal))),
+                          radius, Colour(game::palette::kGoal), 32);
+    draw->AddCircleFilled(
+        Im(v.ToScreen(other.robot.start.Position() + shift(DragTarget::OtherStart))), radius,
+        Colour(game::palette::kStart), 32);
+    if (k < otherTrails.size()) {
+      std::vector<ImVec2> pixels;
+      for (const engine::Vec2 p : otherTrails[k]) pixels.push_back(Im(v.ToScreen(p)));
+      draw->AddPolyline(pixels.data(), static_cast<int>(pixels.size()),
+                        Colour(game::palette::kPath), 0, 2.0f);
+    }
+    if (k < others.size()) {
+      const ImVec2 at = Im(v.ToScreen(others[k].Position()));
+      draw->AddCircleFilled(at, radius, Colour(game::palette::kOtherRobot), 32);
+      draw->AddLine(at,
+                    {at.x + radius * static_cast<float>(std::cos(others[k].theta)),
+                     at.y - radius * static_cast<float>(std::sin(others[k].theta))},
+                    IM_COL32(255, 255, 255, 255), std::max(1.5f, radius / 4));
+    }
   }
 
   const ImVec2 centre = Im(v.ToScreen(robot.Position()));

@@ -57,6 +57,13 @@ std::vector<engine::Field> RecordingFields(const PlannerDescriptor& planner,
       fields.push_back({"lidar" + std::to_string(i) + "_m", FieldType::F64});
     }
   }
+  // The other robots: each one's pose and the twist it applied.
+  for (std::size_t k = 2; k <= scenario.otherRobots.size() + 1; ++k) {
+    const std::string prefix = "robot" + std::to_string(k) + "_";
+    for (const char* name : {"x_m", "y_m", "theta_rad", "v_mps", "omega_radps"}) {
+      fields.push_back({prefix + name, FieldType::F64});
+    }
+  }
   return fields;
 }
 
@@ -102,6 +109,14 @@ std::vector<engine::Value> StateRow(const PlannerDescriptor& planner, Simulation
   for (const std::size_t k : simulation.ObstaclesTouching(robot)) contacts[k] = 1;
   for (const std::int64_t contact : contacts) row.push_back(Value::I64(contact));
   for (const double range : state.scan) row.push_back(Value::F64(range));
+  for (std::size_t k = 1; k < simulation.Robots().size(); ++k) {
+    const RobotState& other = simulation.Robot(simulation.Robots()[k]);
+    const Twist applied = initial ? Twist{} : other.applied;
+    for (const double value :
+         {other.pose.x, other.pose.y, other.pose.theta, applied.v, applied.omega}) {
+      row.push_back(Value::F64(value));
+    }
+  }
   return row;
 }
 
@@ -150,8 +165,9 @@ engine::RecordingHeader MakeRecordingHeader(const Scenario& scenario, const std:
   return header;
 }
 
-engine::Metadata SummaryOf(const RunResult& result) {
-  const RunMetrics& m = result.metrics;
+namespace {
+
+engine::Metadata MetricsSummary(const RunMetrics& m) {
   auto number = [](std::optional<double> value) {
     return value ? FormatValue({"", engine::FieldType::F64}, engine::Value::F64(*value)) : "";
   };
@@ -168,8 +184,22 @@ engine::Metadata SummaryOf(const RunResult& result) {
       {"swept_contact_events", std::to_string(m.sweptContactEvents)},
       {"min_clearance_swept_m", number(m.minClearanceSwept)},
       {"outcome", OutcomeNames()[static_cast<int>(m.Result())]},
-      {"exec_time_s", number(result.execTime)},
   };
+}
+
+}  // namespace
+
+engine::Metadata SummaryOf(const RunResult& result) {
+  engine::Metadata summary = MetricsSummary(result.metrics);
+  summary.push_back({"exec_time_s", FormatValue({"", engine::FieldType::F64},
+                                                engine::Value::F64(result.execTime))});
+  for (std::size_t k = 0; k < result.others.size(); ++k) {
+    const std::string prefix = "robot" + std::to_string(k + 2) + "_";
+    for (auto& [key, value] : MetricsSummary(result.others[k])) {
+      summary.push_back({prefix + key, std::move(value)});
+    }
+  }
+  return summary;
 }
 
 ReplaySource ReplaySourceOf(const engine::Recording& recording, const std::string& file,
@@ -216,15 +246,27 @@ std::optional<engine::InputError> CheckRunRows(const engine::Recording& recordin
     }
   }
   if (recording.summary) {
+    // The run lasts as long as its longest-driven robot (robotK_ticks for those after the
+    // first).
     const auto ticks = engine::Lookup(*recording.summary, "ticks");
     std::uint64_t count = 0;
-    if (!ticks ||
-        std::from_chars(ticks->data(), ticks->data() + ticks->size(), count).ec != std::errc() ||
-        count + 1 != recording.RowCount()) {
-      return engine::InputError(
-          file, 0, 0,
-          "the summary says " + ticks.value_or("?") + " ticks but the recording holds " +
-              std::to_string(recording.RowCount()) + " states (rows missing or repeated)");
+    bool read = ticks.has_value() &&
+                std::from_chars(ticks->data(), ticks->data() + ticks->size(), count).ec ==
+                    std::errc();
+    std::string said = ticks.value_or("?");
+    for (const auto& [key, value] : *recording.summary) {
+      if (!key.starts_with("robot") || !key.ends_with("_ticks")) continue;
+      std::uint64_t other = 0;
+      read = read && std::from_chars(value.data(), value.data() + value.size(), other).ec ==
+                         std::errc();
+      if (other > count) said = value;
+      count = std::max(count, other);
+    }
+    if (!read || count + 1 != recording.RowCount()) {
+      return engine::InputError(file, 0, 0,
+                                "the summary says " + said + " ticks but the recording holds " +
+                                    std::to_string(recording.RowCount()) +
+                                    " states (rows missing or repeated)");
     }
   }
   return std::nullopt;

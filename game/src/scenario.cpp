@@ -13,6 +13,7 @@
 #include "engine/assert.h"
 #include "engine/file_input.h"
 #include "engine/input_error.h"
+#include "game/planner.h"
 #include "yaml_reader.h"
 
 namespace game {
@@ -25,6 +26,7 @@ using engine::InputError;
 // memory; a real scenario is far below each.
 constexpr std::size_t kMaxFileBytes = 1u << 20;
 constexpr std::size_t kMaxObstacles = 1000;
+constexpr std::size_t kMaxRobots = 100;
 constexpr std::uint64_t kMaxTicks = 1'000'000;
 constexpr std::uint64_t kMaxObstacleTicks = 10'000'000;  // what loading evaluates
 constexpr std::size_t kMaxExpressionLength = 1000;
@@ -185,29 +187,32 @@ ShapeSpec ReadShape(const MapReader& obstacle, const std::string& kind, const st
   return PolygonSpec{ReadPoints(obstacle, obstacle.Required("points"), "points")};
 }
 
-void ReadRobot(const YAML::Node& node, const std::string& file, Scenario& scenario) {
-  MapReader robot(node, file, "robot",
-                  {"start", "axle_length", "wheel_radius", "radius", "sensor_range", "limits",
-                   "lidar", "sensing"});
-  MapReader start(robot.Required("start"), file, "robot.start", {"x", "y", "theta"});
-  scenario.robot.start.x = start.Coordinate(start.Required("x"), "x");
-  scenario.robot.start.y = start.Coordinate(start.Required("y"), "y");
-  scenario.robot.start.theta = engine::WrapAngle(start.CoordinateOr("theta", 0.0));
+// A robot's keys (`robot:`, or an item of `robots:`, which also has the keys in extra).
+void ReadRobotSpec(const YAML::Node& node, const std::string& file, const std::string& what,
+                   const std::vector<std::string>& extra, RobotSpec& spec) {
+  std::vector<std::string> keys = {"start",        "axle_length", "wheel_radius", "radius",
+                                   "sensor_range", "limits",      "lidar",        "sensing"};
+  keys.insert(keys.end(), extra.begin(), extra.end());
+  MapReader robot(node, file, what, keys);
+  MapReader start(robot.Required("start"), file, what + ".start", {"x", "y", "theta"});
+  spec.start.x = start.Coordinate(start.Required("x"), "x");
+  spec.start.y = start.Coordinate(start.Required("y"), "y");
+  spec.start.theta = engine::WrapAngle(start.CoordinateOr("theta", 0.0));
 
-  scenario.robot.drive.axleLength = robot.SizeOr("axle_length", scenario.robot.drive.axleLength);
-  scenario.robot.drive.wheelRadius = robot.SizeOr("wheel_radius", scenario.robot.drive.wheelRadius);
-  scenario.robot.radius = robot.SizeOr("radius", scenario.robot.drive.axleLength / 2.0);
+  spec.drive.axleLength = robot.SizeOr("axle_length", spec.drive.axleLength);
+  spec.drive.wheelRadius = robot.SizeOr("wheel_radius", spec.drive.wheelRadius);
+  spec.radius = robot.SizeOr("radius", spec.drive.axleLength / 2.0);
   if (const YAML::Node range = robot.Optional("sensor_range"); range.IsDefined()) {
-    scenario.robot.sensorRange = robot.Number(range, "sensor_range");
-    if (std::isnan(scenario.robot.sensorRange) || scenario.robot.sensorRange <= 0.0) {
+    spec.sensorRange = robot.Number(range, "sensor_range");
+    if (std::isnan(spec.sensorRange) || spec.sensorRange <= 0.0) {
       robot.Fail(range, "'sensor_range' must be positive (.inf for unlimited)");
     }
-    if (std::isfinite(scenario.robot.sensorRange)) robot.Size(range, "sensor_range");
+    if (std::isfinite(spec.sensorRange)) robot.Size(range, "sensor_range");
   }
   if (const YAML::Node node = robot.Optional("limits"); node.IsDefined()) {
-    MapReader limits(node, file, "robot.limits",
+    MapReader limits(node, file, what + ".limits",
                      {"v_max", "omega_max", "accel_max", "alpha_max", "wheel_speed_max"});
-    RobotLimits& l = scenario.robot.limits;
+    RobotLimits& l = spec.limits;
     l.vMax = limits.SizeOr("v_max", l.vMax);
     l.omegaMax = limits.SizeOr("omega_max", l.omegaMax);
     l.accelMax = limits.SizeOr("accel_max", l.accelMax);
@@ -215,37 +220,37 @@ void ReadRobot(const YAML::Node& node, const std::string& file, Scenario& scenar
     l.wheelSpeedMax = limits.SizeOr("wheel_speed_max", l.wheelSpeedMax);
   }
   if (const YAML::Node node = robot.Optional("lidar"); node.IsDefined()) {
-    MapReader lidar(node, file, "robot.lidar", {"beams", "fov", "range", "noise_std", "rate"});
-    LidarSpec spec;
+    MapReader lidar(node, file, what + ".lidar", {"beams", "fov", "range", "noise_std", "rate"});
+    LidarSpec scanner;
     const YAML::Node beams = lidar.Required("beams");
     const long long count = lidar.Integer(beams, "beams");
     if (count < 1 || count > kMaxLidarBeams) {
       lidar.Fail(beams, "'beams' must be between 1 and " + std::to_string(kMaxLidarBeams) +
                             ", got " + beams.Scalar());
     }
-    spec.beams = static_cast<int>(count);
+    scanner.beams = static_cast<int>(count);
     if (const YAML::Node fov = lidar.Optional("fov"); fov.IsDefined()) {
-      spec.fov = lidar.AtMost(fov, "fov", lidar.Positive(fov, "fov"), 2.0 * std::numbers::pi);
+      scanner.fov = lidar.AtMost(fov, "fov", lidar.Positive(fov, "fov"), 2.0 * std::numbers::pi);
     }
     if (const YAML::Node range = lidar.Optional("range"); range.IsDefined()) {
-      spec.range = lidar.AtMost(range, "range", lidar.Size(range, "range"), kMaxLidarRange);
+      scanner.range = lidar.AtMost(range, "range", lidar.Size(range, "range"), kMaxLidarRange);
     }
     if (const YAML::Node noise = lidar.Optional("noise_std"); noise.IsDefined()) {
-      spec.noiseStd = lidar.Finite(noise, "noise_std");
-      if (spec.noiseStd < 0.0) {
+      scanner.noiseStd = lidar.Finite(noise, "noise_std");
+      if (scanner.noiseStd < 0.0) {
         lidar.Fail(noise, "'noise_std' must be 0 or more, got " + noise.Scalar());
       }
-      lidar.AtMost(noise, "noise_std", spec.noiseStd, spec.range);
+      lidar.AtMost(noise, "noise_std", scanner.noiseStd, scanner.range);
     }
     if (const YAML::Node rate = lidar.Optional("rate"); rate.IsDefined()) {
-      spec.rate = lidar.AtMost(rate, "rate", lidar.Positive(rate, "rate"), 1.0 / kMinDt);
+      scanner.rate = lidar.AtMost(rate, "rate", lidar.Positive(rate, "rate"), 1.0 / kMinDt);
     }
-    scenario.robot.lidar = spec;
+    spec.lidar = scanner;
   }
   if (const YAML::Node sensing = robot.Optional("sensing"); sensing.IsDefined()) {
     if (robot.Choice(sensing, "sensing", {"ground_truth", "lidar"}) == "lidar") {
-      if (!scenario.robot.lidar) robot.Fail(sensing, "'sensing: lidar' needs a robot.lidar");
-      scenario.robot.sensing = Sensing::Lidar;
+      if (!spec.lidar) robot.Fail(sensing, "'sensing: lidar' needs a " + what + ".lidar");
+      spec.sensing = Sensing::Lidar;
     }
   }
 }
@@ -293,11 +298,47 @@ void ReadMap(const YAML::Node& node, const std::string& file, Scenario& scenario
   scenario.map = std::move(map);
 }
 
-void ReadGoal(const YAML::Node& node, const std::string& file, Scenario& scenario) {
-  MapReader goal(node, file, "goal", {"x", "y", "tolerance"});
-  scenario.goal.position.x = goal.Coordinate(goal.Required("x"), "x");
-  scenario.goal.position.y = goal.Coordinate(goal.Required("y"), "y");
-  scenario.goal.tolerance = goal.SizeOr("tolerance", scenario.goal.tolerance);
+void ReadGoal(const YAML::Node& node, const std::string& file, const std::string& what,
+              GoalSpec& spec) {
+  MapReader goal(node, file, what, {"x", "y", "tolerance"});
+  spec.position.x = goal.Coordinate(goal.Required("x"), "x");
+  spec.position.y = goal.Coordinate(goal.Required("y"), "y");
+  spec.tolerance = goal.SizeOr("tolerance", spec.tolerance);
+}
+
+// `robots:`, a list of robots each with its goal and optionally its planner: the first is the
+// scenario's robot and goal, the others its other robots.
+void ReadRobots(const YAML::Node& list, const MapReader& top, Scenario& scenario) {
+  if (!list.IsSequence() || list.size() == 0) top.Fail(list, "'robots' must be a list of robots");
+  if (list.size() > kMaxRobots) {
+    top.Fail(list,
+             std::to_string(list.size()) + " robots; the limit is " + std::to_string(kMaxRobots));
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string what = "robot " + std::to_string(i + 1);
+    RobotSpec robot;
+    ReadRobotSpec(list[i], top.File(), what, {"goal", "planner"}, robot);
+    const MapReader entry(list[i], top.File(), what,
+                          {"start", "axle_length", "wheel_radius", "radius", "sensor_range",
+                           "limits", "lidar", "sensing", "goal", "planner"});
+    GoalSpec goal;
+    ReadGoal(entry.Required("goal"), top.File(), what + ".goal", goal);
+    std::optional<std::string> planner;
+    if (const YAML::Node name = entry.Optional("planner"); name.IsDefined()) {
+      if (i == 0) {
+        entry.Fail(name,
+                   "robot 1 is driven by the planner the run is given (--planner); 'planner' "
+                   "is for the robots after it");
+      }
+      planner = entry.Choice(name, "planner", PlannerNames());
+    }
+    if (i == 0) {
+      scenario.robot = robot;
+      scenario.goal = goal;
+    } else {
+      scenario.otherRobots.push_back({robot, goal, planner});
+    }
+  }
 }
 
 // What evaluating every motion expression at every tick costs, in characters x ticks, found
@@ -618,13 +659,21 @@ std::string Scenario::ObstacleName(std::size_t k) const {
   return k < first ? "obstacle " + std::to_string(k + 1) : "agent " + std::to_string(k - first + 1);
 }
 
-bool HasReactingAgents(const Scenario& scenario) {
-  return std::any_of(scenario.obstacles.begin(), scenario.obstacles.end(),
+const std::string& PlannerOfRobot(const Scenario& scenario, std::size_t k,
+                                  const std::string& planner) {
+  if (k == 0) return planner;
+  const auto& own = scenario.otherRobots[k - 1].planner;
+  return own ? *own : planner;
+}
+
+bool HasUnscriptedMotion(const Scenario& scenario) {
+  return !scenario.otherRobots.empty() ||
+         std::any_of(scenario.obstacles.begin(), scenario.obstacles.end(),
                      [](const ObstacleSpec& obstacle) { return obstacle.Reacts(); });
 }
 
-void ObservedPredictionForAgents(Scenario& scenario) {
-  if (!HasReactingAgents(scenario)) return;
+void ObservedPredictionWhereUnscripted(Scenario& scenario) {
+  if (!HasUnscriptedMotion(scenario)) return;
   for (const SettingsBlock* block : SettingsBlocks()) {
     for (const SettingSpec& spec : block->settings) {
       const std::string key = block->path + "." + spec.key;
@@ -636,20 +685,21 @@ void ObservedPredictionForAgents(Scenario& scenario) {
 }
 
 std::optional<std::string> OracleProblem(const Scenario& scenario, const PlannerSettings& planner) {
-  std::optional<std::size_t> reacting;
-  for (std::size_t k = 0; k < scenario.obstacles.size() && !reacting; ++k) {
-    if (scenario.obstacles[k].Reacts()) reacting = k;
+  std::string who;
+  for (std::size_t k = 0; k < scenario.obstacles.size() && who.empty(); ++k) {
+    if (scenario.obstacles[k].Reacts()) {
+      who = scenario.ObstacleName(k) + " (" + scenario.obstacles[k].agent->behaviour + ")";
+    }
   }
-  if (!reacting) return std::nullopt;
+  if (who.empty() && !scenario.otherRobots.empty()) who = "robot 2 (driven by its planner)";
+  if (who.empty()) return std::nullopt;
   for (const SettingsBlock* block : SettingsBlocks()) {
     for (const SettingSpec& spec : block->settings) {
       if (spec.key != "prediction") continue;
       const std::string key = block->path + "." + spec.key;
       if (planner.Choice(key) != "oracle") continue;
-      const ObstacleSpec& agent = scenario.obstacles[*reacting];
-      return key + " is 'oracle', but " + scenario.ObstacleName(*reacting) + " (" +
-             agent.agent->behaviour +
-             ") decides where it goes as it goes, so no script foretells it; use "
+      return key + " is 'oracle', but " + who +
+             " decides where it goes as it goes, so no script foretells it; use "
              "constant_velocity";
     }
   }
@@ -688,8 +738,8 @@ Scenario ParseScenario(const std::string& text, const std::string& path,
   scenario.path = path;
   scenario.sourceText = text;
   MapReader top(root, path, "the scenario",
-                {"name", "dt", "duration", "robot", "goal", "obstacles", "agents", "map", "episode",
-                 "planner"});
+                {"name", "dt", "duration", "robot", "robots", "goal", "obstacles", "agents", "map",
+                 "episode", "planner"});
   const YAML::Node name = top.Required("name");
   scenario.name = top.Text(name, "name");
   if (scenario.name.empty()) top.Fail(name, "'name' must not be empty");
@@ -711,36 +761,66 @@ Scenario ParseScenario(const std::string& text, const std::string& path,
   if (const YAML::Node episode = top.Optional("episode"); episode.IsDefined()) {
     ReadEpisode(episode, path, scenario);
   }
-  ReadRobot(top.Required("robot"), path, scenario);
-  ReadGoal(top.Required("goal"), path, scenario);
+  if (const YAML::Node robots = top.Optional("robots"); robots.IsDefined()) {
+    for (const char* key : {"robot", "goal"}) {
+      if (top.Optional(key).IsDefined()) {
+        top.Fail(top.Optional(key), std::string("'") + key +
+                                        "' and 'robots' cannot both be given: each robot of "
+                                        "'robots' has its own goal");
+      }
+    }
+    ReadRobots(robots, top, scenario);
+  } else {
+    ReadRobotSpec(top.Required("robot"), path, "robot", {}, scenario.robot);
+    ReadGoal(top.Required("goal"), path, "goal", scenario.goal);
+  }
   ReadObstacles(top.Required("obstacles"), top, options, scenario);
   if (const YAML::Node agents = top.Optional("agents"); agents.IsDefined()) {
     ReadAgents(agents, top, scenario);
   }
   if (const YAML::Node map = top.Optional("map"); map.IsDefined()) ReadMap(map, path, scenario);
-  // A robot that starts inside something that never moves can only be stuck.
-  for (std::size_t k = 0; k < scenario.obstacles.size(); ++k) {
-    const ObstacleSpec& obstacle = scenario.obstacles[k];
-    if (obstacle.motion.Moves()) continue;
-    if (engine::ShapesOverlap(engine::CircleShape{scenario.robot.radius},
-                              scenario.robot.start.Position(), obstacle.shape,
-                              obstacle.motion.Fixed())) {
-      const YAML::Node start = top.Required("robot")["start"];
-      const Place place = PlaceOf(start);
-      throw InputError(
-          path, place.line, place.column,
-          "the robot starts inside obstacle " + std::to_string(k + 1) + ", which does not move");
+  // A robot that starts inside something that never moves can only be stuck; two robots that
+  // start overlapping are in contact from the first state.
+  std::vector<std::pair<const RobotSpec*, YAML::Node>> robots;
+  if (const YAML::Node list = top.Optional("robots"); list.IsDefined()) {
+    robots.emplace_back(&scenario.robot, list[0]["start"]);
+    for (std::size_t i = 0; i < scenario.otherRobots.size(); ++i) {
+      robots.emplace_back(&scenario.otherRobots[i].robot, list[i + 1]["start"]);
     }
+  } else {
+    robots.emplace_back(&scenario.robot, top.Required("robot")["start"]);
   }
-  if (scenario.map && engine::ShapesOverlap(engine::CircleShape{scenario.robot.radius},
-                                            scenario.robot.start.Position(),
-                                            MapShape(*scenario.map), scenario.map->loaded.origin)) {
-    const Place place = PlaceOf(top.Required("robot")["start"]);
-    throw InputError(path, place.line, place.column, "the robot starts inside the map's walls");
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    const RobotSpec& robot = *robots[r].first;
+    const Place place = PlaceOf(robots[r].second);
+    const std::string who = robots.size() == 1 ? "the robot" : "robot " + std::to_string(r + 1);
+    const engine::CircleShape disc{robot.radius};
+    for (std::size_t k = 0; k < scenario.obstacles.size(); ++k) {
+      const ObstacleSpec& obstacle = scenario.obstacles[k];
+      if (obstacle.motion.Moves() || obstacle.agent) continue;
+      if (engine::ShapesOverlap(disc, robot.start.Position(), obstacle.shape,
+                                obstacle.motion.Fixed())) {
+        throw InputError(
+            path, place.line, place.column,
+            who + " starts inside obstacle " + std::to_string(k + 1) + ", which does not move");
+      }
+    }
+    if (scenario.map && engine::ShapesOverlap(disc, robot.start.Position(), MapShape(*scenario.map),
+                                              scenario.map->loaded.origin)) {
+      throw InputError(path, place.line, place.column, who + " starts inside the map's walls");
+    }
+    for (std::size_t q = 0; q < r; ++q) {
+      const RobotSpec& other = *robots[q].first;
+      if (engine::Distance(robot.start.Position(), other.start.Position()) <
+          robot.radius + other.radius) {
+        throw InputError(path, place.line, place.column,
+                         who + " starts overlapping robot " + std::to_string(q + 1));
+      }
+    }
   }
   // Where agents decide as they go, planners extrapolate what they observe unless told
   // otherwise, and may not be told to read scripts that do not exist.
-  ObservedPredictionForAgents(scenario);
+  ObservedPredictionWhereUnscripted(scenario);
   if (const YAML::Node planner = top.Optional("planner"); planner.IsDefined()) {
     ReadSettingsMap(planner, path, FindSettingsBlock("planner"), "planner", "", scenario.planner);
     if (const auto problem = OracleProblem(scenario, scenario.planner)) {

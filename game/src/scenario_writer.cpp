@@ -164,26 +164,18 @@ void WriteSettings(YAML::Emitter& out, const SettingsNode& node, const PlannerSe
   out << YAML::EndMap;
 }
 
-}  // namespace
-
-std::string ScenarioToYaml(const Scenario& s) {
-  YAML::Emitter out;
-  out << YAML::BeginMap;
-  out << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << s.name;
-  Pair(out, "dt", s.dt);
-  Pair(out, "duration", s.duration);
-
-  out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
+// A robot's keys, into the mapping begun.
+void WriteRobotKeys(YAML::Emitter& out, const RobotSpec& robot) {
   out << YAML::Key << "start" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  Pair(out, "x", s.robot.start.x);
-  Pair(out, "y", s.robot.start.y);
-  Pair(out, "theta", s.robot.start.theta);
+  Pair(out, "x", robot.start.x);
+  Pair(out, "y", robot.start.y);
+  Pair(out, "theta", robot.start.theta);
   out << YAML::EndMap;
-  Pair(out, "axle_length", s.robot.drive.axleLength);
-  Pair(out, "wheel_radius", s.robot.drive.wheelRadius);
-  Pair(out, "radius", s.robot.radius);
-  Pair(out, "sensor_range", s.robot.sensorRange);
-  if (const RobotLimits& l = s.robot.limits; l.Any()) {
+  Pair(out, "axle_length", robot.drive.axleLength);
+  Pair(out, "wheel_radius", robot.drive.wheelRadius);
+  Pair(out, "radius", robot.radius);
+  Pair(out, "sensor_range", robot.sensorRange);
+  if (const RobotLimits& l = robot.limits; l.Any()) {
     // Only the limits set: one that is absent is none.
     out << YAML::Key << "limits" << YAML::Value << YAML::Flow << YAML::BeginMap;
     for (const auto& [key, value] : {std::pair{"v_max", l.vMax},
@@ -195,7 +187,7 @@ std::string ScenarioToYaml(const Scenario& s) {
     }
     out << YAML::EndMap;
   }
-  if (const auto& lidar = s.robot.lidar) {
+  if (const auto& lidar = robot.lidar) {
     out << YAML::Key << "lidar" << YAML::Value << YAML::Flow << YAML::BeginMap;
     out << YAML::Key << "beams" << YAML::Value << lidar->beams;
     Pair(out, "fov", lidar->fov);
@@ -204,14 +196,48 @@ std::string ScenarioToYaml(const Scenario& s) {
     if (lidar->rate) Pair(out, "rate", *lidar->rate);
     out << YAML::EndMap;
   }
-  if (s.robot.sensing == Sensing::Lidar) out << YAML::Key << "sensing" << YAML::Value << "lidar";
-  out << YAML::EndMap;
+  if (robot.sensing == Sensing::Lidar) out << YAML::Key << "sensing" << YAML::Value << "lidar";
+}
 
-  out << YAML::Key << "goal" << YAML::Value << YAML::Flow << YAML::BeginMap;
-  Pair(out, "x", s.goal.position.x);
-  Pair(out, "y", s.goal.position.y);
-  Pair(out, "tolerance", s.goal.tolerance);
-  out << YAML::EndMap;
+// A goal's keys, into the mapping begun.
+void WriteGoalKeys(YAML::Emitter& out, const GoalSpec& goal) {
+  Pair(out, "x", goal.position.x);
+  Pair(out, "y", goal.position.y);
+  Pair(out, "tolerance", goal.tolerance);
+}
+
+}  // namespace
+
+std::string ScenarioToYaml(const Scenario& s) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << s.name;
+  Pair(out, "dt", s.dt);
+  Pair(out, "duration", s.duration);
+
+  if (s.otherRobots.empty()) {
+    out << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
+    WriteRobotKeys(out, s.robot);
+    out << YAML::EndMap;
+    out << YAML::Key << "goal" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    WriteGoalKeys(out, s.goal);
+    out << YAML::EndMap;
+  } else {
+    out << YAML::Key << "robots" << YAML::Value << YAML::BeginSeq;
+    auto item = [&](const RobotSpec& robot, const GoalSpec& goal,
+                    const std::optional<std::string>& planner) {
+      out << YAML::BeginMap;
+      WriteRobotKeys(out, robot);
+      out << YAML::Key << "goal" << YAML::Value << YAML::Flow << YAML::BeginMap;
+      WriteGoalKeys(out, goal);
+      out << YAML::EndMap;
+      if (planner) out << YAML::Key << "planner" << YAML::Value << *planner;
+      out << YAML::EndMap;
+    };
+    item(s.robot, s.goal, std::nullopt);
+    for (const OtherRobot& other : s.otherRobots) item(other.robot, other.goal, other.planner);
+    out << YAML::EndSeq;
+  }
 
   out << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
   for (const auto& obstacle : s.obstacles) {

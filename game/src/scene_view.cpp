@@ -88,6 +88,10 @@ BoxBuilder StartAndGoal(const Scenario& scenario) {
   BoxBuilder focus;
   focus.Include(scenario.robot.start.Position(), scenario.robot.radius);
   focus.Include(scenario.goal.position, scenario.robot.radius);
+  for (const OtherRobot& other : scenario.otherRobots) {
+    focus.Include(other.robot.start.Position(), other.robot.radius);
+    focus.Include(other.goal.position, other.robot.radius);
+  }
   return focus;
 }
 
@@ -167,8 +171,21 @@ RecordedRun::RecordedRun(const engine::Recording& recording, const Scenario& sce
       beamFields.push_back(FieldIndex(recording, "lidar" + std::to_string(i) + "_m", file));
     }
   }
+  std::vector<PoseFields> robotFields;
+  for (std::size_t k = 2; k <= scenario.otherRobots.size() + 1; ++k) {
+    const std::string prefix = "robot" + std::to_string(k) + "_";
+    robotFields.push_back({FieldIndex(recording, prefix + "x_m", file),
+                           FieldIndex(recording, prefix + "y_m", file),
+                           FieldIndex(recording, prefix + "theta_rad", file)});
+  }
+  m_otherPaths.resize(robotFields.size());
   for (std::size_t row = 0; row < recording.RowCount(); ++row) {
     const auto values = recording.Row(row);
+    for (std::size_t k = 0; k < robotFields.size(); ++k) {
+      const PoseFields& f = robotFields[k];
+      m_others.push_back({values[f.x].AsF64(), values[f.y].AsF64(), values[f.theta].AsF64()});
+      m_otherPaths[k].push_back(m_others.back().Position());
+    }
     for (const std::size_t f : beamFields) m_scans.push_back(values[f].AsF64());
     m_poses.push_back({values[x].AsF64(), values[y].AsF64(), values[theta].AsF64()});
     m_path.push_back(m_poses.back().Position());
@@ -195,6 +212,11 @@ SceneState RecordedRun::StateAt(double t) const {
     const auto beams = static_cast<std::size_t>(lidar->beams);
     state.scan = std::span(m_scans).subspan(row * beams, beams);
   }
+  const std::size_t robots = m_otherPaths.size();
+  for (std::size_t k = 0; k < robots; ++k) {
+    state.others.push_back(m_others[row * robots + k]);
+    state.otherPaths.push_back(std::span(m_otherPaths[k]).first(row + 1));
+  }
   const std::size_t count = scenario.obstacles.size();
   for (std::size_t k = 0; k < count; ++k) {
     // After the end, what has a script goes on along it; an agent that reacts stays.
@@ -211,6 +233,11 @@ SceneState RecordedRun::StateAt(double t) const {
 WorldBox RecordedRun::Box() const {
   BoxBuilder focus = StartAndGoal(*m_scenario);
   for (const engine::Vec2 p : m_path) focus.Include(p, m_scenario->robot.radius);
+  for (std::size_t k = 0; k < m_otherPaths.size(); ++k) {
+    for (const engine::Vec2 p : m_otherPaths[k]) {
+      focus.Include(p, m_scenario->otherRobots[k].robot.radius);
+    }
+  }
   BoxBuilder obstacles;
   const std::size_t count = m_scenario->obstacles.size();
   for (std::size_t i = 0; i < m_obstacles.size(); ++i) {
@@ -298,6 +325,18 @@ PanelMap DrawPanel(engine::Canvas& canvas, engine::Vec2 origin, const Scenario& 
   }
   canvas.Polyline(path, 2.0, kPath);
   canvas.FillCircle(map.ToPixel(scenario.robot.start.Position()), robotRadius, kStart);
+  // The other robots: goal, path, start, as the first's, and the robot in its own colour.
+  for (std::size_t k = 0; k < scenario.otherRobots.size(); ++k) {
+    const OtherRobot& other = scenario.otherRobots[k];
+    const double radius = other.robot.radius * ppm;
+    canvas.FillCircle(map.ToPixel(other.goal.position), radius, kGoal);
+    if (k < state.otherPaths.size()) {
+      std::vector<engine::Vec2> pixels;
+      for (const engine::Vec2 p : state.otherPaths[k]) pixels.push_back(map.ToPixel(p));
+      canvas.Polyline(pixels, 2.0, kPath);
+    }
+    canvas.FillCircle(map.ToPixel(other.robot.start.Position()), radius, kStart);
+  }
   for (std::size_t k = 0; k < state.obstacles.size(); ++k) {
     const engine::Shape& shape = scenario.obstacles[k].shape;
     if (std::holds_alternative<engine::CircleShape>(shape)) {
@@ -316,6 +355,15 @@ PanelMap DrawPanel(engine::Canvas& canvas, engine::Vec2 origin, const Scenario& 
       const LidarBeam beam = BeamOf(*lidar, state.robot, static_cast<int>(i), state.scan[i]);
       canvas.Line(robot, map.ToPixel(beam.end), 1.0, beam.hit ? kBeam : kBeamMiss);
     }
+  }
+  for (std::size_t k = 0; k < state.others.size() && k < scenario.otherRobots.size(); ++k) {
+    const engine::Vec2 centre = map.ToPixel(state.others[k].Position());
+    const double radius = scenario.otherRobots[k].robot.radius * ppm;
+    canvas.FillCircle(centre, radius, kOtherRobot);
+    canvas.Line(centre,
+                centre + radius * engine::Vec2{std::cos(state.others[k].theta),
+                                               -std::sin(state.others[k].theta)},
+                std::max(1.5, radius / 4), kBackground);
   }
   canvas.FillCircle(robot, robotRadius, kRobot);
   // Heading: a white tick from the centre to the rim (y flips from metres to pixels).

@@ -11,7 +11,9 @@ namespace game {
 
 namespace {
 
-// Contact categories: robots touch obstacles, never each other.
+// Contact categories: robots touch obstacles and each other, obstacles only robots. A robot
+// is an obstacle to the others: sensing, rays and clearances (which exclude the robot itself)
+// see it.
 constexpr std::uint16_t kRobotCategory = 0x0001;
 constexpr std::uint16_t kObstacleCategory = 0x0002;
 
@@ -82,16 +84,16 @@ Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
     def.kind = engine::BodyKind::Sensor;
     def.shape = engine::CircleShape{setup.robot.radius};
     def.pose = setup.robot.start;
-    def.category = kRobotCategory;
-    def.mask = kObstacleCategory;
+    def.category = kRobotCategory | kObstacleCategory;
+    def.mask = kObstacleCategory | kRobotCategory;
     def.owner = entity;
     RobotState state;
     state.spec = setup.robot;
     state.goal = setup.goal;
     state.pose = setup.robot.start;
     state.previous = state.pose;
-    state.touching.assign(m_obstacles.size(), 0);
-    state.sweptTouching.assign(m_obstacles.size(), 0);
+    state.touching.assign(m_obstacles.size() + robots.size(), 0);
+    state.sweptTouching.assign(m_obstacles.size() + robots.size(), 0);
     state.sensing = setup.brain->Sensing();
     if (setup.robot.lidar) {
       // Its own stream, apart from any the planner draws from the same seed.
@@ -104,6 +106,9 @@ Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
     m_registry.Emplace<MetricsAccumulator>(entity);
     m_registry.Emplace<ContactTally>(entity);
     m_robots.push_back(entity);
+  }
+  for (const engine::Entity robot : m_robots) {
+    m_views.push_back(std::make_unique<Obstacles>(*this, robot));
   }
   PlaceObstacles(0.0);
 
@@ -122,9 +127,7 @@ Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
   m_world.Step(0.0);
   CountContacts({});
   for (const engine::Entity entity : m_robots) {
-    for (const std::size_t k : ObstaclesTouching(entity)) {
-      m_registry.Get<RobotState>(entity).touching[k] = 1;
-    }
+    m_registry.Get<RobotState>(entity).touching = TouchingNow(entity);
   }
   Measure(0, 0.0);
 }
@@ -204,7 +207,7 @@ Perception Simulation::Perceive(const RobotState& robot) const {
   return hit ? Perception{hit->distance, hit->bearing} : Perception{};
 }
 
-BrainInput Simulation::InputFor(const RobotState& robot) const {
+BrainInput Simulation::InputFor(engine::Entity entity, const RobotState& robot) const {
   BrainInput input;
   input.tick = m_loop.TickCount();
   input.time = m_loop.Time();
@@ -218,7 +221,7 @@ BrainInput Simulation::InputFor(const RobotState& robot) const {
   input.sensorRange = robot.spec.sensorRange;
   input.drive = robot.spec.drive;
   input.limits = robot.spec.limits;
-  input.obstacles = &m_obstacleView;
+  input.obstacles = m_views[RobotIndex(entity)].get();
   if (robot.spec.lidar) {
     input.lidar = &*robot.spec.lidar;
     input.scan = robot.scan;
@@ -228,7 +231,7 @@ BrainInput Simulation::InputFor(const RobotState& robot) const {
 
 BrainInput Simulation::NextBrainInput(engine::Entity robot) {
   RobotState& state = m_registry.Get<RobotState>(robot);
-  BrainInput input = InputFor(state);
+  BrainInput input = InputFor(robot, state);
   input.nearest = Perceive(state);
   return input;
 }
@@ -240,10 +243,11 @@ void Simulation::Sense(const engine::TickInfo&) {
 }
 
 void Simulation::Decide(const engine::TickInfo&) {
-  m_registry.Each<RobotState, BrainSlot>([&](engine::Entity, RobotState& robot, BrainSlot& slot) {
-    if (robot.finished) return;
-    robot.decision = slot.brain->Decide(InputFor(robot));
-  });
+  m_registry.Each<RobotState, BrainSlot>(
+      [&](engine::Entity entity, RobotState& robot, BrainSlot& slot) {
+        if (robot.finished) return;
+        robot.decision = slot.brain->Decide(InputFor(entity, robot));
+      });
 }
 
 void Simulation::Drive(const engine::TickInfo& tick) {
@@ -358,19 +362,30 @@ void Simulation::CheckSwept(const engine::TickInfo&) {
   m_registry.Each<RobotState, MetricsAccumulator>([&](engine::Entity entity, RobotState& robot,
                                                       MetricsAccumulator& metrics) {
     if (robot.finished) return;
-    std::vector<std::uint8_t> touching(robot.touching.size(), 0);
-    for (const std::size_t k : ObstaclesTouching(entity)) touching[k] = 1;
+    std::vector<std::uint8_t> touching = TouchingNow(entity);
     double least = INFINITY;
     std::uint64_t begun = 0;
-    for (std::size_t k = 0; k < m_obstacles.size(); ++k) {
-      const ObstacleState& obstacle = m_registry.Get<ObstacleState>(m_obstacles[k]);
-      const double gap = engine::SweptGap(robot.previous.Position(), robot.pose.Position(),
-                                          robot.spec.radius, m_world.GetShape(obstacle.body),
-                                          obstacle.previous, obstacle.pose, metrics.SweptFloor());
+    const auto check = [&](std::size_t k, double gap) {
       least = std::min(least, gap);
       const bool contact = gap < 0.0 || touching[k] != 0 || robot.touching[k] != 0;
       if (contact && robot.sweptTouching[k] == 0) ++begun;
       robot.sweptTouching[k] = contact ? 1 : 0;
+    };
+    for (std::size_t k = 0; k < m_obstacles.size(); ++k) {
+      const ObstacleState& obstacle = m_registry.Get<ObstacleState>(m_obstacles[k]);
+      check(k, engine::SweptGap(robot.previous.Position(), robot.pose.Position(), robot.spec.radius,
+                                m_world.GetShape(obstacle.body), obstacle.previous, obstacle.pose,
+                                metrics.SweptFloor()));
+    }
+    // The other robots, each a disc moving from its last pose to its pose now.
+    for (std::size_t j = 0; j < m_robots.size(); ++j) {
+      if (m_robots[j] == entity) continue;
+      const RobotState& other = m_registry.Get<RobotState>(m_robots[j]);
+      const engine::Pose2 from = other.finished ? other.pose : other.previous;
+      check(m_obstacles.size() + j,
+            engine::SweptGap(robot.previous.Position(), robot.pose.Position(), robot.spec.radius,
+                             engine::Shape{engine::CircleShape{other.spec.radius}}, from,
+                             other.pose, metrics.SweptFloor()));
     }
     robot.touching = std::move(touching);
     metrics.ObserveSwept(least, begun);
@@ -442,33 +457,75 @@ std::vector<engine::Pose2> Simulation::ObstaclePoses() {
   return poses;
 }
 
-const ObstacleState& Simulation::Obstacles::State(std::size_t i) const {
-  return m_simulation.m_registry.Get<ObstacleState>(m_simulation.m_obstacles[i]);
+std::size_t Simulation::Obstacles::Count() const {
+  return m_simulation.m_obstacles.size() + m_simulation.m_robots.size() - 1;
+}
+
+const ObstacleState* Simulation::Obstacles::State(std::size_t i) const {
+  if (i >= m_simulation.m_obstacles.size()) return nullptr;
+  return &m_simulation.m_registry.Get<ObstacleState>(m_simulation.m_obstacles[i]);
+}
+
+// View index obstacles.size() + j is the j-th of the other robots, in order, this one skipped.
+const RobotState& Simulation::Obstacles::Robot(std::size_t i) const {
+  std::size_t j = i - m_simulation.m_obstacles.size();
+  if (j >= m_simulation.RobotIndex(m_self)) ++j;
+  return m_simulation.m_registry.Get<RobotState>(m_simulation.m_robots[j]);
 }
 
 const engine::Shape& Simulation::Obstacles::ShapeOf(std::size_t i) const {
-  return m_simulation.m_world.GetShape(State(i).body);
+  const ObstacleState* obstacle = State(i);
+  return m_simulation.m_world.GetShape(obstacle ? obstacle->body : Robot(i).body);
 }
 
 engine::Pose2 Simulation::Obstacles::ScriptedPose(std::size_t i, double t) const {
-  // An agent that reacts has no script (OracleProblem keeps oracles from asking): where it is.
-  if (State(i).reacts) return State(i).pose;
-  return State(i).motion.PoseAt(t);
+  // What has no script (an agent that reacts, another robot; OracleProblem keeps oracles from
+  // asking): where it is.
+  const ObstacleState* obstacle = State(i);
+  if (obstacle == nullptr) return Robot(i).pose;
+  if (obstacle->reacts) return obstacle->pose;
+  return obstacle->motion.PoseAt(t);
 }
 
 engine::Pose2 Simulation::Obstacles::ObservedPose(std::size_t i) const {
-  return m_simulation.m_world.GetPose(State(i).body);
+  const ObstacleState* obstacle = State(i);
+  return obstacle ? m_simulation.m_world.GetPose(obstacle->body) : Robot(i).pose;
 }
 
 double Simulation::Obstacles::ObservedTurnRate(std::size_t i) const {
-  return m_simulation.m_world.GetTurnRate(State(i).body);
+  const ObstacleState* obstacle = State(i);
+  if (obstacle) return m_simulation.m_world.GetTurnRate(obstacle->body);
+  const RobotState& robot = Robot(i);
+  return robot.finished ? 0.0 : robot.applied.omega;
 }
 
 engine::Vec2 Simulation::Obstacles::ObservedVelocity(std::size_t i) const {
-  return m_simulation.m_world.GetVelocity(State(i).body);
+  const ObstacleState* obstacle = State(i);
+  if (obstacle) return m_simulation.m_world.GetVelocity(obstacle->body);
+  // Another robot: how far it moved over the last tick (none once it stopped).
+  const RobotState& robot = Robot(i);
+  if (robot.finished) return {};
+  return (1.0 / m_simulation.m_loop.Dt()) * (robot.pose.Position() - robot.previous.Position());
 }
 
 Brain& Simulation::BrainOf(engine::Entity robot) { return *m_registry.Get<BrainSlot>(robot).brain; }
+
+std::size_t Simulation::RobotIndex(engine::Entity robot) const {
+  return static_cast<std::size_t>(std::find(m_robots.begin(), m_robots.end(), robot) -
+                                  m_robots.begin());
+}
+
+std::vector<std::uint8_t> Simulation::TouchingNow(engine::Entity robot) {
+  std::vector<std::uint8_t> touching(m_obstacles.size() + m_robots.size(), 0);
+  for (const std::size_t k : ObstaclesTouching(robot)) touching[k] = 1;
+  for (const engine::BodyId body : m_world.Touching(m_registry.Get<RobotState>(robot).body)) {
+    const engine::Entity owner = m_world.Owner(body);
+    if (m_registry.TryGet<RobotState>(owner) != nullptr) {
+      touching[m_obstacles.size() + RobotIndex(owner)] = 1;
+    }
+  }
+  return touching;
+}
 
 std::vector<std::size_t> Simulation::ObstaclesTouching(engine::Entity robot) {
   std::vector<std::size_t> touching;
@@ -481,13 +538,25 @@ std::vector<std::size_t> Simulation::ObstaclesTouching(engine::Entity robot) {
   return touching;
 }
 
-RunResult RunScenario(const Scenario& scenario, const std::string& planner, std::uint64_t seed,
-                      const StateObserver& observe) {
-  const auto start = std::chrono::steady_clock::now();
+std::vector<RobotSetup> RobotsOf(const Scenario& scenario, const std::string& planner,
+                                 std::uint64_t seed) {
   std::vector<RobotSetup> robots;
   robots.push_back(
       {scenario.robot, scenario.goal, MakeBrain(planner, scenario.planner, seed), seed});
-  Simulation simulation(scenario, std::move(robots));
+  for (std::size_t k = 1; k <= scenario.otherRobots.size(); ++k) {
+    const OtherRobot& other = scenario.otherRobots[k - 1];
+    const std::uint64_t robotSeed = SeedOfRobot(seed, k);
+    robots.push_back({other.robot, other.goal,
+                      MakeBrain(PlannerOfRobot(scenario, k, planner), scenario.planner, robotSeed),
+                      robotSeed});
+  }
+  return robots;
+}
+
+RunResult RunScenario(const Scenario& scenario, const std::string& planner, std::uint64_t seed,
+                      const StateObserver& observe) {
+  const auto start = std::chrono::steady_clock::now();
+  Simulation simulation(scenario, RobotsOf(scenario, planner, seed));
   const engine::Entity robot = simulation.Robots().front();
   if (observe) observe(simulation, robot);
   while (!simulation.Done()) {
@@ -496,6 +565,9 @@ RunResult RunScenario(const Scenario& scenario, const std::string& planner, std:
   }
   RunResult result;
   result.metrics = simulation.Metrics(simulation.Robots().front());
+  for (std::size_t k = 1; k < simulation.Robots().size(); ++k) {
+    result.others.push_back(simulation.Metrics(simulation.Robots()[k]));
+  }
   result.execTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "game/planner.h"
+#include "game/scenario.h"
 
 namespace game {
 
@@ -16,10 +17,16 @@ WorkEstimate EstimateOf(const Scenario& scenario, const std::string& planner) {
 
 }  // namespace
 
+// Every robot plans each tick against every obstacle and every other robot.
 double EstimateRunWork(const Scenario& scenario, const std::string& planner) {
   const double ticks = static_cast<double>(scenario.TickLimit());
-  const double bodies = static_cast<double>(scenario.obstacles.size()) + 1.0;
-  return ticks * EstimateOf(scenario, planner).stepsPerTick * bodies;
+  const double bodies =
+      static_cast<double>(scenario.obstacles.size() + scenario.otherRobots.size()) + 1.0;
+  double steps = EstimateOf(scenario, planner).stepsPerTick;
+  for (std::size_t k = 1; k <= scenario.otherRobots.size(); ++k) {
+    steps += EstimateOf(scenario, PlannerOfRobot(scenario, k, planner)).stepsPerTick;
+  }
+  return ticks * steps * bodies;
 }
 
 std::optional<std::string> RunWorkProblem(const Scenario& scenario, const std::string& planner) {
@@ -29,9 +36,11 @@ std::optional<std::string> RunWorkProblem(const Scenario& scenario, const std::s
   std::ostringstream problem;
   problem.precision(2);
   problem << (estimate.terms.empty() ? planner : estimate.terms) << " x "
-          << scenario.obstacles.size() + 1 << " bodies, on up to " << scenario.TickLimit()
-          << " ticks, is up to " << work << " body-steps for one run, over the budget of "
-          << kMaxRunWork << "; " << (estimate.advice.empty() ? "shorten the run" : estimate.advice)
+          << scenario.obstacles.size() + scenario.otherRobots.size() + 1
+          << (scenario.otherRobots.empty() ? "" : " (every robot planning)") << " bodies, on up to "
+          << scenario.TickLimit() << " ticks, is up to " << work
+          << " body-steps for one run, over the budget of " << kMaxRunWork << "; "
+          << (estimate.advice.empty() ? "shorten the run" : estimate.advice)
           << ", or pass --no-work-budget";
   return problem.str();
 }

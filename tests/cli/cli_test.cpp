@@ -406,6 +406,35 @@ TEST(Cli, ExperimentsRunEverySceneOfAFolderAsRunDoes) {
   EXPECT_NE(empty.err.find("the folder holds no .yaml files"), std::string::npos) << empty.err;
 }
 
+// The two-robot scene: a JSON object per robot, and a recording of both that verifies and
+// draws.
+TEST(Cli, TwoRobotsRunRecordVerifyAndDraw) {
+  const Scratch scratch("two");
+  const std::string rec = scratch / "two.rec";
+  const Outcome run =
+      Dbugsim("run scenarios/two_robots.yaml --planner orca --json --record '" + rec + "'");
+  ASSERT_EQ(run.status, 0) << run.err;
+  std::istringstream lines(run.out);
+  std::string line;
+  std::vector<nlohmann::ordered_json> robots;
+  while (std::getline(lines, line)) robots.push_back(nlohmann::ordered_json::parse(line));
+  ASSERT_EQ(robots.size(), 2u) << run.out;
+  EXPECT_EQ(robots[0]["robot"], 1);
+  EXPECT_EQ(robots[0]["planner"], "orca");
+  EXPECT_EQ(robots[0]["seed"], 1);
+  EXPECT_EQ(robots[1]["robot"], 2);
+  EXPECT_EQ(robots[1]["planner"], "dbug0");  // its own, from the scene
+  EXPECT_EQ(robots[1]["seed"], 2);
+  EXPECT_TRUE(robots[1].contains("optimisations"));
+  const Outcome verify = Dbugsim("replay '" + rec + "' --verify");
+  EXPECT_EQ(verify.status, 0) << verify.err;
+  const Outcome info = Dbugsim("replay '" + rec + "' --info");
+  EXPECT_NE(info.out.find("robot2_path_length_m"), std::string::npos) << info.out;
+  const Outcome sheet = Dbugsim("replay '" + rec + "' --sheet '" + (scratch / "two.png") + "'");
+  EXPECT_EQ(sheet.status, 0) << sheet.err;
+  EXPECT_TRUE(fs::exists(fs::path(scratch / "two.png")));
+}
+
 // spec 6: the claims a faithful implementation reproduces, on the paper's 30 runs.
 TEST(Cli, PaperExperimentReproducesTheClaimsOfTheAuthors) {
   const fs::path out = fs::temp_directory_path() / ("dbugsim_paper_" + std::to_string(::getpid()));

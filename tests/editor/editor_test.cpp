@@ -399,4 +399,42 @@ TEST_F(EditorTest, AnAgentIsAddedKeptAfterTheObstaclesDraggedEditedAndSaved) {
   EXPECT_EQ(m_editor->Scenario().obstacles[8].agent->start, agent.agent->start);
 }
 
+TEST_F(EditorTest, EveryRobotIsShownWhereTheRunPutsItAndItsStartAndGoalAreEdited) {
+  editor::EditorOptions options;
+  options.scenarioPath = std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/two_robots.yaml";
+  options.frameSeconds = 1.0 / 60.0;
+  m_editor.reset();  // one window at a time
+  m_editor = std::make_unique<editor::Editor>(options);
+  m_editor->Frame();
+  // At 3 s robot 2 is drawn in its colour where a headless run puts it.
+  ScrubTo("3");
+  game::Scenario scenario = game::LoadScenario(*options.scenarioPath);
+  engine::Pose2 second;
+  game::RunScenario(scenario, m_editor->Planner(), m_editor->Seed(),
+                    [&](game::Simulation& simulation, engine::Entity) {
+                      if (simulation.TickCount() == 100) {
+                        second = simulation.Robot(simulation.Robots()[1]).pose;
+                      }
+                    });
+  const engine::Image shot = m_editor->Window().Screenshot();
+  const engine::Vec2 below =
+      Screen(second.Position()) + engine::Vec2{0, 0.04 * m_editor->View().pixelsPerMetre};
+  EXPECT_EQ(shot.At(static_cast<int>(below.x), static_cast<int>(below.y)),
+            (engine::Colour{110, 50, 170, 255}));
+  // Its goal dragged 20 pixels down moves 20 / ppm metres, and is saved.
+  const engine::Vec2 goal = Screen(scenario.otherRobots[0].goal.position);
+  Play("drag left " + Text(goal.x, goal.y) + " " + Text(goal.x, goal.y + 20) + "\nframes 2\n");
+  const game::Scenario saved = SaveAndLoad();
+  ASSERT_EQ(saved.otherRobots.size(), 1u);
+  EXPECT_NEAR(saved.otherRobots[0].goal.position.y - scenario.otherRobots[0].goal.position.y,
+              -20.0 / m_editor->View().pixelsPerMetre, 1e-9);
+  EXPECT_EQ(saved.otherRobots[0].robot.start, scenario.otherRobots[0].robot.start);
+  EXPECT_EQ(saved.otherRobots[0].planner, std::optional<std::string>("dbug0"));
+  // A third robot, then undone.
+  Play("click_widget Add robot\nframes 2\n");
+  EXPECT_EQ(m_editor->Scenario().otherRobots.size(), 2u);
+  Play("key ctrl+Z\nframes 1\n");
+  EXPECT_EQ(m_editor->Scenario().otherRobots.size(), 1u);
+}
+
 }  // namespace

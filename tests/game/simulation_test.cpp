@@ -181,9 +181,11 @@ TEST(Simulation, TwoRobotsShareOneWorldAndEachReachesItsGoal) {
       "two.yaml");
   std::vector<game::RobotSetup> robots;
   game::RobotSpec second = scenario.robot;
-  second.start = {2.0, 0.3, 3.14159};
+  // A metre apart: each senses the other (a robot is an obstacle to the others), but never
+  // within d_min.
+  second.start = {2.0, 1.0, 3.14159};
   robots.push_back({scenario.robot, scenario.goal, game::MakeBrain("bug0+", scenario.planner, 1)});
-  robots.push_back({second, {{0.0, 0.3}, 0.01}, game::MakeBrain("bug0-", scenario.planner, 1)});
+  robots.push_back({second, {{0.0, 1.0}, 0.01}, game::MakeBrain("bug0-", scenario.planner, 1)});
   game::Simulation simulation(scenario, std::move(robots));
   simulation.Run();
   ASSERT_EQ(simulation.Robots().size(), 2u);

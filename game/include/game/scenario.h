@@ -132,6 +132,14 @@ struct EpisodeSpec {
   OnCollision onCollision = OnCollision::Continue;
 };
 
+/// A robot of `robots:` after the first: its start and build, its goal, and the planner that
+/// drives it if not the one the run is given (which always drives the first).
+struct OtherRobot {
+  RobotSpec robot;
+  GoalSpec goal;
+  std::optional<std::string> planner;
+};
+
 /// The paper's tick, s (spec 1).
 inline constexpr double kPaperDt = 0.03;
 
@@ -142,8 +150,10 @@ struct Scenario {
   std::string name;
   double dt = kPaperDt;
   double duration = 15.0;
+  /// The robot and its goal: `robot:` and `goal:`, or the first of `robots:`.
   RobotSpec robot;
   GoalSpec goal;
+  std::vector<OtherRobot> otherRobots;  ///< the rest of `robots:`, in order
   /// The `obstacles:` in order, then the `agents:` in order (every agent after every obstacle).
   std::vector<ObstacleSpec> obstacles;
   std::optional<MapSpec> map;
@@ -165,16 +175,26 @@ struct Scenario {
 };
 
 /// The problem with predicting this scenario's obstacles by the given planner settings: a
-/// `prediction: oracle` with an agent that reacts, which no script foretells. Names the setting
-/// and the agent; nullopt if there is none.
+/// `prediction: oracle` with an agent that reacts or another robot, which no script foretells.
+/// Names the setting and the agent or robot; nullopt if there is none.
 std::optional<std::string> OracleProblem(const Scenario& scenario, const PlannerSettings& planner);
 
-/// True if some agent of the scenario reacts (ObstacleSpec::Reacts).
-bool HasReactingAgents(const Scenario& scenario);
+/// The planner that drives robot k (0: the scenario's robot, k: its other robot k - 1) of a run
+/// given planner: that robot's own, or the one given.
+const std::string& PlannerOfRobot(const Scenario& scenario, std::size_t k,
+                                  const std::string& planner);
 
-/// Where agents react, every planner's `prediction: oracle` becomes constant_velocity, what a
-/// scene with agents defaults to; otherwise nothing changes.
-void ObservedPredictionForAgents(Scenario& scenario);
+/// The seed of robot k of a run given seed: seed + k, so that robots of one planner draw
+/// different numbers.
+inline std::uint64_t SeedOfRobot(std::uint64_t seed, std::size_t k) { return seed + k; }
+
+/// True if something of the scenario moves by no script: an agent that reacts
+/// (ObstacleSpec::Reacts), or another robot, which its planner drives.
+bool HasUnscriptedMotion(const Scenario& scenario);
+
+/// Where something moves by no script, every planner's `prediction: oracle` becomes
+/// constant_velocity, what such a scene defaults to; otherwise nothing changes.
+void ObservedPredictionWhereUnscripted(Scenario& scenario);
 
 /// How a scenario is loaded.
 struct LoadOptions {

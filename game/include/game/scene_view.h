@@ -23,6 +23,7 @@ inline constexpr engine::Colour kBeam{120, 170, 255};      ///< a lidar beam to 
 inline constexpr engine::Colour kBeamMiss{215, 230, 255};  ///< a beam that met nothing
 inline constexpr engine::Colour kGoal{44, 160, 44};
 inline constexpr engine::Colour kRobot{0, 0, 0};
+inline constexpr engine::Colour kOtherRobot{110, 50, 170};  ///< robots after the first
 inline constexpr engine::Colour kStart{31, 90, 220};
 inline constexpr engine::Colour kPath{110, 110, 110};
 inline constexpr engine::Colour kAxis{60, 60, 60};
@@ -71,6 +72,8 @@ struct SceneState {
   std::span<const engine::Vec2> path;    ///< the robot's positions from the start to now
   std::vector<engine::Pose2> obstacles;  ///< scenario order
   std::span<const double> scan;          ///< the lidar's ranges by beam, if it has one
+  std::vector<engine::Pose2> others;     ///< the other robots (scenario.otherRobots order)
+  std::vector<std::span<const engine::Vec2>> otherPaths;  ///< theirs, from the start to now
 };
 
 /// A recorded run read once for drawing: the robot's path and the obstacles' positions, row by
@@ -92,10 +95,12 @@ class RecordedRun {
 
  private:
   const Scenario* m_scenario;
-  std::vector<engine::Vec2> m_path;        // per row
-  std::vector<engine::Pose2> m_poses;      // per row
-  std::vector<engine::Pose2> m_obstacles;  // per row, obstacles.size() each
-  std::vector<double> m_scans;             // per row, the lidar's beams each (if any)
+  std::vector<engine::Vec2> m_path;                     // per row
+  std::vector<engine::Pose2> m_poses;                   // per row
+  std::vector<engine::Pose2> m_obstacles;               // per row, obstacles.size() each
+  std::vector<double> m_scans;                          // per row, the lidar's beams each (if any)
+  std::vector<engine::Pose2> m_others;                  // per row, otherRobots.size() each
+  std::vector<std::vector<engine::Vec2>> m_otherPaths;  // per other robot, per row
 };
 
 /// Sizes of one panel: the plot of box in the middle, room for tick labels and the caption.

@@ -39,8 +39,8 @@ struct RobotState {
   bool finished = false;   ///< reached the goal (or ended by a contact); no longer driven
   engine::BodyId body;
   engine::Pose2 previous;  ///< the pose at the start of the last tick
-  /// Per obstacle (scenario order): touching at the current state, and in contact at some
-  /// moment of the last tick interval (the swept check).
+  /// Per obstacle (scenario order, the map last), then per robot (itself never): touching at the
+  /// current state, and in contact at some moment of the last tick interval (the swept check).
   std::vector<std::uint8_t> touching, sweptTouching;
   std::vector<double> scan;          ///< the lidar's last ranges (robot.lidar), m
   std::optional<Random> lidarNoise;  ///< seeded from the run's seed
@@ -119,7 +119,10 @@ class Simulation {
 
  private:
   Perception Perceive(const RobotState& robot) const;
-  BrainInput InputFor(const RobotState& robot) const;
+  BrainInput InputFor(engine::Entity entity, const RobotState& robot) const;
+  std::size_t RobotIndex(engine::Entity robot) const;
+  // Per obstacle (scenario order, the map last), then per robot: touching at the current state.
+  std::vector<std::uint8_t> TouchingNow(engine::Entity robot);
   void Sense(const engine::TickInfo& tick);
   void Decide(const engine::TickInfo& tick);
   void DecideAgents(const engine::TickInfo& tick);
@@ -133,11 +136,13 @@ class Simulation {
   void MoveAgents(double dt);
   void Scan(RobotState& robot);
 
-  // What brains may know of the obstacles, over this simulation's own state.
+  // What a robot's brain may know of the obstacles and the other robots (after the obstacles,
+  // in order, itself left out), over this simulation's own state.
   class Obstacles final : public ObstacleView {
    public:
-    explicit Obstacles(Simulation& simulation) : m_simulation(simulation) {}
-    std::size_t Count() const override { return m_simulation.m_obstacles.size(); }
+    Obstacles(Simulation& simulation, engine::Entity self)
+        : m_simulation(simulation), m_self(self) {}
+    std::size_t Count() const override;
     const engine::Shape& ShapeOf(std::size_t i) const override;
     engine::Pose2 ScriptedPose(std::size_t i, double t) const override;
     engine::Pose2 ObservedPose(std::size_t i) const override;
@@ -145,8 +150,10 @@ class Simulation {
     double ObservedTurnRate(std::size_t i) const override;
 
    private:
-    const ObstacleState& State(std::size_t i) const;
+    const ObstacleState* State(std::size_t i) const;  // nullptr for a robot
+    const RobotState& Robot(std::size_t i) const;
     Simulation& m_simulation;
+    engine::Entity m_self;
   };
 
   engine::Registry m_registry;
@@ -156,20 +163,28 @@ class Simulation {
   bool m_endOnCollision = false;
   bool m_hasMap = false;
   std::vector<engine::Entity> m_robots;
-  std::vector<engine::Entity> m_obstacles;  // scenario order, then the map
-  Obstacles m_obstacleView{*this};
+  std::vector<engine::Entity> m_obstacles;          // scenario order, then the map
+  std::vector<std::unique_ptr<Obstacles>> m_views;  // per robot, in order
 };
 
-/// The result of one headless run of the scenario's robot.
+/// The result of one headless run of the scenario's robot (and its other robots).
 struct RunResult {
   RunMetrics metrics;
-  double execTime = 0.0;  ///< wall clock of planning plus simulation, s
+  std::vector<RunMetrics> others;  ///< the scenario's other robots', in order
+  double execTime = 0.0;           ///< wall clock of planning plus simulation, s
 };
 
 /// Called with the simulation and its robot on the initial state and after every tick.
 using StateObserver = std::function<void(Simulation&, engine::Entity robot)>;
 
-/// Runs the scenario's robot with the named planner (game/planner.h) and seed until Done().
+/// The scenario's robots as a run given planner and seed sets them up: the first with that
+/// planner and seed, robot k with PlannerOfRobot and SeedOfRobot.
+std::vector<RobotSetup> RobotsOf(const Scenario& scenario, const std::string& planner,
+                                 std::uint64_t seed);
+
+/// Runs the scenario's robot with the named planner (game/planner.h) and seed until Done(),
+/// and its other robots each with its own planner or that one, and seed SeedOfRobot. observe
+/// is given the first robot.
 RunResult RunScenario(const Scenario& scenario, const std::string& planner, std::uint64_t seed,
                       const StateObserver& observe = {});
 
