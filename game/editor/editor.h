@@ -123,6 +123,8 @@ class Editor {
   void DrawRunPanel();   // run_panel.cpp
   void DrawInspector();  // inspector_panel.cpp
   void DrawAgentFields(game::Scenario& scenario, bool& changed);
+  // A number field, its value clamped to [lo, hi]; true once the user is done editing it.
+  bool NumberField(const std::string& label, double& value, double lo, double hi);
   void DrawRobotsPanel(game::Scenario& scenario, bool& changed);
   void DrawPopups();  // dialogs.cpp
 

@@ -70,16 +70,21 @@ bool SettingWidget(const game::SettingsBlock& block, const game::SettingSpec& sp
 
 }  // namespace
 
+bool Editor::NumberField(const std::string& label, double& value, double lo, double hi) {
+  double edited = value;
+  ImGui::InputDouble(label.c_str(), &edited, 0.0, 0.0, "%.6g");
+  RememberWidget(label);
+  if (!ImGui::IsItemDeactivatedAfterEdit() || !std::isfinite(edited)) return false;
+  value = std::clamp(edited, lo, hi);
+  return true;
+}
+
 // An agent's fields; an edit that makes no agent (a linear one's goal on its start) is refused
 // with its reason.
 void Editor::DrawAgentFields(game::Scenario& scenario, bool& changed) {
-  auto number = [&](const char* label, double& value, double lo, double hi) {
-    double edited = value;
-    ImGui::InputDouble(label, &edited, 0.0, 0.0, "%.6g");
-    RememberWidget(label);
-    if (ImGui::IsItemDeactivatedAfterEdit() && std::isfinite(edited)) {
-      value = std::clamp(edited, lo, hi);
-    }
+  // Whether anything changed is the agent compared with what it was, below.
+  auto number = [&](const std::string& label, double& value, double lo, double hi) {
+    NumberField(label, value, lo, hi);
   };
   game::ObstacleSpec& obstacle = scenario.obstacles[*m_selected];
   game::AgentSpec agent = *obstacle.agent;
@@ -131,13 +136,7 @@ void Editor::DrawAgentFields(game::Scenario& scenario, bool& changed) {
 // dragging their starts and goals in the view moves them too.
 void Editor::DrawRobotsPanel(game::Scenario& scenario, bool& changed) {
   auto number = [&](const std::string& label, double& value, double lo, double hi) {
-    double edited = value;
-    ImGui::InputDouble(label.c_str(), &edited, 0.0, 0.0, "%.6g");
-    RememberWidget(label);
-    if (ImGui::IsItemDeactivatedAfterEdit() && std::isfinite(edited)) {
-      value = std::clamp(edited, lo, hi);
-      changed = true;
-    }
+    if (NumberField(label, value, lo, hi)) changed = true;
   };
   if (ImGui::Button("Add robot")) {
     // Another of the first robot's build at the view's centre, its goal a metre along x.
@@ -195,13 +194,7 @@ void Editor::DrawInspector() {
   bool changed = false;
   // A numeric field that commits one undo step when the user is done with it.
   auto number = [&](const char* label, double& value, double lo, double hi) {
-    double edited = value;
-    ImGui::InputDouble(label, &edited, 0.0, 0.0, "%.6g");
-    RememberWidget(label);
-    if (ImGui::IsItemDeactivatedAfterEdit() && std::isfinite(edited)) {
-      value = std::clamp(edited, lo, hi);
-      changed = true;
-    }
+    if (NumberField(label, value, lo, hi)) changed = true;
   };
   ImGui::BeginDisabled(m_playback.Watching());
 
