@@ -3,6 +3,7 @@ add_library(game STATIC
   src/agents.cpp
   src/experiment.cpp
   src/generator.cpp
+  src/intervals.cpp
   src/kinematics.cpp
   src/map_file.cpp
   src/metrics.cpp

@@ -17,6 +17,7 @@ add_executable(dbugsim_tests
   game/dwa_test.cpp
   game/experiment_test.cpp
   game/generator_test.cpp
+  game/intervals_test.cpp
   game/kinematics_test.cpp
   game/lidar_test.cpp
   game/limits_test.cpp

@@ -319,7 +319,11 @@ void Simulation::MoveAgents(double dt) {
     if (!obstacle.reacts) return;
     const AgentSpec& spec = *obstacle.agent;
     obstacle.previous = obstacle.pose;
-    obstacle.velocity = obstacle.planned;
+    // A velocity the physics world could not hold (no behaviour should give one) stands still.
+    obstacle.velocity = Representable(obstacle.planned) &&
+                                Representable(obstacle.pose.Position() + dt * obstacle.planned)
+                            ? obstacle.planned
+                            : engine::Vec2{};
     const engine::Vec2 at = obstacle.pose.Position() + dt * obstacle.velocity;
     obstacle.pose = {at.x, at.y, 0.0};
     m_world.SetPose(obstacle.body, obstacle.pose, obstacle.velocity, 0.0);
