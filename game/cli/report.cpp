@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "engine/printable.h"
+#include "game/intervals.h"
 #include "game/planner.h"
 
 namespace cli {
@@ -219,6 +220,44 @@ std::string CsvText(const std::string& text) {
   return quoted + "\"";
 }
 
+// Over many scenes, what the field reports: each outcome's rate with its Wilson 95 % interval,
+// and the mean time to goal of the successes with its bootstrap 95 % interval (seeded with the
+// planner's place in the table, from 1, so a report made again is the same).
+std::string RatesTable(const std::vector<std::string>& planners,
+                       const std::vector<game::ExperimentRun>& runs) {
+  std::ostringstream out;
+  out << "### Rates (95 % intervals: Wilson for rates, bootstrap for the mean)\n\n"
+      << "| Planner | Episodes | Success (%) | Collision (%) | Timeout (%) | Time to goal (s) |\n"
+      << "|---|---|---|---|---|---|\n";
+  const auto percent = [](std::size_t k, std::size_t n) {
+    const game::Interval interval = game::WilsonInterval(k, n);
+    return Fixed(100.0 * static_cast<double>(k) / static_cast<double>(n), 1) + " [" +
+           Fixed(100.0 * interval.lower, 1) + ", " + Fixed(100.0 * interval.upper, 1) + "]";
+  };
+  for (std::size_t p = 0; p < planners.size(); ++p) {
+    const std::string& planner = planners[p];
+    const auto selected = RunsOf(planner, runs);
+    if (selected.empty()) continue;
+    const OutcomeCounts counts = CountOutcomes(selected);
+    std::vector<double> times;
+    for (const auto* run : selected) {
+      const game::RunMetrics& m = run->result.metrics;
+      if (m.Result() == game::Outcome::Success) times.push_back(*m.arrivalTime);
+    }
+    std::string time = "-";
+    if (!times.empty()) {
+      const game::Interval interval = game::BootstrapMeanInterval(times, p + 1);
+      time = Fixed(game::Summarise(times).mean, 2) + " [" + Fixed(interval.lower, 2) + ", " +
+             Fixed(interval.upper, 2) + "]";
+    }
+    out << "| " << planner << " | " << selected.size() << " | "
+        << percent(counts.outcomes[0], selected.size()) << " | "
+        << percent(counts.outcomes[1], selected.size()) << " | "
+        << percent(counts.outcomes[2], selected.size()) << " | " << time << " |\n";
+  }
+  return out.str();
+}
+
 std::string Cell(std::optional<double> value, int digits) {
   return value && std::isfinite(*value) ? Fixed(*value, digits) : "-";
 }
@@ -340,6 +379,7 @@ std::string ExperimentTables(const std::vector<std::string>& planners,
         << " | " << meanStd("collision_ticks", 1) << " | " << meanStd("arrival_time_s", 3) << " | "
         << meanStd("speed_mps", 4) << " | " << meanStd("exec_time_s", 4) << " |\n";
   }
+  if (scenes > 1) out << "\n" << RatesTable(planners, runs);
   return out.str();
 }
 

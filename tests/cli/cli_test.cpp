@@ -373,6 +373,8 @@ TEST(Cli, ExperimentsRunEverySceneOfAFolderAsRunDoes) {
             std::string::npos)
       << experiment.out;
   EXPECT_EQ(experiment.out.find("### orca"), std::string::npos);  // no per-run tables
+  EXPECT_NE(experiment.out.find("### Rates (95 % intervals"), std::string::npos);
+  EXPECT_NE(experiment.out.find("| orca | 6 | "), std::string::npos) << experiment.out;
   std::istringstream csv(Slurp(fs::path(scratch / "out") / "runs.csv"));
   std::string line;
   std::getline(csv, line);
