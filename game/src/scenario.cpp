@@ -187,13 +187,18 @@ ShapeSpec ReadShape(const MapReader& obstacle, const std::string& kind, const st
   return PolygonSpec{ReadPoints(obstacle, obstacle.Required("points"), "points")};
 }
 
-// A robot's keys (`robot:`, or an item of `robots:`, which also has the keys in extra).
-void ReadRobotSpec(const YAML::Node& node, const std::string& file, const std::string& what,
-                   const std::vector<std::string>& extra, RobotSpec& spec) {
+// The keys of `robot:`; an item of `robots:` has these and extra.
+std::vector<std::string> RobotKeys(const std::vector<std::string>& extra = {}) {
   std::vector<std::string> keys = {"start",        "axle_length", "wheel_radius", "radius",
                                    "sensor_range", "limits",      "lidar",        "sensing"};
   keys.insert(keys.end(), extra.begin(), extra.end());
-  MapReader robot(node, file, what, keys);
+  return keys;
+}
+
+// A robot's keys (`robot:`, or an item of `robots:`, which also has the keys in extra).
+void ReadRobotSpec(const YAML::Node& node, const std::string& file, const std::string& what,
+                   const std::vector<std::string>& extra, RobotSpec& spec) {
+  MapReader robot(node, file, what, RobotKeys(extra));
   MapReader start(robot.Required("start"), file, what + ".start", {"x", "y", "theta"});
   spec.start.x = start.Coordinate(start.Required("x"), "x");
   spec.start.y = start.Coordinate(start.Required("y"), "y");
@@ -318,9 +323,7 @@ void ReadRobots(const YAML::Node& list, const MapReader& top, Scenario& scenario
     const std::string what = "robot " + std::to_string(i + 1);
     RobotSpec robot;
     ReadRobotSpec(list[i], top.File(), what, {"goal", "planner"}, robot);
-    const MapReader entry(list[i], top.File(), what,
-                          {"start", "axle_length", "wheel_radius", "radius", "sensor_range",
-                           "limits", "lidar", "sensing", "goal", "planner"});
+    const MapReader entry(list[i], top.File(), what, RobotKeys({"goal", "planner"}));
     GoalSpec goal;
     ReadGoal(entry.Required("goal"), top.File(), what + ".goal", goal);
     std::optional<std::string> planner;

@@ -266,7 +266,7 @@ void Simulation::Drive(const engine::TickInfo& tick) {
 // Every agent that reacts decides on the state at t, as the robots do: what it sees of the
 // others is where they are now and the velocity they moved with over the last tick.
 void Simulation::DecideAgents(const engine::TickInfo& tick) {
-  std::vector<AgentNeighbour> agents;    // every reacting agent, in scenario order
+  std::vector<AgentNeighbour> agents;    // every agent, in scenario order
   std::vector<AgentObstacle> obstacles;  // everything else but the robots
   std::vector<ObstacleState*> deciding;
   for (const engine::Entity entity : m_obstacles) {
