@@ -417,6 +417,14 @@ void Editor::DrawWorld() {
     m_playback.Simulation().BrainOf(m_playback.Robot()).Draw(canvas, robot);
   }
 
+  // A robot and its heading, a white line from its centre to its rim.
+  const auto drawRobot = [&](const engine::Pose2& pose, float radius, engine::Colour colour) {
+    const ImVec2 centre = Im(v.ToScreen(pose.Position()));
+    draw->AddCircleFilled(centre, radius, Colour(colour), 32);
+    const ImVec2 nose{centre.x + radius * static_cast<float>(std::cos(pose.theta)),
+                      centre.y - radius * static_cast<float>(std::sin(pose.theta))};
+    draw->AddLine(centre, nose, IM_COL32(255, 255, 255, 255), std::max(1.5f, radius / 4));
+  };
   // The other robots: goal, start, path so far and where each is, in their own colour.
   const std::vector<engine::Pose2> others = m_playback.OtherRobots();
   const std::vector<std::vector<engine::Vec2>> otherTrails = m_playback.OtherTrails();
@@ -437,21 +445,10 @@ void Editor::DrawWorld() {
       draw->AddPolyline(pixels.data(), static_cast<int>(pixels.size()),
                         Colour(game::palette::kPath), 0, 2.0f);
     }
-    if (k < others.size()) {
-      const ImVec2 at = Im(v.ToScreen(others[k].Position()));
-      draw->AddCircleFilled(at, radius, Colour(game::palette::kOtherRobot), 32);
-      draw->AddLine(at,
-                    {at.x + radius * static_cast<float>(std::cos(others[k].theta)),
-                     at.y - radius * static_cast<float>(std::sin(others[k].theta))},
-                    IM_COL32(255, 255, 255, 255), std::max(1.5f, radius / 4));
-    }
+    if (k < others.size()) drawRobot(others[k], radius, game::palette::kOtherRobot);
   }
 
-  const ImVec2 centre = Im(v.ToScreen(robot.Position()));
-  draw->AddCircleFilled(centre, robotRadius, Colour(game::palette::kRobot), 32);
-  const ImVec2 nose{centre.x + robotRadius * static_cast<float>(std::cos(robot.theta)),
-                    centre.y - robotRadius * static_cast<float>(std::sin(robot.theta))};
-  draw->AddLine(centre, nose, IM_COL32(255, 255, 255, 255), std::max(1.5f, robotRadius / 4));
+  drawRobot(robot, robotRadius, game::palette::kRobot);
   draw->PopClipRect();
 }
 

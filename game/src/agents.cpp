@@ -2,15 +2,15 @@
 #include "game/agents.h"
 
 #include <algorithm>
-#include <memory>
-#include <stdexcept>
+
+#include "game/named_registry.h"
 
 namespace game {
 
 namespace {
 
-std::vector<std::unique_ptr<AgentBehaviourDescriptor>>& Registry() {
-  static std::vector<std::unique_ptr<AgentBehaviourDescriptor>> registry;
+NamedRegistry<AgentBehaviourDescriptor>& Registry() {
+  static NamedRegistry<AgentBehaviourDescriptor> registry("agent behaviour");
   return registry;
 }
 
@@ -25,25 +25,14 @@ engine::Vec2 PreferredVelocity(const AgentInput& input) {
 }
 
 bool RegisterAgentBehaviour(AgentBehaviourDescriptor descriptor) {
-  if (FindAgentBehaviour(descriptor.name) != nullptr) {
-    throw std::logic_error("agent behaviour '" + descriptor.name + "' registered twice");
-  }
-  Registry().push_back(std::make_unique<AgentBehaviourDescriptor>(std::move(descriptor)));
+  Registry().Add(std::move(descriptor));
   return true;
 }
 
-std::vector<std::string> AgentBehaviourNames() {
-  std::vector<std::string> names;
-  for (const auto& descriptor : Registry()) names.push_back(descriptor->name);
-  std::sort(names.begin(), names.end());
-  return names;
-}
+std::vector<std::string> AgentBehaviourNames() { return Registry().Names(); }
 
 const AgentBehaviourDescriptor* FindAgentBehaviour(std::string_view name) {
-  for (const auto& descriptor : Registry()) {
-    if (descriptor->name == name) return descriptor.get();
-  }
-  return nullptr;
+  return Registry().Find(name);
 }
 
 bool AgentReacts(const AgentSpec& agent) {

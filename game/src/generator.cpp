@@ -1,44 +1,31 @@
 // The registry of scene generators and what they share.
 #include "game/generator.h"
 
-#include <algorithm>
-#include <memory>
 #include <stdexcept>
 
 #include "engine/decimal.h"
+#include "game/named_registry.h"
 
 namespace game {
 
 namespace {
 
-std::vector<std::unique_ptr<GeneratorDescriptor>>& Registry() {
-  static std::vector<std::unique_ptr<GeneratorDescriptor>> registry;
+NamedRegistry<GeneratorDescriptor>& Registry() {
+  static NamedRegistry<GeneratorDescriptor> registry("generator");
   return registry;
 }
 
 }  // namespace
 
 bool RegisterGenerator(GeneratorDescriptor descriptor) {
-  for (const auto& known : Registry()) {
-    if (known->name == descriptor.name) {
-      throw std::logic_error("generator '" + descriptor.name + "' registered twice");
-    }
-  }
-  Registry().push_back(std::make_unique<GeneratorDescriptor>(std::move(descriptor)));
+  Registry().Add(std::move(descriptor));
   return true;
 }
 
-std::vector<std::string> GeneratorNames() {
-  std::vector<std::string> names;
-  for (const auto& descriptor : Registry()) names.push_back(descriptor->name);
-  std::sort(names.begin(), names.end());
-  return names;
-}
+std::vector<std::string> GeneratorNames() { return Registry().Names(); }
 
 const GeneratorDescriptor& GeneratorOf(std::string_view name) {
-  for (const auto& descriptor : Registry()) {
-    if (descriptor->name == name) return *descriptor;
-  }
+  if (const GeneratorDescriptor* descriptor = Registry().Find(name)) return *descriptor;
   throw std::invalid_argument("unknown generator '" + std::string(name) + "'");
 }
 

@@ -21,6 +21,8 @@ constexpr const char* kFormatName = "dbugsim recording";
 
 }  // namespace
 
+std::string OtherRobotPrefix(std::size_t k) { return "robot" + std::to_string(k + 1) + "_"; }
+
 std::vector<engine::Field> RecordingFields(const PlannerDescriptor& planner,
                                            const Scenario& scenario) {
   const std::size_t obstacles = scenario.obstacles.size();
@@ -58,8 +60,8 @@ std::vector<engine::Field> RecordingFields(const PlannerDescriptor& planner,
     }
   }
   // The other robots: each one's pose and the twist it applied.
-  for (std::size_t k = 2; k <= scenario.otherRobots.size() + 1; ++k) {
-    const std::string prefix = "robot" + std::to_string(k) + "_";
+  for (std::size_t k = 1; k <= scenario.otherRobots.size(); ++k) {
+    const std::string prefix = OtherRobotPrefix(k);
     for (const char* name : {"x_m", "y_m", "theta_rad", "v_mps", "omega_radps"}) {
       fields.push_back({prefix + name, FieldType::F64});
     }
@@ -194,7 +196,7 @@ engine::Metadata SummaryOf(const RunResult& result) {
   summary.push_back({"exec_time_s", FormatValue({"", engine::FieldType::F64},
                                                 engine::Value::F64(result.execTime))});
   for (std::size_t k = 0; k < result.others.size(); ++k) {
-    const std::string prefix = "robot" + std::to_string(k + 2) + "_";
+    const std::string prefix = OtherRobotPrefix(k + 1);
     for (auto& [key, value] : MetricsSummary(result.others[k])) {
       summary.push_back({prefix + key, std::move(value)});
     }
@@ -250,15 +252,15 @@ std::optional<engine::InputError> CheckRunRows(const engine::Recording& recordin
     // first).
     const auto ticks = engine::Lookup(*recording.summary, "ticks");
     std::uint64_t count = 0;
-    bool read = ticks.has_value() &&
-                std::from_chars(ticks->data(), ticks->data() + ticks->size(), count).ec ==
-                    std::errc();
+    bool read =
+        ticks.has_value() &&
+        std::from_chars(ticks->data(), ticks->data() + ticks->size(), count).ec == std::errc();
     std::string said = ticks.value_or("?");
     for (const auto& [key, value] : *recording.summary) {
       if (!key.starts_with("robot") || !key.ends_with("_ticks")) continue;
       std::uint64_t other = 0;
-      read = read && std::from_chars(value.data(), value.data() + value.size(), other).ec ==
-                         std::errc();
+      read = read &&
+             std::from_chars(value.data(), value.data() + value.size(), other).ec == std::errc();
       if (other > count) said = value;
       count = std::max(count, other);
     }

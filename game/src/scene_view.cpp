@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "engine/input_error.h"
+#include "game/recorder.h"
 
 namespace game {
 
@@ -172,8 +173,8 @@ RecordedRun::RecordedRun(const engine::Recording& recording, const Scenario& sce
     }
   }
   std::vector<PoseFields> robotFields;
-  for (std::size_t k = 2; k <= scenario.otherRobots.size() + 1; ++k) {
-    const std::string prefix = "robot" + std::to_string(k) + "_";
+  for (std::size_t k = 1; k <= scenario.otherRobots.size(); ++k) {
+    const std::string prefix = OtherRobotPrefix(k);
     robotFields.push_back({FieldIndex(recording, prefix + "x_m", file),
                            FieldIndex(recording, prefix + "y_m", file),
                            FieldIndex(recording, prefix + "theta_rad", file)});
@@ -356,21 +357,19 @@ PanelMap DrawPanel(engine::Canvas& canvas, engine::Vec2 origin, const Scenario& 
       canvas.Line(robot, map.ToPixel(beam.end), 1.0, beam.hit ? kBeam : kBeamMiss);
     }
   }
-  for (std::size_t k = 0; k < state.others.size() && k < scenario.otherRobots.size(); ++k) {
-    const engine::Vec2 centre = map.ToPixel(state.others[k].Position());
-    const double radius = scenario.otherRobots[k].robot.radius * ppm;
-    canvas.FillCircle(centre, radius, kOtherRobot);
-    canvas.Line(centre,
-                centre + radius * engine::Vec2{std::cos(state.others[k].theta),
-                                               -std::sin(state.others[k].theta)},
+  // A robot, with its heading as a white tick from the centre to the rim (y flips from metres
+  // to pixels).
+  const auto drawRobot = [&](engine::Vec2 centre, double radius, double theta,
+                             engine::Colour colour) {
+    canvas.FillCircle(centre, radius, colour);
+    canvas.Line(centre, centre + radius * engine::Vec2{std::cos(theta), -std::sin(theta)},
                 std::max(1.5, radius / 4), kBackground);
+  };
+  for (std::size_t k = 0; k < state.others.size() && k < scenario.otherRobots.size(); ++k) {
+    drawRobot(map.ToPixel(state.others[k].Position()), scenario.otherRobots[k].robot.radius * ppm,
+              state.others[k].theta, kOtherRobot);
   }
-  canvas.FillCircle(robot, robotRadius, kRobot);
-  // Heading: a white tick from the centre to the rim (y flips from metres to pixels).
-  canvas.Line(
-      robot,
-      robot + robotRadius * engine::Vec2{std::cos(state.robot.theta), -std::sin(state.robot.theta)},
-      std::max(1.5, robotRadius / 4), kBackground);
+  drawRobot(robot, robotRadius, state.robot.theta, kRobot);
   canvas.Unclip();
 
   canvas.Text(caption, {(corner.x + far.x) / 2, far.y + 34}, 13, kText, engine::TextAlign::Centre);

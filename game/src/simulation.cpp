@@ -50,7 +50,7 @@ Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
     state.pose = state.motion.PoseAt(0.0);
     state.previous = state.pose;
     state.agent = spec.agent;
-    state.reacts = spec.Reacts();
+    if (spec.Reacts()) state.reacting = FindAgentBehaviour(spec.agent->behaviour);
     def.pose = state.pose;
     // What never moves is a static body: Box2D never revisits it.
     if (!state.motion.Moves() && !state.agent) def.kind = engine::BodyKind::Static;
@@ -274,10 +274,10 @@ void Simulation::DecideAgents(const engine::TickInfo& tick) {
     if (obstacle.agent) {
       // One that does not react is still a pedestrian to the others, one that will not give way.
       const engine::Vec2 velocity =
-          obstacle.reacts ? obstacle.velocity : m_world.GetVelocity(obstacle.body);
-      agents.push_back(
-          {obstacle.pose.Position(), velocity, obstacle.agent->radius, obstacle.reacts});
-      deciding.push_back(obstacle.reacts ? &obstacle : nullptr);
+          obstacle.reacting ? obstacle.velocity : m_world.GetVelocity(obstacle.body);
+      agents.push_back({obstacle.pose.Position(), velocity, obstacle.agent->radius,
+                        obstacle.reacting != nullptr});
+      deciding.push_back(obstacle.reacting ? &obstacle : nullptr);
     } else {
       obstacles.push_back(
           {&m_world.GetShape(obstacle.body), obstacle.pose, m_world.GetVelocity(obstacle.body)});
@@ -310,13 +310,13 @@ void Simulation::DecideAgents(const engine::TickInfo& tick) {
     input.dt = tick.dt;
     input.neighbours = neighbours;
     input.obstacles = obstacles;
-    agent.planned = FindAgentBehaviour(spec.behaviour)->velocity(input);
+    agent.planned = agent.reacting->velocity(input);
   }
 }
 
 void Simulation::MoveAgents(double dt) {
   m_registry.Each<ObstacleState>([&](engine::Entity, ObstacleState& obstacle) {
-    if (!obstacle.reacts) return;
+    if (obstacle.reacting == nullptr) return;
     const AgentSpec& spec = *obstacle.agent;
     obstacle.previous = obstacle.pose;
     // A velocity the physics world could not hold (no behaviour should give one) stands still.
@@ -487,7 +487,7 @@ engine::Pose2 Simulation::Obstacles::ScriptedPose(std::size_t i, double t) const
   // asking): where it is.
   const ObstacleState* obstacle = State(i);
   if (obstacle == nullptr) return Robot(i).pose;
-  if (obstacle->reacts) return obstacle->pose;
+  if (obstacle->reacting) return obstacle->pose;
   return obstacle->motion.PoseAt(t);
 }
 

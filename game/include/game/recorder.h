@@ -23,6 +23,10 @@ namespace game {
 std::vector<engine::Field> RecordingFields(const PlannerDescriptor& planner,
                                            const Scenario& scenario);
 
+/// The prefix of the columns and summary keys of the scenario's other robot k (from 1): robot
+/// k + 1 of the run, "robot2_" for the first of them.
+std::string OtherRobotPrefix(std::size_t k);
+
 /// The row of the robot's current state.
 std::vector<engine::Value> StateRow(const PlannerDescriptor& planner, Simulation& simulation,
                                     engine::Entity robot);

@@ -55,10 +55,11 @@ struct ObstacleState {
   engine::Pose2 previous;  ///< the pose at the start of the last tick
   engine::BodyId body;
   bool map = false;  ///< the scenario's map (after its obstacles, index obstacles.size())
-  /// An agent: what it is; if it reacts, the goal it walks to now (an index into its goals,
-  /// then its start when it loops) and the velocity it decided for the coming tick.
+  /// An agent: what it is; if it reacts, its behaviour (nullptr otherwise), the goal it walks
+  /// to now (an index into its goals, then its start when it loops) and the velocity it decided
+  /// for the coming tick.
   std::optional<AgentSpec> agent;
-  bool reacts = false;
+  const AgentBehaviourDescriptor* reacting = nullptr;
   std::size_t goal = 0;
   engine::Vec2 velocity;  ///< over the last tick
   engine::Vec2 planned;
