@@ -2,6 +2,7 @@
 # Box2D is a PRIVATE dependency: nothing outside engine/src sees its types.
 add_library(engine STATIC
   src/canvas.cpp
+  src/chart.cpp
   src/decimal.cpp
   src/file_input.cpp
   src/file_output.cpp

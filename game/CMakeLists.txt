@@ -1,6 +1,7 @@
 # The robot side: kinematics, sensing, brains, scenarios, metrics, the CLI and the editor.
 add_library(game STATIC
   src/agents.cpp
+  src/benchmark.cpp
   src/experiment.cpp
   src/generator.cpp
   src/intervals.cpp
@@ -17,6 +18,7 @@ add_library(game STATIC
   src/scene_view.cpp
   src/settings.cpp
   src/simulation.cpp
+  src/suite.cpp
   src/trajectory.cpp
   src/work_budget.cpp
 )
@@ -70,6 +72,8 @@ target_link_libraries(game_all INTERFACE game "$<LINK_LIBRARY:WHOLE_ARCHIVE,game
 # The headless command line: its commands as objects and main, so that a test can build the
 # same program with a planner of its own (tests/CMakeLists.txt).
 add_library(dbugsim_cli OBJECT
+  cli/benchmark_command.cpp
+  cli/benchmark_report.cpp
   cli/experiment_command.cpp
   cli/generate_command.cpp
   cli/overrides.cpp

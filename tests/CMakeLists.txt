@@ -2,6 +2,7 @@
 include(GoogleTest)
 
 add_executable(dbugsim_tests
+  engine/chart_test.cpp
   engine/file_input_test.cpp
   engine/file_output_test.cpp
   engine/geometry_test.cpp
@@ -11,6 +12,7 @@ add_executable(dbugsim_tests
   engine/registry_test.cpp
   engine/tick_loop_test.cpp
   game/agents_test.cpp
+  game/benchmark_test.cpp
   game/bug0_test.cpp
   game/dbug0_test.cpp
   game/differential_evolution_test.cpp
@@ -44,7 +46,8 @@ gtest_discover_tests(dbugsim_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 add_executable(dbugsim_with_test_planner ${DBUGSIM_CLI_MAIN} planners/straight_planner.cpp)
 target_link_libraries(dbugsim_with_test_planner PRIVATE dbugsim_cli)
 
-add_executable(dbugsim_cli_tests cli/cli_test.cpp cli/hostile_input_test.cpp cli/test_planner_test.cpp)
+add_executable(dbugsim_cli_tests cli/benchmark_test.cpp cli/cli_test.cpp cli/hostile_input_test.cpp
+               cli/test_planner_test.cpp)
 target_link_libraries(dbugsim_cli_tests PRIVATE engine GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(dbugsim_cli_tests PRIVATE
   DBUGSIM_BINARY="$<TARGET_FILE:dbugsim>"

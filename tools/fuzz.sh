@@ -2,7 +2,7 @@
 # Builds the libFuzzer targets with clang (AddressSanitizer + UBSan) into build-fuzz/ and
 # runs each for SECONDS (default 60) on a fixed seed, starting from the seed corpora: the
 # scenarios and scenario fixtures for the scenario loader, the recording fixtures for the
-# recording reader. A crash leaves its input in build-fuzz/ and fails the run.
+# recording reader, the episode fixtures for the reader of episodes.csv. A crash leaves its input in build-fuzz/ and fails the run.
 #   bash tools/fuzz.sh [SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -10,7 +10,7 @@ seconds=${1:-60}
 bash tools/setup.sh
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DDBUGSIM_FUZZ=ON -DDBUGSIM_BUILD_TESTS=OFF -DDBUGSIM_BUILD_BENCHMARKS=OFF >&2
-cmake --build build-fuzz -j2 --target fuzz_scenario fuzz_recording >&2
+cmake --build build-fuzz -j2 --target fuzz_scenario fuzz_recording fuzz_episodes >&2
 
 run() {
   local target=$1
@@ -28,3 +28,4 @@ run() {
 
 run fuzz_scenario scenarios/*.yaml tests/fixtures/scenarios/*/scenario.yaml
 run fuzz_recording tests/fixtures/recordings/*/recording.rec
+run fuzz_episodes tests/fixtures/episodes/*.csv

@@ -34,4 +34,4 @@ bash tools/fuzz.sh "${FUZZ_SECONDS:-60}" >"$logs/fuzz.log" 2>&1 || {
   exit 1
 }
 grep -E '^Done [0-9]+ runs' "$logs/fuzz.log"
-echo "tests: $(($(count build) + $(count build-asan))) passed, 0 failed (release and sanitizer builds; both fuzzers clean)"
+echo "tests: $(($(count build) + $(count build-asan))) passed, 0 failed (release and sanitizer builds; the fuzzers clean)"

@@ -199,16 +199,22 @@ Image Canvas::Snapshot() const {
   return image;
 }
 
-void WritePng(const std::filesystem::path& path, const Image& image) {
+std::optional<std::string> EncodePng(const Image& image) {
   std::string bytes;
   auto append = [](void* context, void* data, int size) {
     static_cast<std::string*>(context)->append(static_cast<const char*>(data), size);
   };
   if (stbi_write_png_to_func(append, &bytes, image.width, image.height, 4, image.rgba.data(),
                              image.width * 4) == 0) {
-    throw OutputError(path.string() + ": cannot encode PNG");
+    return std::nullopt;
   }
-  WriteFileAtomically(path, bytes);
+  return bytes;
+}
+
+void WritePng(const std::filesystem::path& path, const Image& image) {
+  const auto bytes = EncodePng(image);
+  if (!bytes) throw OutputError(path.string() + ": cannot encode PNG");
+  WriteFileAtomically(path, *bytes);
 }
 
 namespace {

@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <charconv>
@@ -68,7 +69,37 @@ extern "C" void RemoveTemporariesAndDie(int signal) {
   std::raise(signal);
 }
 
+// The first interrupt under an InterruptRequest: a flag and a message, nothing else.
+volatile std::sig_atomic_t g_interruptRequested = 0;
+char g_interruptMessage[512];
+std::size_t g_interruptMessageLength = 0;
+
+extern "C" void RequestInterrupt(int signal) {
+  if (g_interruptRequested) RemoveTemporariesAndDie(signal);
+  g_interruptRequested = 1;
+  [[maybe_unused]] const auto written =
+      ::write(STDERR_FILENO, g_interruptMessage, g_interruptMessageLength);
+}
+
+void SetInterruptHandler(void (*handler)(int)) {
+  struct sigaction action {};
+  action.sa_handler = handler;
+  sigemptyset(&action.sa_mask);
+  for (const int signal : {SIGINT, SIGTERM}) ::sigaction(signal, &action, nullptr);
+}
+
 }  // namespace
+
+InterruptRequest::InterruptRequest(const std::string& message) {
+  g_interruptMessageLength = std::min(message.size(), sizeof g_interruptMessage);
+  std::memcpy(g_interruptMessage, message.data(), g_interruptMessageLength);
+  g_interruptRequested = 0;
+  SetInterruptHandler(RequestInterrupt);
+}
+
+InterruptRequest::~InterruptRequest() { SetInterruptHandler(RemoveTemporariesAndDie); }
+
+bool InterruptRequest::Requested() { return g_interruptRequested != 0; }
 
 int RegisterTemporary(const std::string& path) {
   if (path.size() >= sizeof(TemporarySlot::path)) return -1;

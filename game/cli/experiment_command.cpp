@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
-#include <thread>
 
 #include "engine/file_output.h"
 #include "engine/input_error.h"
@@ -47,8 +46,6 @@ std::vector<std::string> ScenarioFiles(const std::vector<std::string>& named) {
   }
   return files;
 }
-
-int Cores() { return static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
 
 std::string Joined(const std::vector<std::string>& names) {
   std::string joined;
@@ -96,14 +93,7 @@ int Experiment(const ExperimentOptions& options) {
   if (seedBase > UINT64_MAX - static_cast<std::uint64_t>(options.runs)) {
     throw UsageError("--seed-base", "seed-base + runs must stay below 2^64");
   }
-  // Each worker holds a world of its own: more workers than cores only cost memory.
-  int jobs = options.jobs.value_or(Cores());
-  if (jobs < 1) throw UsageError("--jobs", "must be at least 1");
-  if (jobs > Cores()) {
-    std::cerr << "dbugsim: --jobs " << jobs << " is more than the " << Cores()
-              << " cores here; using " << Cores() << "\n";
-    jobs = Cores();
-  }
+  const int jobs = WorkerCount(options.jobs);
   const std::vector<std::string> files = ScenarioFiles(options.scenarios);
   std::vector<game::Scenario> scenes;
   for (const std::string& file : files) scenes.push_back(LoadWithOverrides(file, options.settings));

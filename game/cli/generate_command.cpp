@@ -8,7 +8,6 @@
 
 #include "engine/decimal.h"
 #include "engine/file_output.h"
-#include "engine/geometry.h"
 #include "game/generator.h"
 #include "game/scenario.h"
 #include "overrides.h"
@@ -33,28 +32,6 @@ std::string FamilyHelp() {
     }
   }
   return help;
-}
-
-// The scene must load and its robot must start clear of every obstacle: what every family
-// promises. A scene that breaks it is a bug in the family, reported as such.
-void CheckScene(const std::string& text, const std::string& path, const std::string& family) {
-  game::Scenario scenario;
-  try {
-    scenario = game::ParseScenario(text, path);
-  } catch (const std::exception& error) {
-    throw std::logic_error("generator " + family +
-                           " made a scene that does not load (a bug): " + error.what());
-  }
-  for (std::size_t k = 0; k < scenario.obstacles.size(); ++k) {
-    const auto& obstacle = scenario.obstacles[k];
-    if (engine::ShapeDistance(scenario.robot.start.Position(), scenario.robot.radius,
-                              obstacle.shape, obstacle.motion.PoseAt(0.0),
-                              engine::DistanceMode::Surface) < 0.0) {
-      throw std::logic_error("generator " + family + " made " + path +
-                             " with the robot's start inside obstacle " + std::to_string(k + 1) +
-                             " (a bug)");
-    }
-  }
 }
 
 }  // namespace
@@ -130,18 +107,12 @@ int Generate(const GenerateOptions& options) {
   // Every scene made and checked before anything is written.
   std::vector<std::string> texts;
   for (int i = 0; i < options.count; ++i) {
-    game::Random random(game::SceneSeed(seed, i));
-    std::string text;
     try {
-      text = family.make(parameters, random, i);
+      texts.push_back(game::GenerateScene(family, parameters, seed, i, options.count,
+                                          (out / name(i)).string()));
     } catch (const game::GeneratorError& problem) {
       throw UsageError("--set", problem.what());
     }
-    const std::string header = "# dbugsim generate " + family.name + " --seed " +
-                               std::to_string(seed) + ": scene " + std::to_string(i + 1) + " of " +
-                               std::to_string(options.count) + ", " + parameters.Describe() + "\n";
-    CheckScene(header + text, (out / name(i)).string(), family.name);
-    texts.push_back(header + text);
   }
   std::error_code error;
   fs::create_directories(out, error);

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "benchmark_command.h"
 #include "engine/file_output.h"
 #include "engine/input_error.h"
 #include "engine/printable.h"
@@ -52,7 +53,9 @@ std::string UsageLine(const CLI::ParseError& error) {
       R"(^The following arguments? (?:was|were) not expected: (.*)$)");
   std::smatch match;
   if (message == "A subcommand is required") {
-    return "a command is required: run, experiment, replay or edit (see dbugsim --help)";
+    return "a command is required: run, experiment, benchmark, merge, generate, replay or edit "
+           "(see "
+           "dbugsim --help)";
   }
   if (std::regex_match(message, match, required)) return match[1].str() + ": is required";
   if (std::regex_match(message, match, converted)) {
@@ -84,6 +87,10 @@ int main(int argc, char** argv) {
   CLI::App* runCommand = cli::AddRunCommand(app, run);
   cli::ExperimentOptions experiment;
   CLI::App* experimentCommand = cli::AddExperimentCommand(app, experiment);
+  cli::BenchmarkOptions benchmark;
+  CLI::App* benchmarkCommand = cli::AddBenchmarkCommand(app, benchmark);
+  cli::MergeOptions merge;
+  CLI::App* mergeCommand = cli::AddMergeCommand(app, merge);
   cli::ReplayOptions replay;
   CLI::App* replayCommand = cli::AddReplayCommand(app, replay);
   cli::GenerateOptions generate;
@@ -109,6 +116,8 @@ int main(int argc, char** argv) {
     if (*editCommand) return Edit(editCommand->remaining());
     if (*replayCommand) return cli::Replay(replay);
     if (*generateCommand) return cli::Generate(generate);
+    if (*benchmarkCommand) return cli::Benchmark(benchmark);
+    if (*mergeCommand) return cli::Merge(merge);
   } catch (const engine::InputError& error) {
     std::cerr << error.what() << "\n";
   } catch (const engine::OutputError& error) {

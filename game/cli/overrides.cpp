@@ -1,8 +1,10 @@
 // Command-line overrides of planner settings, generated from the settings tables.
 #include "overrides.h"
 
+#include <algorithm>
 #include <charconv>
 #include <iostream>
+#include <thread>
 #include <variant>
 
 #include "engine/input_error.h"
@@ -83,16 +85,39 @@ void ApplyOverrides(const SettingOverrides& overrides, game::PlannerSettings& se
   }
 }
 
-game::Scenario LoadWithOverrides(const std::string& path, const SettingOverrides& overrides) {
-  game::LoadOptions load;
-  load.unlimitedWork = overrides.unlimitedWork;
-  game::Scenario scenario = game::LoadScenario(path, load);
+namespace {
+
+game::Scenario WithOverrides(game::Scenario scenario, const SettingOverrides& overrides) {
   ApplyOverrides(overrides, scenario.planner);
   if (const auto problem = game::OracleProblem(scenario, scenario.planner)) {
     throw UsageError("--set", *problem);
   }
   for (const auto& warning : scenario.warnings) std::cerr << warning << "\n";
   return scenario;
+}
+
+}  // namespace
+
+game::Scenario LoadWithOverrides(const std::string& path, const SettingOverrides& overrides) {
+  game::LoadOptions load;
+  load.unlimitedWork = overrides.unlimitedWork;
+  return WithOverrides(game::LoadScenario(path, load), overrides);
+}
+
+game::Scenario ParseWithOverrides(const std::string& text, const std::string& path,
+                                  const SettingOverrides& overrides) {
+  game::LoadOptions load;
+  load.unlimitedWork = overrides.unlimitedWork;
+  return WithOverrides(game::ParseScenario(text, path, load), overrides);
+}
+
+std::vector<std::string> Assignments(const SettingOverrides& overrides) {
+  std::vector<std::string> assignments;
+  for (const auto& flagged : overrides.flagged) {
+    if (flagged.text) assignments.push_back(flagged.key + "=" + *flagged.text);
+  }
+  assignments.insert(assignments.end(), overrides.sets.begin(), overrides.sets.end());
+  return assignments;
 }
 
 void CheckWork(const game::Scenario& scenario, const std::string& planner,
@@ -130,6 +155,18 @@ std::string SettingsHelp() {
     }
   }
   return help;
+}
+
+int WorkerCount(std::optional<int> jobs) {
+  const int cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int count = jobs.value_or(cores);
+  if (count < 1) throw UsageError("--jobs", "must be at least 1");
+  if (count > cores) {
+    std::cerr << "dbugsim: --jobs " << count << " is more than the " << cores
+              << " cores here; using " << cores << "\n";
+    return cores;
+  }
+  return count;
 }
 
 }  // namespace cli

@@ -36,6 +36,14 @@ void ApplyOverrides(const SettingOverrides& overrides, game::PlannerSettings& se
 /// Loads a scenario, applies the command line's overrides and prints the scenario's warnings.
 game::Scenario LoadWithOverrides(const std::string& path, const SettingOverrides& overrides);
 
+/// Scenario text as LoadWithOverrides loads a file (path names it in messages).
+game::Scenario ParseWithOverrides(const std::string& text, const std::string& path,
+                                  const SettingOverrides& overrides);
+
+/// The overrides as `planner.KEY=VALUE` in the order they apply (a flag's as its key), so that
+/// they can be stored and given again as --set.
+std::vector<std::string> Assignments(const SettingOverrides& overrides);
+
 /// Refuses a run whose settings could take longer than the work budget, unless --no-work-budget.
 void CheckWork(const game::Scenario& scenario, const std::string& planner,
                const SettingOverrides& overrides);
@@ -43,6 +51,11 @@ void CheckWork(const game::Scenario& scenario, const std::string& planner,
 /// A seed as the user typed it: a whole number from 0 to 2^64 - 1, nothing else. Throws
 /// UsageError naming option.
 std::uint64_t ParseSeed(const char* option, const std::string& text);
+
+/// How many worker threads to run for --jobs: the number of cores by default; more than that is
+/// cut to it with a note on stderr (each worker holds a world of its own: more only cost memory).
+/// Throws UsageError for fewer than 1.
+int WorkerCount(std::optional<int> jobs);
 
 /// One line per planner: its name and description (for --help).
 std::string PlannerHelp();

@@ -1,5 +1,5 @@
-// Progress of long commands on stderr: a line that updates in place on a terminal, plain
-// lines now and then otherwise. Nothing is shown for work that ends within a second.
+// Progress of long commands on stderr: a bar that updates in place on a terminal, plain lines
+// now and then otherwise. Nothing is shown for work that ends within a second.
 #pragma once
 
 #include <chrono>
@@ -10,8 +10,10 @@ namespace cli {
 
 class Progress {
  public:
-  /// what names the work ("experiment", "verify"); total counts its units (runs, states).
-  Progress(std::string what, std::size_t total);
+  /// what names the work ("experiment", "verify"); total counts its units (runs, states), named
+  /// by unit for the rate ("episodes": 12.5 episodes/s; empty: no rate shown). already is how
+  /// many were done before this started (a resumed benchmark), left out of the rate.
+  Progress(std::string what, std::size_t total, std::string unit = "", std::size_t already = 0);
   ~Progress();
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;
@@ -25,6 +27,8 @@ class Progress {
   using Clock = std::chrono::steady_clock;
   std::string m_what;
   std::size_t m_total;
+  std::string m_unit;
+  std::size_t m_already;
   bool m_terminal;
   Clock::time_point m_start;
   Clock::time_point m_next;

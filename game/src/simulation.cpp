@@ -560,7 +560,16 @@ std::vector<RobotSetup> RobotsOf(const Scenario& scenario, const std::string& pl
 RunResult RunScenario(const Scenario& scenario, const std::string& planner, std::uint64_t seed,
                       const StateObserver& observe) {
   const auto start = std::chrono::steady_clock::now();
-  Simulation simulation(scenario, RobotsOf(scenario, planner, seed));
+  RunResult result = RunRobots(scenario, RobotsOf(scenario, planner, seed), observe);
+  // The robots' set-up (building their brains) counts as planning.
+  result.execTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+RunResult RunRobots(const Scenario& scenario, std::vector<RobotSetup> robots,
+                    const StateObserver& observe) {
+  const auto start = std::chrono::steady_clock::now();
+  Simulation simulation(scenario, std::move(robots));
   const engine::Entity robot = simulation.Robots().front();
   if (observe) observe(simulation, robot);
   while (!simulation.Done()) {

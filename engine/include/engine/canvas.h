@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -79,6 +80,9 @@ class Canvas {
 
 /// The font every picture uses (from Debian's fonts-dejavu-core).
 const std::filesystem::path& FontPath();
+
+/// The PNG file of image; none if it cannot be encoded.
+std::optional<std::string> EncodePng(const Image& image);
 
 /// Writes image as a PNG, atomically. Throws OutputError.
 void WritePng(const std::filesystem::path& path, const Image& image);

@@ -122,6 +122,20 @@ OutputTarget ResolveOutputTarget(const std::filesystem::path& path);
 /// of that signal as it would have. Call once at start-up.
 void InstallInterruptCleanup();
 
+/// While one is alive, the first SIGINT or SIGTERM only raises Requested() and prints message,
+/// so that long work can stop between its pieces and keep what it finished; a second one does
+/// what InstallInterruptCleanup's handler does (removes temporaries, dies of the signal).
+class InterruptRequest {
+ public:
+  explicit InterruptRequest(const std::string& message);
+  ~InterruptRequest();
+  InterruptRequest(const InterruptRequest&) = delete;
+  InterruptRequest& operator=(const InterruptRequest&) = delete;
+
+  /// True once a signal came while this was alive.
+  static bool Requested();
+};
+
 /// Registers a path for removal on interrupt; returns a slot for UnregisterTemporary, or -1
 /// if every slot is taken (the file is then simply not cleaned up on interrupt).
 int RegisterTemporary(const std::string& path);

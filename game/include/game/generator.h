@@ -55,6 +55,14 @@ const GeneratorDescriptor& GeneratorOf(std::string_view name);
 /// scene does not depend on how many were asked for, and neighbouring seeds share no scenes.
 std::uint64_t SceneSeed(std::uint64_t seed, int index);
 
+/// Scene index (0-based) of count drawn by family with parameters and seed, as `dbugsim generate`
+/// writes it: a comment line saying how it was made, then the family's YAML (randomness from an
+/// engine seeded with SceneSeed). path names it in messages. Throws GeneratorError for parameters
+/// that do not go together, std::logic_error if the family made a scene that does not load or
+/// starts the robot inside an obstacle (a bug in the family).
+std::string GenerateScene(const GeneratorDescriptor& family, const ParameterValues& parameters,
+                          std::uint64_t seed, int index, int count, const std::string& path);
+
 /// The head of a generated scene, up to `obstacles:`: its name, dt 0.03 s, its duration and a
 /// robot limited to 0.8 m/s (the shipped maps' limits) from start, heading along x, to goal
 /// (tolerance 0.05 m).

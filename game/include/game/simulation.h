@@ -183,6 +183,10 @@ using StateObserver = std::function<void(Simulation&, engine::Entity robot)>;
 std::vector<RobotSetup> RobotsOf(const Scenario& scenario, const std::string& planner,
                                  std::uint64_t seed);
 
+/// Runs robots (the first is the one observed and measured in RunResult::metrics) until Done().
+RunResult RunRobots(const Scenario& scenario, std::vector<RobotSetup> robots,
+                    const StateObserver& observe = {});
+
 /// Runs the scenario's robot with the named planner (game/planner.h) and seed until Done(),
 /// and its other robots each with its own planner or that one, and seed SeedOfRobot. observe
 /// is given the first robot.

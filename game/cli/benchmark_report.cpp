@@ -1,0 +1,600 @@
+// What the benchmark writes.
+#include "benchmark_report.h"
+
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include "engine/chart.h"
+#include "engine/file_input.h"
+#include "engine/file_output.h"
+#include "engine/input_error.h"
+#include "game/intervals.h"
+#include "game/scene_view.h"
+
+namespace cli {
+
+namespace fs = std::filesystem;
+using game::Metric;
+
+std::vector<game::Episode> BenchmarkPlan::EpisodeList() const {
+  return game::EpisodeList(scenes.size(), planners.size(), seedBase, seeds);
+}
+
+SettingOverrides BenchmarkPlan::Overrides() const {
+  SettingOverrides overrides;
+  overrides.sets = settings;
+  overrides.unlimitedWork = unlimitedWork;
+  return overrides;
+}
+
+std::string BenchmarkPlan::ShardName() const {
+  if (!shard) return "the whole benchmark";
+  return "shard " + std::to_string(shard->k) + "/" + std::to_string(shard->n);
+}
+
+namespace {
+
+std::string Exact(double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+// digits < 0 asks for that many significant digits (clearances span micrometres to metres).
+std::string Fixed(double value, int digits) {
+  char text[64];
+  if (digits < 0) {
+    std::snprintf(text, sizeof text, "%.*g", -digits, value);
+  } else {
+    std::snprintf(text, sizeof text, "%.*f", digits, value);
+  }
+  return text;
+}
+
+std::string Joined(const std::vector<std::string>& names, const char* separator = ",") {
+  std::string joined;
+  for (const auto& name : names) joined += (joined.empty() ? "" : separator) + name;
+  return joined;
+}
+
+}  // namespace
+
+std::string PlanFingerprint(const game::Suite& suite, const BenchmarkPlan& plan) {
+  game::Fingerprint fingerprint;
+  for (const game::SuiteScene& scene : suite.scenes) {
+    fingerprint.Add(scene.id);
+    fingerprint.Add(scene.text);
+  }
+  fingerprint.Add(Joined(plan.planners));
+  fingerprint.Add(std::to_string(plan.seeds) + "/" + std::to_string(plan.seedBase));
+  for (const std::string& setting : plan.settings) fingerprint.Add(setting);
+  fingerprint.Add(plan.unlimitedWork ? "unlimited" : "budget");
+  fingerprint.Add(Exact(plan.discomfortDistance));
+  return fingerprint.Hex();
+}
+
+std::vector<game::Scenario> ParseScenes(const game::Suite& suite, const BenchmarkPlan& plan) {
+  const SettingOverrides overrides = plan.Overrides();
+  std::vector<game::Scenario> scenes;
+  scenes.reserve(suite.scenes.size());
+  for (const game::SuiteScene& scene : suite.scenes) {
+    scenes.push_back(ParseWithOverrides(scene.text, scene.path, overrides));
+  }
+  return scenes;
+}
+
+namespace {
+
+// A mean over some episodes with its bootstrap interval.
+struct Mean {
+  std::size_t count = 0;
+  double mean = 0.0;
+  game::Interval interval;
+};
+
+// The metrics whose means the report gives, and over which episodes: time and path over the
+// successes (a collision ends a run early, so over every episode they would reward crashing).
+struct MeanSpec {
+  Metric metric;
+  bool successesOnly;
+  const char* heading;
+  int digits;
+  double scale = 1.0;  // of the value in the tables (seconds shown as microseconds)
+};
+const std::vector<MeanSpec>& MeanSpecs() {
+  static const std::vector<MeanSpec> specs = {
+      {Metric::TimeToGoal, true, "Time to goal (s)¹", 2},
+      {Metric::PathLength, true, "Path length (m)¹", 3},
+      {Metric::Spl, false, "SPL", 3},
+      {Metric::MinClearance, false, "Min. clearance (m)", -3},
+      {Metric::MinClearanceSwept, false, "Min. clearance, swept (m)", -3},
+      {Metric::CollisionTicks, false, "Contact ticks", 1},
+      {Metric::Discomfort, false, "Discomfort", 3},
+      {Metric::AngularAcceleration, false, "Ang. accel. (rad/s²)", 2},
+      {Metric::Jerk, false, "Jerk (m/s³)", 1},
+      {Metric::PlannerCpuMean, false, "CPU/tick mean (µs)", 1, 1e6},
+      {Metric::PlannerCpuP50, false, "CPU/tick p50 (µs)", 1, 1e6},
+      {Metric::PlannerCpuP99, false, "CPU/tick p99 (µs)", 1, 1e6},
+      {Metric::ExecTime, false, "Episode (s)", 4},
+  };
+  return specs;
+}
+
+struct PlannerResults {
+  std::string planner;
+  std::size_t episodes = 0;
+  std::array<std::size_t, 3> outcomes{};
+  std::array<game::Interval, 3> wilson{};
+  std::vector<Mean> means;  // MeanSpecs order
+  std::optional<double> cpuMax;
+};
+
+std::vector<double> Values(const std::vector<const game::EpisodeRecord*>& episodes, Metric metric,
+                           bool successesOnly) {
+  std::vector<double> values;
+  for (const auto* e : episodes) {
+    if (successesOnly && e->outcome != game::Outcome::Success) continue;
+    if (const auto value = (*e)[metric]) values.push_back(*value);
+  }
+  return values;
+}
+
+std::vector<const game::EpisodeRecord*> EpisodesOf(const std::vector<game::EpisodeRecord>& all,
+                                                   const std::string& planner) {
+  std::vector<const game::EpisodeRecord*> selected;
+  for (const auto& e : all) {
+    if (e.planner == planner) selected.push_back(&e);
+  }
+  return selected;
+}
+
+std::vector<PlannerResults> Results(const BenchmarkPlan& plan,
+                                    const std::vector<game::EpisodeRecord>& episodes) {
+  std::vector<PlannerResults> results;
+  for (std::size_t p = 0; p < plan.planners.size(); ++p) {
+    PlannerResults r;
+    r.planner = plan.planners[p];
+    const auto selected = EpisodesOf(episodes, r.planner);
+    r.episodes = selected.size();
+    for (const auto* e : selected) ++r.outcomes[static_cast<std::size_t>(e->outcome)];
+    for (std::size_t o = 0; o < 3; ++o)
+      r.wilson[o] = game::WilsonInterval(r.outcomes[o], r.episodes);
+    const auto& specs = MeanSpecs();
+    for (std::size_t m = 0; m < specs.size(); ++m) {
+      const std::vector<double> values = Values(selected, specs[m].metric, specs[m].successesOnly);
+      Mean mean;
+      mean.count = values.size();
+      if (!values.empty()) {
+        double sum = 0.0;
+        for (const double v : values) sum += v;
+        mean.mean = sum / static_cast<double>(values.size());
+        // Seeded by the planner's and the metric's places, so a report made again is the same.
+        mean.interval = game::BootstrapMeanInterval(values, 1000 * (p + 1) + m);
+      }
+      r.means.push_back(mean);
+    }
+    const auto maxima = Values(selected, Metric::PlannerCpuMax, false);
+    if (!maxima.empty()) r.cpuMax = *std::max_element(maxima.begin(), maxima.end());
+    results.push_back(std::move(r));
+  }
+  return results;
+}
+
+nlohmann::ordered_json IntervalJson(const game::Interval& interval) {
+  return nlohmann::ordered_json::array({interval.lower, interval.upper});
+}
+
+nlohmann::ordered_json PlanJson(const BenchmarkPlan& plan) {
+  nlohmann::ordered_json json;
+  json["dbugsim"] = plan.version;
+  json["suite"] = {{"given", plan.suite},
+                   {"path", plan.suitePath},
+                   {"name", plan.suiteName},
+                   {"fingerprint", plan.fingerprint}};
+  json["planners"] = plan.planners;
+  json["seeds"] = plan.seeds;
+  json["seed_base"] = plan.seedBase;
+  json["settings"] = plan.settings;
+  json["no_work_budget"] = plan.unlimitedWork;
+  json["discomfort_distance_m"] = plan.discomfortDistance;
+  json["shard"] = plan.shard ? nlohmann::ordered_json(std::to_string(plan.shard->k) + "/" +
+                                                      std::to_string(plan.shard->n))
+                             : nlohmann::ordered_json(nullptr);
+  json["episodes"] = plan.Episodes();
+  return json;
+}
+
+}  // namespace
+
+nlohmann::ordered_json SummaryJson(const BenchmarkPlan& plan,
+                                   const std::vector<game::EpisodeRecord>& episodes,
+                                   bool complete) {
+  nlohmann::ordered_json json = PlanJson(plan);
+  json["episodes_done"] = episodes.size();
+  json["complete"] = complete;
+  if (complete && !plan.shard) {
+    nlohmann::ordered_json planners = nlohmann::ordered_json::object();
+    for (const PlannerResults& r : Results(plan, episodes)) {
+      nlohmann::ordered_json entry;
+      entry["episodes"] = r.episodes;
+      for (std::size_t o = 0; o < 3; ++o) {
+        entry[game::OutcomeNames()[o]] = {
+            {"count", r.outcomes[o]},
+            {"rate", r.episodes ? static_cast<double>(r.outcomes[o]) / r.episodes : 0.0},
+            {"wilson95", IntervalJson(r.wilson[o])}};
+      }
+      const auto& specs = MeanSpecs();
+      for (std::size_t m = 0; m < specs.size(); ++m) {
+        const char* key = game::MetricColumns()[static_cast<std::size_t>(specs[m].metric)].key;
+        entry[key] = {{"over", specs[m].successesOnly ? "successes" : "episodes"},
+                      {"count", r.means[m].count},
+                      {"mean", r.means[m].count ? nlohmann::ordered_json(r.means[m].mean)
+                                                : nlohmann::ordered_json(nullptr)},
+                      {"bootstrap95", r.means[m].count ? IntervalJson(r.means[m].interval)
+                                                       : nlohmann::ordered_json(nullptr)}};
+      }
+      entry["planner_cpu_max_s"] = r.cpuMax ? nlohmann::ordered_json(*r.cpuMax) : nullptr;
+      planners[r.planner] = std::move(entry);
+    }
+    json["results"] = std::move(planners);
+    nlohmann::ordered_json paired = nlohmann::ordered_json::array();
+    for (std::size_t p = 1; p < plan.planners.size(); ++p) {
+      const auto c = game::ComparePlanners(episodes, plan.planners[0], plan.planners[p]);
+      paired.push_back({{"a", plan.planners[0]},
+                        {"b", plan.planners[p]},
+                        {"a_wins", c.wins},
+                        {"b_wins", c.losses},
+                        {"ties", c.ties},
+                        {"sign_test_p", c.pValue}});
+    }
+    json["paired"] = std::move(paired);
+  }
+  json["scenes"] = plan.scenes;
+  return json;
+}
+
+StoredPlan ReadSummary(const fs::path& file) {
+  const std::string name = file.string();
+  nlohmann::json json;
+  try {
+    json = nlohmann::json::parse(engine::ReadFileBounded(file, 256u << 20, "summary file"));
+  } catch (const nlohmann::json::exception& error) {
+    throw engine::InputError(name, 0, 0, std::string("not a benchmark summary: ") + error.what());
+  }
+  StoredPlan stored;
+  BenchmarkPlan& plan = stored.plan;
+  try {
+    plan.version = json.at("dbugsim").get<std::string>();
+    const auto& suite = json.at("suite");
+    plan.suite = suite.at("given").get<std::string>();
+    plan.suitePath = suite.at("path").get<std::string>();
+    plan.suiteName = suite.at("name").get<std::string>();
+    plan.fingerprint = suite.at("fingerprint").get<std::string>();
+    plan.planners = json.at("planners").get<std::vector<std::string>>();
+    plan.seeds = json.at("seeds").get<std::uint64_t>();
+    plan.seedBase = json.at("seed_base").get<std::uint64_t>();
+    plan.settings = json.at("settings").get<std::vector<std::string>>();
+    plan.unlimitedWork = json.at("no_work_budget").get<bool>();
+    plan.discomfortDistance = json.at("discomfort_distance_m").get<double>();
+    if (!json.at("shard").is_null()) {
+      const std::string shard = json.at("shard").get<std::string>();
+      const auto slash = shard.find('/');
+      game::Shard s;
+      s.k = std::stoull(shard.substr(0, slash));
+      s.n = std::stoull(shard.substr(slash + 1));
+      if (slash == std::string::npos || s.k < 1 || s.k > s.n) {
+        throw engine::InputError(name, 0, 0, "'shard' must be K/N with 1 <= K <= N");
+      }
+      plan.shard = s;
+    }
+    plan.scenes = json.at("scenes").get<std::vector<std::string>>();
+    stored.complete = json.at("complete").get<bool>();
+    stored.done = json.at("episodes_done").get<std::size_t>();
+  } catch (const nlohmann::json::exception& error) {
+    throw engine::InputError(name, 0, 0, std::string("not a benchmark summary: ") + error.what());
+  } catch (const std::logic_error&) {  // stoull
+    throw engine::InputError(name, 0, 0, "'shard' must be K/N with 1 <= K <= N");
+  }
+  if (plan.planners.empty() || plan.seeds == 0 || plan.scenes.empty()) {
+    throw engine::InputError(name, 0, 0, "the summary names no planners, seeds or scenes");
+  }
+  return stored;
+}
+
+std::optional<std::string> PlanDifference(const BenchmarkPlan& a, const std::string& aName,
+                                          const BenchmarkPlan& b, const std::string& bName) {
+  const auto differs = [&](const std::string& what, const std::string& x, const std::string& y) {
+    return aName + " has " + what + " " + x + ", " + bName + " has " + y;
+  };
+  if (a.version != b.version) return differs("dbugsim version", a.version, b.version);
+  if (a.planners != b.planners) {
+    return differs("planners", Joined(a.planners), Joined(b.planners));
+  }
+  if (a.seeds != b.seeds || a.seedBase != b.seedBase) {
+    return differs("seeds", std::to_string(a.seeds) + " from " + std::to_string(a.seedBase),
+                   std::to_string(b.seeds) + " from " + std::to_string(b.seedBase));
+  }
+  if (a.settings != b.settings || a.unlimitedWork != b.unlimitedWork ||
+      a.discomfortDistance != b.discomfortDistance) {
+    return differs("settings", "[" + Joined(a.settings, " ") + "]",
+                   "[" + Joined(b.settings, " ") + "]");
+  }
+  if (a.scenes != b.scenes || a.fingerprint != b.fingerprint) {
+    return differs("suite", a.suite + " (" + a.fingerprint + ")",
+                   b.suite + " (" + b.fingerprint + ")");
+  }
+  return std::nullopt;
+}
+
+std::string EpisodesCsv(const std::vector<game::EpisodeRecord>& episodes) {
+  std::vector<const game::EpisodeRecord*> sorted;
+  for (const auto& e : episodes) sorted.push_back(&e);
+  std::sort(sorted.begin(), sorted.end(),
+            [](const auto* a, const auto* b) { return a->episode < b->episode; });
+  std::string csv = game::EpisodeCsvHeader();
+  for (const auto* e : sorted) csv += game::EpisodeCsvRow(*e);
+  return csv;
+}
+
+namespace {
+
+std::string MeanCell(const Mean& mean, int digits, double scale) {
+  if (mean.count == 0) return "-";
+  return Fixed(scale * mean.mean, digits) + " [" + Fixed(scale * mean.interval.lower, digits) +
+         ", " + Fixed(scale * mean.interval.upper, digits) + "]";
+}
+
+// The worst episode of a planner run again for its picture: the robot's whole path and the
+// state at its end.
+struct Replayed {
+  std::vector<engine::Vec2> path;
+  std::vector<std::vector<engine::Vec2>> otherPaths;
+  game::SceneState state;
+};
+
+Replayed Replay(const game::Scenario& scenario, const game::EpisodeRecord& worst,
+                double discomfortDistance) {
+  Replayed run;
+  run.otherPaths.resize(scenario.otherRobots.size());
+  game::EpisodeOptions options;
+  options.discomfortDistance = discomfortDistance;
+  game::RunEpisode(scenario, worst.planner, worst.seed, options,
+                   [&](game::Simulation& simulation, engine::Entity robot) {
+                     const auto& s = simulation.Robot(robot);
+                     run.path.push_back(s.pose.Position());
+                     run.state.time = simulation.Time();
+                     run.state.robot = s.pose;
+                     run.state.obstacles = simulation.ObstaclePoses();
+                     run.state.others.clear();
+                     for (std::size_t k = 1; k < simulation.Robots().size(); ++k) {
+                       run.state.others.push_back(simulation.Robot(simulation.Robots()[k]).pose);
+                       run.otherPaths[k - 1].push_back(run.state.others.back().Position());
+                     }
+                   });
+  return run;
+}
+
+engine::Image WorstPicture(const game::Scenario& scenario, const game::EpisodeRecord& worst,
+                           Replayed& run) {
+  run.state.path = run.path;
+  for (const auto& other : run.otherPaths) run.state.otherPaths.push_back(other);
+  game::WorldBox box = game::SceneBox(scenario);
+  for (const engine::Vec2 p : run.path) {
+    box.minX = std::min(box.minX, p.x - 0.5);
+    box.maxX = std::max(box.maxX, p.x + 0.5);
+    box.minY = std::min(box.minY, p.y - 0.5);
+    box.maxY = std::max(box.maxY, p.y + 0.5);
+  }
+  game::PanelLayout layout = game::LayoutFor(box);
+  // A thumbnail: the longer side of the plot at most 360 pixels.
+  layout.pixelsPerMetre =
+      std::min(layout.pixelsPerMetre, 360.0 / std::max(box.maxX - box.minX, box.maxY - box.minY));
+  const engine::Vec2 size = game::PanelSize(layout);
+  engine::Canvas canvas(static_cast<int>(std::ceil(size.x)), static_cast<int>(std::ceil(size.y)));
+  canvas.Clear(game::palette::kBackground);
+  game::DrawPanel(canvas, {0, 0}, scenario, run.state,
+                  worst.planner + ", seed " + std::to_string(worst.seed) + ": " +
+                      game::OutcomeNames()[static_cast<std::size_t>(worst.outcome)] +
+                      " (t = " + Fixed(run.state.time, 2) + " s)",
+                  layout);
+  return canvas.Snapshot();
+}
+
+// A file name part for a planner or scene id: letters, digits, '-', '_' and '.' kept.
+std::string FileNamePart(const std::string& text) {
+  std::string part;
+  for (const char c : text) {
+    const bool plain =
+        std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.' || c == '+';
+    part += plain ? c : '_';
+  }
+  return part;
+}
+
+void AddPng(engine::OutputBatch& batch, const fs::path& path, const engine::Image& image) {
+  const auto bytes = engine::EncodePng(image);
+  if (!bytes) throw engine::OutputError(path.string() + ": cannot encode PNG");
+  batch.Add(path, *bytes);
+}
+
+}  // namespace
+
+std::string WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, const game::Suite& suite,
+                           const std::vector<game::Scenario>& scenes,
+                           const std::vector<game::EpisodeRecord>& episodes, int jobs) {
+  std::vector<game::EpisodeRecord> sorted = episodes;
+  std::sort(sorted.begin(), sorted.end(),
+            [](const auto& a, const auto& b) { return a.episode < b.episode; });
+  const std::vector<PlannerResults> results = Results(plan, sorted);
+  std::ostringstream md;
+  md << "# Benchmark: " << plan.suiteName << "\n\n"
+     << "dbugsim " << plan.version << ", suite `" << plan.suite << "` (fingerprint "
+     << plan.fingerprint << "): " << plan.scenes.size() << " scenes x " << plan.planners.size()
+     << " planners x " << plan.seeds << " seeds (from " << plan.seedBase
+     << ") = " << plan.Episodes() << " episodes.";
+  if (!plan.settings.empty()) md << " Settings: `" << Joined(plan.settings, " ") << "`.";
+  md << " Discomfort distance " << plan.discomfortDistance << " m.\n\n";
+
+  md << "## Outcomes (95 % Wilson intervals)\n\n"
+     << "| Planner | Episodes | Success (%) | Collision (%) | Timeout (%) |\n"
+     << "|---|---|---|---|---|\n";
+  for (const PlannerResults& r : results) {
+    md << "| " << r.planner << " | " << r.episodes;
+    for (std::size_t o = 0; o < 3; ++o) {
+      const double rate =
+          r.episodes ? 100.0 * r.outcomes[o] / static_cast<double>(r.episodes) : 0.0;
+      md << " | " << Fixed(rate, 1) << " [" << Fixed(100.0 * r.wilson[o].lower, 1) << ", "
+         << Fixed(100.0 * r.wilson[o].upper, 1) << "]";
+    }
+    md << " |\n";
+  }
+  md << "\n![Success rates](figures/success_rate.png)\n\n";
+
+  const auto& specs = MeanSpecs();
+  const auto meansTable = [&](std::size_t from, std::size_t to) {
+    md << "| Planner |";
+    for (std::size_t m = from; m < to; ++m) md << " " << specs[m].heading << " |";
+    md << "\n|---|";
+    for (std::size_t m = from; m < to; ++m) md << "---|";
+    md << "\n";
+    for (const PlannerResults& r : results) {
+      md << "| " << r.planner << " |";
+      for (std::size_t m = from; m < to; ++m) {
+        md << " " << MeanCell(r.means[m], specs[m].digits, specs[m].scale) << " |";
+      }
+      md << "\n";
+    }
+    md << "\n";
+  };
+  md << "## Metrics (means, 95 % bootstrap intervals)\n\n";
+  meansTable(0, 5);
+  meansTable(5, 9);
+  md << "¹ Of successful episodes. SPL: success x straight line / max(path, straight line) "
+        "(Anderson et al. 2018). Discomfort: share of ticks with an agent nearer than "
+     << plan.discomfortDistance << " m (CrowdNav).\n\n"
+     << "![Time to goal](figures/time_to_goal.png) ![Path length](figures/path_length.png)\n\n";
+
+  md << "## Planner CPU time per tick (means over episodes, 95 % bootstrap intervals)\n\n";
+  md << "| Planner | CPU/tick mean (µs) | CPU/tick p50 (µs) | CPU/tick p99 (µs) | max (µs) | "
+        "Episode (s) | Episodes per second (one core) |\n|---|---|---|---|---|---|---|\n";
+  for (const PlannerResults& r : results) {
+    md << "| " << r.planner;
+    for (std::size_t m = 9; m < 13; ++m) {
+      md << " | " << MeanCell(r.means[m], specs[m].digits, specs[m].scale);
+      if (m == 11) md << " | " << (r.cpuMax ? Fixed(1e6 * *r.cpuMax, 1) : "-");
+    }
+    const Mean& exec = r.means[12];
+    md << " | " << (exec.count && exec.mean > 0 ? Fixed(1.0 / exec.mean, 1) : "-") << " |\n";
+  }
+  md << "\nThese depend on the machine; every other number above does not.\n\n"
+     << "![Planner CPU time per tick](figures/planner_cpu.png)\n\n";
+
+  if (plan.planners.size() > 1) {
+    md << "## Paired comparisons with " << plan.planners[0]
+       << " (same scene and seed; a success beats a failure, the sooner of two successes wins)\n\n"
+       << "| Planner | " << plan.planners[0] << " wins | Planner wins | Ties | Sign test p |\n"
+       << "|---|---|---|---|---|\n";
+    for (std::size_t p = 1; p < plan.planners.size(); ++p) {
+      const auto c = game::ComparePlanners(sorted, plan.planners[0], plan.planners[p]);
+      char pText[32];
+      std::snprintf(pText, sizeof pText, "%.3g", c.pValue);
+      md << "| " << plan.planners[p] << " | " << c.wins << " | " << c.losses << " | " << c.ties
+         << " | " << pText << " |\n";
+    }
+    md << "\n";
+  }
+
+  std::error_code error;
+  const auto folder = [&](const char* name) {
+    fs::create_directories(out / name, error);
+    if (error) throw engine::OutputError((out / name).string() + ": " + error.message());
+  };
+  folder("figures");
+  engine::OutputBatch batch;
+  md << "## Worst episodes\n\nA collision before a timeout before a success; among collisions the "
+        "most ticks in contact.\n\n";
+  // The worst episodes run again on the workers (drawing stays on this thread: the font is
+  // shared).
+  std::vector<std::size_t> worst, worstScene;
+  for (const std::string& planner : plan.planners) {
+    if (const auto w = game::WorstEpisode(sorted, planner)) {
+      worst.push_back(*w);
+      const auto at = std::find(plan.scenes.begin(), plan.scenes.end(), sorted[*w].scene);
+      worstScene.push_back(static_cast<std::size_t>(at - plan.scenes.begin()));
+    }
+  }
+  std::vector<Replayed> replays(worst.size());
+  {
+    std::atomic<std::size_t> next{0};
+    const auto replay = [&] {
+      for (std::size_t i = next++; i < worst.size(); i = next++) {
+        replays[i] = Replay(scenes[worstScene[i]], sorted[worst[i]], plan.discomfortDistance);
+      }
+    };
+    std::vector<std::jthread> workers;
+    for (int j = 1; j < std::min<int>(jobs, static_cast<int>(worst.size())); ++j) {
+      workers.emplace_back(replay);
+    }
+    replay();
+  }
+  std::string settings;
+  for (const std::string& setting : plan.settings) settings += " --set " + setting;
+  for (std::size_t i = 0; i < worst.size(); ++i) {
+    const game::EpisodeRecord& e = sorted[worst[i]];
+    const std::size_t scene = worstScene[i];
+    const std::string picture = "figures/worst_" + FileNamePart(e.planner) + ".png";
+    AddPng(batch, out / picture, WorstPicture(scenes[scene], e, replays[i]));
+    // A generated scene has no file of its own: the report keeps a copy to open. The link is
+    // relative to the report, the commands to where the benchmark was run.
+    std::string link, file;
+    if (suite.scenes[scene].file.empty()) {
+      folder("scenes");
+      link = "scenes/" + FileNamePart(e.scene) + ".yaml";
+      file = (out / link).string();
+      batch.Add(out / link, suite.scenes[scene].text);
+    } else {
+      file = suite.scenes[scene].file;
+      link = fs::relative(fs::absolute(file), fs::absolute(out), error).generic_string();
+      if (error || link.empty()) link = fs::absolute(file).string();
+    }
+    md << "### " << e.planner << ": " << game::OutcomeNames()[static_cast<std::size_t>(e.outcome)]
+       << " on " << e.scene << ", seed " << e.seed << "\n\n![" << e.planner << "](" << picture
+       << ")\n\nScene [" << link << "](" << link << "): open it with `dbugsim edit " << file
+       << "`, run it again with `dbugsim run " << file << " --planner " << e.planner << " --seed "
+       << e.seed << settings << "`.\n\n";
+  }
+
+  std::vector<engine::Bar> bars;
+  std::vector<engine::BoxGroup> times, lengths, cpu;
+  for (const PlannerResults& r : results) {
+    const double rate = r.episodes ? 100.0 * r.outcomes[0] / static_cast<double>(r.episodes) : 0.0;
+    bars.push_back({r.planner, rate, 100.0 * r.wilson[0].lower, 100.0 * r.wilson[0].upper});
+    const auto selected = EpisodesOf(sorted, r.planner);
+    times.push_back({r.planner, Values(selected, Metric::TimeToGoal, true)});
+    lengths.push_back({r.planner, Values(selected, Metric::PathLength, true)});
+    std::vector<double> micro = Values(selected, Metric::PlannerCpuMean, false);
+    for (double& v : micro) v *= 1e6;
+    cpu.push_back({r.planner, micro});
+  }
+  AddPng(batch, out / "figures/success_rate.png",
+         engine::BarChart("Success rate, 95 % Wilson intervals", "%", bars, 100.0));
+  AddPng(batch, out / "figures/time_to_goal.png",
+         engine::BoxPlot("Time to goal, successful episodes", "s", times));
+  AddPng(batch, out / "figures/path_length.png",
+         engine::BoxPlot("Path length, successful episodes", "m", lengths));
+  AddPng(batch, out / "figures/planner_cpu.png",
+         engine::BoxPlot("Planner CPU per tick, episode means", "µs", cpu, true));
+  batch.Add(out / "episodes.csv", EpisodesCsv(sorted));
+  batch.Add(out / "summary.json", SummaryJson(plan, sorted, true).dump(2) + "\n");
+  batch.Add(out / "report.md", md.str());
+  batch.Commit();
+  return md.str();
+}
+
+}  // namespace cli
