@@ -115,8 +115,9 @@ Image BarChart(const std::string& title, const std::string& yLabel, const std::v
     canvas.Line({centre, lo}, {centre, hi}, 2, kWhisker);
     canvas.Line({centre - 10, lo}, {centre + 10, lo}, 2, kWhisker);
     canvas.Line({centre - 10, hi}, {centre + 10, hi}, 2, kWhisker);
-    canvas.Text(TickLabel(std::round(bars[i].value * 1000.0) / 1000.0), {centre, top - 18}, 11,
-                kInk, TextAlign::Centre);
+    char value[32];
+    std::snprintf(value, sizeof value, "%.3g", bars[i].value);
+    canvas.Text(value, {centre, top - 18}, 11, kInk, TextAlign::Centre);
   }
   return canvas.Snapshot();
 }

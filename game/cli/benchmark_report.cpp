@@ -154,35 +154,53 @@ std::vector<const game::EpisodeRecord*> EpisodesOf(const std::vector<game::Episo
   return selected;
 }
 
+// Runs task(i) for i in [0, count) on jobs threads.
+template <typename Task>
+void OnWorkers(std::size_t count, int jobs, const Task& task) {
+  std::atomic<std::size_t> next{0};
+  const auto work = [&] {
+    for (std::size_t i = next++; i < count; i = next++) task(i);
+  };
+  std::vector<std::jthread> workers;
+  for (int j = 1; j < std::min<int>(jobs, static_cast<int>(count)); ++j) workers.emplace_back(work);
+  work();
+}
+
 std::vector<PlannerResults> Results(const BenchmarkPlan& plan,
-                                    const std::vector<game::EpisodeRecord>& episodes) {
+                                    const std::vector<game::EpisodeRecord>& episodes, int jobs) {
   std::vector<PlannerResults> results;
+  const auto& specs = MeanSpecs();
+  std::vector<std::vector<double>> samples;  // per planner, then metric
   for (std::size_t p = 0; p < plan.planners.size(); ++p) {
     PlannerResults r;
     r.planner = plan.planners[p];
     const auto selected = EpisodesOf(episodes, r.planner);
     r.episodes = selected.size();
     for (const auto* e : selected) ++r.outcomes[static_cast<std::size_t>(e->outcome)];
-    for (std::size_t o = 0; o < 3; ++o)
+    for (std::size_t o = 0; o < 3; ++o) {
       r.wilson[o] = game::WilsonInterval(r.outcomes[o], r.episodes);
-    const auto& specs = MeanSpecs();
-    for (std::size_t m = 0; m < specs.size(); ++m) {
-      const std::vector<double> values = Values(selected, specs[m].metric, specs[m].successesOnly);
+    }
+    for (const MeanSpec& spec : specs) {
+      samples.push_back(Values(selected, spec.metric, spec.successesOnly));
       Mean mean;
-      mean.count = values.size();
-      if (!values.empty()) {
-        double sum = 0.0;
-        for (const double v : values) sum += v;
-        mean.mean = sum / static_cast<double>(values.size());
-        // Seeded by the planner's and the metric's places, so a report made again is the same.
-        mean.interval = game::BootstrapMeanInterval(values, 1000 * (p + 1) + m);
-      }
+      mean.count = samples.back().size();
+      double sum = 0.0;
+      for (const double v : samples.back()) sum += v;
+      if (mean.count > 0) mean.mean = sum / static_cast<double>(mean.count);
       r.means.push_back(mean);
     }
     const auto maxima = Values(selected, Metric::PlannerCpuMax, false);
     if (!maxima.empty()) r.cpuMax = *std::max_element(maxima.begin(), maxima.end());
     results.push_back(std::move(r));
   }
+  // The bootstraps are most of a report's time: on the workers, each seeded by its planner's
+  // and metric's places, so that a report made again (on any number of workers) is the same.
+  OnWorkers(samples.size(), jobs, [&](std::size_t i) {
+    const std::size_t p = i / specs.size(), m = i % specs.size();
+    if (!samples[i].empty()) {
+      results[p].means[m].interval = game::BootstrapMeanInterval(samples[i], 1000 * (p + 1) + m);
+    }
+  });
   return results;
 }
 
@@ -210,17 +228,19 @@ nlohmann::ordered_json PlanJson(const BenchmarkPlan& plan) {
   return json;
 }
 
-}  // namespace
+bool Reports(const BenchmarkPlan& plan, bool complete) {
+  return complete && (!plan.shard || plan.shard->n == 1);
+}
 
-nlohmann::ordered_json SummaryJson(const BenchmarkPlan& plan,
-                                   const std::vector<game::EpisodeRecord>& episodes,
-                                   bool complete) {
+nlohmann::ordered_json SummaryWith(const BenchmarkPlan& plan,
+                                   const std::vector<game::EpisodeRecord>& episodes, bool complete,
+                                   const std::vector<PlannerResults>& results) {
   nlohmann::ordered_json json = PlanJson(plan);
   json["episodes_done"] = episodes.size();
   json["complete"] = complete;
-  if (complete && !plan.shard) {
+  if (Reports(plan, complete)) {
     nlohmann::ordered_json planners = nlohmann::ordered_json::object();
-    for (const PlannerResults& r : Results(plan, episodes)) {
+    for (const PlannerResults& r : results) {
       nlohmann::ordered_json entry;
       entry["episodes"] = r.episodes;
       for (std::size_t o = 0; o < 3; ++o) {
@@ -257,6 +277,16 @@ nlohmann::ordered_json SummaryJson(const BenchmarkPlan& plan,
   }
   json["scenes"] = plan.scenes;
   return json;
+}
+
+}  // namespace
+
+nlohmann::ordered_json SummaryJson(const BenchmarkPlan& plan,
+                                   const std::vector<game::EpisodeRecord>& episodes,
+                                   bool complete) {
+  return SummaryWith(
+      plan, episodes, complete,
+      Reports(plan, complete) ? Results(plan, episodes, 1) : std::vector<PlannerResults>{});
 }
 
 StoredPlan ReadSummary(const fs::path& file) {
@@ -431,7 +461,7 @@ std::string WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, const
   std::vector<game::EpisodeRecord> sorted = episodes;
   std::sort(sorted.begin(), sorted.end(),
             [](const auto& a, const auto& b) { return a.episode < b.episode; });
-  const std::vector<PlannerResults> results = Results(plan, sorted);
+  const std::vector<PlannerResults> results = Results(plan, sorted, jobs);
   std::ostringstream md;
   md << "# Benchmark: " << plan.suiteName << "\n\n"
      << "dbugsim " << plan.version << ", suite `" << plan.suite << "` (fingerprint "
@@ -530,19 +560,9 @@ std::string WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, const
     }
   }
   std::vector<Replayed> replays(worst.size());
-  {
-    std::atomic<std::size_t> next{0};
-    const auto replay = [&] {
-      for (std::size_t i = next++; i < worst.size(); i = next++) {
-        replays[i] = Replay(scenes[worstScene[i]], sorted[worst[i]], plan.discomfortDistance);
-      }
-    };
-    std::vector<std::jthread> workers;
-    for (int j = 1; j < std::min<int>(jobs, static_cast<int>(worst.size())); ++j) {
-      workers.emplace_back(replay);
-    }
-    replay();
-  }
+  OnWorkers(worst.size(), jobs, [&](std::size_t i) {
+    replays[i] = Replay(scenes[worstScene[i]], sorted[worst[i]], plan.discomfortDistance);
+  });
   std::string settings;
   for (const std::string& setting : plan.settings) settings += " --set " + setting;
   for (std::size_t i = 0; i < worst.size(); ++i) {
@@ -591,7 +611,7 @@ std::string WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, const
   AddPng(batch, out / "figures/planner_cpu.png",
          engine::BoxPlot("Planner CPU per tick, episode means", "µs", cpu, true));
   batch.Add(out / "episodes.csv", EpisodesCsv(sorted));
-  batch.Add(out / "summary.json", SummaryJson(plan, sorted, true).dump(2) + "\n");
+  batch.Add(out / "summary.json", SummaryWith(plan, sorted, true, results).dump(2) + "\n");
   batch.Add(out / "report.md", md.str());
   batch.Commit();
   return md.str();
