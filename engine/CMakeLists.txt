@@ -3,6 +3,7 @@
 add_library(engine STATIC
   src/canvas.cpp
   src/chart.cpp
+  src/csv.cpp
   src/decimal.cpp
   src/file_input.cpp
   src/file_output.cpp

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(dbugsim_tests
   engine/chart_test.cpp
+  engine/csv_test.cpp
   engine/file_input_test.cpp
   engine/file_output_test.cpp
   engine/geometry_test.cpp

@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 
 namespace engine {
 
@@ -12,6 +13,28 @@ std::string ShortestDecimal(double value) {
   char text[40];
   const auto result = std::to_chars(text, text + sizeof text, value);
   return std::string(text, result.ptr);
+}
+
+std::string SeventeenDigits(double value) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+std::string FixedDigits(double value, int digits) {
+  char text[400];  // %f of 1e308
+  if (digits < 0) {
+    std::snprintf(text, sizeof text, "%.*e", -digits, value);
+  } else {
+    std::snprintf(text, sizeof text, "%.*f", digits, value);
+  }
+  return text;
+}
+
+std::string SignificantDigits(double value, int digits) {
+  char text[64];
+  std::snprintf(text, sizeof text, "%.*g", digits, value);
+  return text;
 }
 
 }  // namespace engine

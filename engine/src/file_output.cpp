@@ -125,6 +125,15 @@ void InstallInterruptCleanup() {
   for (const int signal : {SIGINT, SIGTERM, SIGHUP}) ::sigaction(signal, &action, nullptr);
 }
 
+void CreateFolder(const std::filesystem::path& path) {
+  std::error_code error;
+  std::filesystem::create_directories(path, error);
+  if (error || !std::filesystem::is_directory(path)) {
+    throw OutputError(path.string() + ": cannot create output folder" +
+                      (error ? ": " + error.message() : ""));
+  }
+}
+
 OutputTarget ResolveOutputTarget(const std::filesystem::path& path) {
   namespace fs = std::filesystem;
   OutputTarget target;

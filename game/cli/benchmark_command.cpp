@@ -295,12 +295,7 @@ int Benchmark(const BenchmarkOptions& options) {
       Adopt(ReadEpisodes(folder.journal, true), folder.journal.string(), plan, list, done);
     }
   } else {
-    std::error_code error;
-    fs::create_directories(out, error);
-    if (error || !fs::is_directory(out)) {
-      throw engine::OutputError(options.out + ": cannot create output folder" +
-                                (error ? ": " + error.message() : ""));
-    }
+    engine::CreateFolder(out);
   }
 
   std::vector<std::size_t> todo;
@@ -479,12 +474,7 @@ int Merge(const MergeOptions& options) {
                          plan.fingerprint + ")" +
                          (options.suite ? "" : "; give the one they ran with --suite"));
   }
-  std::error_code error;
-  fs::create_directories(out, error);
-  if (error || !fs::is_directory(out)) {
-    throw engine::OutputError(options.out + ": cannot create output folder" +
-                              (error ? ": " + error.message() : ""));
-  }
+  engine::CreateFolder(out);
   std::vector<game::EpisodeRecord> all;
   for (auto& [index, record] : done) all.push_back(std::move(record));
   std::cout << WriteBenchmark(out, plan, suite, ParseScenes(suite, plan), all,

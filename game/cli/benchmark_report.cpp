@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "engine/chart.h"
+#include "engine/decimal.h"
 #include "engine/file_input.h"
 #include "engine/file_output.h"
 #include "engine/input_error.h"
@@ -40,21 +41,10 @@ std::string BenchmarkPlan::ShardName() const {
 
 namespace {
 
-std::string Exact(double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
-
 // digits < 0 asks for that many significant digits (clearances span micrometres to metres).
 std::string Fixed(double value, int digits) {
-  char text[64];
-  if (digits < 0) {
-    std::snprintf(text, sizeof text, "%.*g", -digits, value);
-  } else {
-    std::snprintf(text, sizeof text, "%.*f", digits, value);
-  }
-  return text;
+  return digits < 0 ? engine::SignificantDigits(value, -digits)
+                    : engine::FixedDigits(value, digits);
 }
 
 std::string Joined(const std::vector<std::string>& names, const char* separator = ",") {
@@ -75,7 +65,7 @@ std::string PlanFingerprint(const game::Suite& suite, const BenchmarkPlan& plan)
   fingerprint.Add(std::to_string(plan.seeds) + "/" + std::to_string(plan.seedBase));
   for (const std::string& setting : plan.settings) fingerprint.Add(setting);
   fingerprint.Add(plan.unlimitedWork ? "unlimited" : "budget");
-  fingerprint.Add(Exact(plan.discomfortDistance));
+  fingerprint.Add(engine::SeventeenDigits(plan.discomfortDistance));
   return fingerprint.Hex();
 }
 
@@ -532,20 +522,14 @@ std::string WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, const
        << "|---|---|---|---|---|\n";
     for (std::size_t p = 1; p < plan.planners.size(); ++p) {
       const auto c = game::ComparePlanners(sorted, plan.planners[0], plan.planners[p]);
-      char pText[32];
-      std::snprintf(pText, sizeof pText, "%.3g", c.pValue);
       md << "| " << plan.planners[p] << " | " << c.wins << " | " << c.losses << " | " << c.ties
-         << " | " << pText << " |\n";
+         << " | " << engine::SignificantDigits(c.pValue, 3) << " |\n";
     }
     md << "\n";
   }
 
   std::error_code error;
-  const auto folder = [&](const char* name) {
-    fs::create_directories(out / name, error);
-    if (error) throw engine::OutputError((out / name).string() + ": " + error.message());
-  };
-  folder("figures");
+  engine::CreateFolder(out / "figures");
   engine::OutputBatch batch;
   md << "## Worst episodes\n\nA collision before a timeout before a success; among collisions the "
         "most ticks in contact.\n\n";
@@ -574,7 +558,7 @@ std::string WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, const
     // relative to the report, the commands to where the benchmark was run.
     std::string link, file;
     if (suite.scenes[scene].file.empty()) {
-      folder("scenes");
+      engine::CreateFolder(out / "scenes");
       link = "scenes/" + FileNamePart(e.scene) + ".yaml";
       file = (out / link).string();
       batch.Add(out / link, suite.scenes[scene].text);

@@ -7,6 +7,7 @@
 
 #include "engine/file_output.h"
 #include "engine/input_error.h"
+#include "game/benchmark.h"
 #include "game/experiment.h"
 #include "game/planner.h"
 #include "progress.h"
@@ -28,15 +29,7 @@ std::vector<std::string> ScenarioFiles(const std::vector<std::string>& named) {
       files.push_back(name);
       continue;
     }
-    std::vector<std::string> found;
-    for (const auto& entry : fs::directory_iterator(name, error)) {
-      if (entry.path().extension() == ".yaml" && !entry.is_directory()) {
-        found.push_back(entry.path().string());
-      }
-    }
-    if (error) throw engine::InputError(name, 0, 0, "cannot read the folder: " + error.message());
-    if (found.empty()) throw engine::InputError(name, 0, 0, "the folder holds no .yaml files");
-    std::sort(found.begin(), found.end());
+    const std::vector<std::string> found = game::SceneFilesIn(name);
     files.insert(files.end(), found.begin(), found.end());
   }
   std::vector<std::string> sorted = files;
@@ -109,12 +102,7 @@ int Experiment(const ExperimentOptions& options) {
   }
   namespace fs = std::filesystem;
   if (options.out) {
-    std::error_code error;
-    fs::create_directories(*options.out, error);
-    if (error || !fs::is_directory(*options.out)) {
-      throw engine::OutputError(*options.out + ": cannot create output folder" +
-                                (error ? ": " + error.message() : ""));
-    }
+    engine::CreateFolder(*options.out);
   }
 
   Progress progress("experiment",

@@ -114,9 +114,7 @@ int Generate(const GenerateOptions& options) {
       throw UsageError("--set", problem.what());
     }
   }
-  std::error_code error;
-  fs::create_directories(out, error);
-  if (error) throw engine::OutputError(out.string() + ": " + error.message());
+  engine::CreateFolder(out);
   engine::OutputBatch batch;
   for (int i = 0; i < options.count; ++i)
     batch.Add(out / name(i), texts[static_cast<std::size_t>(i)]);

@@ -144,11 +144,7 @@ void WriteFrames(const ReplayOptions& options, const game::RecordedRun& run,
                  const game::Scenario& scenario, const game::PanelLayout& layout,
                  const std::vector<double>& times) {
   const fs::path folder(*options.frames);
-  std::error_code error;
-  fs::create_directories(folder, error);
-  if (error || !fs::is_directory(folder)) {
-    throw engine::OutputError(folder.string() + ": cannot create output folder");
-  }
+  engine::CreateFolder(folder);
   // A folder with other files, or frames of an earlier replay, would end up a mixed animation.
   if (!options.force && fs::directory_iterator(folder) != fs::directory_iterator()) {
     BadOption("--frames",

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "engine/csv.h"
+#include "engine/decimal.h"
 #include "engine/printable.h"
 #include "game/intervals.h"
 #include "game/planner.h"
@@ -24,23 +26,12 @@ nlohmann::ordered_json NumberOrNull(std::optional<double> value) {
 }
 
 // digits < 0 asks for scientific notation, for values spanning many magnitudes.
-std::string Fixed(double value, int digits) {
-  char text[64];
-  if (digits < 0) {
-    std::snprintf(text, sizeof text, "%.*e", -digits, value);
-  } else {
-    std::snprintf(text, sizeof text, "%.*f", digits, value);
-  }
-  return text;
-}
+std::string Fixed(double value, int digits) { return engine::FixedDigits(value, digits); }
 
-// Round-trip exact with 17 significant digits, as runs.csv has always been written, so files
-// of this version and earlier ones compare byte for byte.
+// Round-trip exact, as runs.csv has always been written; empty where not defined.
 std::string Exact(std::optional<double> value) {
   if (!value || !std::isfinite(*value)) return "";
-  char text[64];
-  std::snprintf(text, sizeof text, "%.17g", *value);
-  return text;
+  return engine::SeventeenDigits(*value);
 }
 
 // One column of the reports: a per-run value with its key (runs.csv, JSON, summary.json),
@@ -209,15 +200,6 @@ game::Statistics ColumnStatistics(const Column& column,
     }
   }
   return game::Summarise(values);
-}
-
-// A text cell of a CSV file: quoted (quotes doubled) when it holds a comma, quote or line break
-// (RFC 4180).
-std::string CsvText(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
 }
 
 // Over many scenes, what the field reports: each outcome's rate with its Wilson 95 % interval,
@@ -392,7 +374,7 @@ std::string RunsCsv(const std::vector<game::ExperimentRun>& runs,
   for (std::size_t c = 0; c < columns.size(); ++c) out << (c ? "," : "") << columns[c].key;
   out << "\n";
   for (const auto& run : runs) {
-    if (named) out << CsvText(scenes[run.scene]) << ",";
+    if (named) out << engine::CsvField(scenes[run.scene]) << ",";
     for (std::size_t c = 0; c < columns.size(); ++c) {
       out << (c ? "," : "") << CsvCell(columns[c], run);
     }

@@ -13,6 +13,8 @@
 #include <stdexcept>
 #include <tuple>
 
+#include "engine/csv.h"
+#include "engine/decimal.h"
 #include "engine/input_error.h"
 
 namespace game {
@@ -221,21 +223,6 @@ EpisodeRecord RunEpisode(const Scenario& scenario, const std::string& planner, s
 
 namespace {
 
-// Round-trip exact, as runs.csv is written.
-std::string Exact(double value) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
-
-// RFC 4180: quoted (quotes doubled) when it holds a comma, quote or line break.
-std::string CsvText(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (const char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
-
 constexpr const char* kIdentity[] = {"episode", "scene", "planner", "seed", "outcome"};
 constexpr std::size_t kIdentityColumns = std::size(kIdentity);
 
@@ -249,8 +236,8 @@ std::string EpisodeCsvHeader() {
 }
 
 std::string EpisodeCsvRow(const EpisodeRecord& record) {
-  std::string row = std::to_string(record.episode) + "," + CsvText(record.scene) + "," +
-                    CsvText(record.planner) + "," + std::to_string(record.seed) + "," +
+  std::string row = std::to_string(record.episode) + "," + engine::CsvField(record.scene) + "," +
+                    engine::CsvField(record.planner) + "," + std::to_string(record.seed) + "," +
                     OutcomeNames()[static_cast<std::size_t>(record.outcome)];
   for (const MetricColumn& column : MetricColumns()) {
     row += ",";
@@ -264,54 +251,12 @@ std::string EpisodeCsvRow(const EpisodeRecord& record) {
         row += std::to_string(static_cast<std::uint64_t>(*value));
         break;
       case MetricColumn::Kind::Real:
-        row += Exact(*value);
+        row += engine::SeventeenDigits(*value);
         break;
     }
   }
   return row + "\n";
 }
-
-namespace {
-
-// One CSV record's cells and the 1-based column where each starts. Returns false if a quoted
-// cell is not closed before the end of text.
-struct Cell {
-  std::string text;
-  int column = 1;
-};
-
-bool SplitRecord(std::string_view line, std::vector<Cell>& cells) {
-  cells.clear();
-  std::size_t i = 0;
-  while (true) {
-    Cell cell;
-    cell.column = static_cast<int>(i) + 1;
-    if (i < line.size() && line[i] == '"') {
-      ++i;
-      while (true) {
-        if (i >= line.size()) return false;
-        if (line[i] == '"') {
-          if (i + 1 < line.size() && line[i + 1] == '"') {
-            cell.text += '"';
-            i += 2;
-            continue;
-          }
-          ++i;
-          break;
-        }
-        cell.text += line[i++];
-      }
-    } else {
-      while (i < line.size() && line[i] != ',') cell.text += line[i++];
-    }
-    cells.push_back(std::move(cell));
-    if (i >= line.size()) return true;
-    if (line[i] != ',') return false;
-    ++i;
-  }
-}
-
-}  // namespace
 
 std::vector<EpisodeRecord> ParseEpisodeCsv(const std::string& text, const std::string& file,
                                            bool tornTail) {
@@ -323,7 +268,7 @@ std::vector<EpisodeRecord> ParseEpisodeCsv(const std::string& text, const std::s
                                  header.substr(0, header.size() - 1) + ")");
   }
   const auto& columns = MetricColumns();
-  std::vector<Cell> cells;
+  std::vector<engine::CsvCell> cells;
   std::size_t at = header.size();
   int line = 1;
   while (at < text.size()) {
@@ -336,12 +281,13 @@ std::vector<EpisodeRecord> ParseEpisodeCsv(const std::string& text, const std::s
     const auto fail = [&](int column, const std::string& problem) {
       throw engine::InputError(file, line, column, problem);
     };
-    if (!SplitRecord(row, cells)) fail(1, "a quoted cell is not closed, or text follows it");
+    if (!engine::SplitCsvRecord(row, cells))
+      fail(1, "a quoted cell is not closed, or text follows it");
     if (cells.size() != kIdentityColumns + columns.size()) {
       fail(1, "expected " + std::to_string(kIdentityColumns + columns.size()) + " cells, got " +
                   std::to_string(cells.size()));
     }
-    const auto whole = [&](const Cell& cell, const char* what) {
+    const auto whole = [&](const engine::CsvCell& cell, const char* what) {
       std::uint64_t value = 0;
       const char* first = cell.text.data();
       const char* last = first + cell.text.size();
@@ -361,7 +307,7 @@ std::vector<EpisodeRecord> ParseEpisodeCsv(const std::string& text, const std::s
     if (outcome == names.end()) fail(cells[4].column, "unknown outcome '" + cells[4].text + "'");
     record.outcome = static_cast<Outcome>(outcome - names.begin());
     for (std::size_t c = 0; c < columns.size(); ++c) {
-      const Cell& cell = cells[kIdentityColumns + c];
+      const engine::CsvCell& cell = cells[kIdentityColumns + c];
       if (cell.text.empty()) continue;
       double value = 0.0;
       if (columns[c].kind == MetricColumn::Kind::Flag) {

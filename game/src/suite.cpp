@@ -21,21 +21,6 @@ std::string ReadScene(const std::string& file) {
   return engine::ReadFileBounded(file, kMaxFileBytes, "scenario file");
 }
 
-// The *.yaml files of a folder in name order; an empty folder is a mistake worth naming.
-std::vector<std::string> FolderScenes(const std::string& folder, const std::string& named) {
-  std::error_code error;
-  std::vector<std::string> found;
-  for (const auto& entry : fs::directory_iterator(folder, error)) {
-    if (entry.path().extension() == ".yaml" && !entry.is_directory()) {
-      found.push_back(entry.path().string());
-    }
-  }
-  if (error) throw engine::InputError(named, 0, 0, "cannot read the folder: " + error.message());
-  if (found.empty()) throw engine::InputError(named, 0, 0, "the folder holds no .yaml files");
-  std::sort(found.begin(), found.end());
-  return found;
-}
-
 bool IsSuiteText(const std::string& text) {
   try {
     const YAML::Node root = YAML::Load(text);
@@ -79,7 +64,7 @@ class SuiteReader {
     if (path.is_relative()) path = fs::path(m_file).parent_path() / path;
     std::error_code error;
     if (fs::is_directory(path, error)) {
-      for (const std::string& file : FolderScenes(path.string(), path.string())) {
+      for (const std::string& file : SceneFilesIn(path.string())) {
         Add(item, fs::path(file).lexically_normal().string(), file, ReadScene(file), file);
       }
       return;
@@ -165,13 +150,29 @@ class SuiteReader {
 
 }  // namespace
 
+std::vector<std::string> SceneFilesIn(const std::string& folder) {
+  std::error_code error;
+  std::vector<std::string> found;
+  for (const auto& entry : fs::directory_iterator(folder, error)) {
+    if (entry.path().extension() == ".yaml" && !entry.is_directory()) {
+      found.push_back(entry.path().string());
+    }
+  }
+  if (error) throw engine::InputError(folder, 0, 0, "cannot read the folder: " + error.message());
+  if (found.empty()) throw engine::InputError(folder, 0, 0, "the folder holds no .yaml files");
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
 Suite LoadSuite(const std::string& path) {
   Suite suite;
   std::error_code error;
   if (fs::is_directory(path, error)) {
     suite.name = fs::path(path).lexically_normal().filename().string();
-    if (suite.name.empty()) suite.name = fs::path(path).lexically_normal().parent_path().filename();
-    for (const std::string& file : FolderScenes(path, path)) {
+    if (suite.name.empty()) {
+      suite.name = fs::path(path).lexically_normal().parent_path().filename().string();
+    }
+    for (const std::string& file : SceneFilesIn(path)) {
       suite.scenes.push_back({file, file, ReadScene(file), file});
     }
     return suite;

@@ -18,6 +18,10 @@ class OutputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Creates the folder path and its parents if they are not there. Throws OutputError
+/// (`path: cannot create output folder: reason`), also when path is something else.
+void CreateFolder(const std::filesystem::path& path);
+
 /// Replaces path with content atomically (same-folder temporary + rename). Throws OutputError.
 /// A symbolic link is followed and its target replaced. `-`, /dev/stdout, /dev/stderr,
 /// /dev/fd/N and targets that exist but are not regular files (a FIFO, a character device)

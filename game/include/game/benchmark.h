@@ -32,6 +32,10 @@ struct Suite {
   std::vector<SuiteScene> scenes;
 };
 
+/// The *.yaml files of a folder, in name order: a folder of scenes. Throws engine::InputError
+/// naming it if it cannot be read or holds none (a wrong path, most likely).
+std::vector<std::string> SceneFilesIn(const std::string& folder);
+
 /// Loads a suite from a folder (its *.yaml files in name order), a suite file (a mapping with
 /// `suite:` and `scenes:`, each scene a file or folder relative to the suite file, or
 /// `{generate: FAMILY, count: N, seed: S, parameters: {...}}`), or a scenario file (a suite of
