@@ -7,6 +7,7 @@ add_library(engine STATIC
   src/decimal.cpp
   src/file_input.cpp
   src/file_output.cpp
+  src/mcap.cpp
   src/geometry.cpp
   src/occupancy_grid.cpp
   src/physics_world.cpp

@@ -7,6 +7,7 @@ add_library(game STATIC
   src/intervals.cpp
   src/kinematics.cpp
   src/map_file.cpp
+  src/mcap_export.cpp
   src/metrics.cpp
   src/orca.cpp
   src/planner.cpp
@@ -24,7 +25,8 @@ add_library(game STATIC
 )
 target_include_directories(game PUBLIC include PRIVATE src)
 target_link_libraries(game PUBLIC engine Eigen3::Eigen Threads::Threads
-                      PRIVATE yaml-cpp muparser::muparser ZLIB::ZLIB PkgConfig::STB)
+                      PRIVATE yaml-cpp muparser::muparser ZLIB::ZLIB PkgConfig::STB
+                              nlohmann_json::nlohmann_json)
 target_compile_definitions(game PRIVATE DBUGSIM_VERSION="${PROJECT_VERSION}")
 # Nothing reads errno after maths calls; without it sqrt inlines on the planner's hot path.
 # IEEE results are unchanged.

@@ -7,6 +7,7 @@ add_executable(dbugsim_tests
   engine/file_input_test.cpp
   engine/file_output_test.cpp
   engine/geometry_test.cpp
+  engine/mcap_test.cpp
   engine/occupancy_grid_test.cpp
   engine/physics_world_test.cpp
   engine/recording_test.cpp
@@ -37,7 +38,7 @@ add_executable(dbugsim_tests
   game/waypoints_test.cpp
   planners/straight_planner.cpp
 )
-target_link_libraries(dbugsim_tests PRIVATE game_all GTest::gtest_main PkgConfig::STB)
+target_link_libraries(dbugsim_tests PRIVATE game_all GTest::gtest_main PkgConfig::STB ZLIB::ZLIB)
 target_compile_definitions(dbugsim_tests PRIVATE
   DBUGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DBUGSIM_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
@@ -48,7 +49,7 @@ add_executable(dbugsim_with_test_planner ${DBUGSIM_CLI_MAIN} planners/straight_p
 target_link_libraries(dbugsim_with_test_planner PRIVATE dbugsim_cli)
 
 add_executable(dbugsim_cli_tests cli/benchmark_test.cpp cli/cli_test.cpp cli/hostile_input_test.cpp
-               cli/test_planner_test.cpp)
+               cli/mcap_test.cpp cli/test_planner_test.cpp)
 target_link_libraries(dbugsim_cli_tests PRIVATE engine GTest::gtest_main nlohmann_json::nlohmann_json)
 target_compile_definitions(dbugsim_cli_tests PRIVATE
   DBUGSIM_BINARY="$<TARGET_FILE:dbugsim>"

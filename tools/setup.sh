@@ -10,6 +10,10 @@ packages=(
   libgtest-dev libbenchmark-dev clang libclang-rt-14-dev parallel
 )
 
+# Node.js and npm run the MCAP conformance test (tools/mcap); any installed Node.js 18 or later
+# will do, else Debian's.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then packages+=(nodejs npm); fi
+
 missing=()
 for package in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed"; then
@@ -24,4 +28,11 @@ if ((${#missing[@]})); then
   "${sudo[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${sudo[@]}" apt-get install -y -qq --no-install-recommends \
     "${missing[@]}"
+fi
+
+# The MCAP project's own reader, at the version package-lock.json pins, for the conformance test.
+mcap_check="$(dirname "${BASH_SOURCE[0]}")/mcap"
+if [[ ! -d $mcap_check/node_modules/@mcap/core ]]; then
+  echo "setup: installing @mcap/core into tools/mcap (npm ci)" >&2
+  (cd "$mcap_check" && npm ci --no-audit --no-fund --loglevel=error >&2)
 fi

@@ -14,6 +14,7 @@
 #include "engine/input_error.h"
 #include "engine/printable.h"
 #include "engine/recording.h"
+#include "game/mcap_export.h"
 #include "game/planner.h"
 #include "game/recorder.h"
 #include "game/scene_view.h"
@@ -252,6 +253,9 @@ CLI::App* AddReplayCommand(CLI::App& app, ReplayOptions& options) {
   command->add_option("--gif", options.gif,
                       "Write a looping GIF animation of the run, a frame per --every seconds "
                       "(default 0.1)");
+  command->add_option("--mcap", options.mcap,
+                      "Write the run as an MCAP file for Foxglove (topics /world, /tf, /lidar, "
+                      "/planner in Foxglove's JSON schemas; log times from the simulation clock)");
   command->add_option("--every", options.every, "Seconds between pictures");
   command->add_flag("--partial", options.partial,
                     "Accept a recording cut off by a stopped run and use its complete blocks");
@@ -275,9 +279,10 @@ CLI::App* AddReplayCommand(CLI::App& app, ReplayOptions& options) {
 
 int Replay(const ReplayOptions& options) {
   if (!options.verify && !options.info && !options.csv && !options.frames && !options.sheet &&
-      !options.gif) {
-    throw UsageError("replay",
-                     "nothing to do; give --verify, --info, --csv, --frames, --sheet or --gif");
+      !options.gif && !options.mcap) {
+    throw UsageError(
+        "replay",
+        "nothing to do; give --verify, --info, --csv, --frames, --sheet, --gif or --mcap");
   }
   const engine::RecordingRead read = game::ReadRunRecording(options.recording);
   const engine::Recording& recording = read.recording;
@@ -289,7 +294,9 @@ int Replay(const ReplayOptions& options) {
 
   if (options.info) PrintInfo(recording);
   if (options.csv) WriteCsv(*options.csv, recording);
-  if (!options.verify && !options.frames && !options.sheet && !options.gif) return 0;
+  if (!options.verify && !options.frames && !options.sheet && !options.gif && !options.mcap) {
+    return 0;
+  }
   game::LoadOptions load;
   load.unlimitedWork = options.unlimitedWork;
   const game::ReplaySource source = game::ReplaySourceOf(recording, options.recording, load);
@@ -297,6 +304,7 @@ int Replay(const ReplayOptions& options) {
     if (const int status = Verify(options, recording, source); status != 0) return status;
   }
   if (options.frames || options.sheet || options.gif) Draw(options, recording, source.scenario);
+  if (options.mcap) game::WriteMcap(*options.mcap, recording, source.scenario, options.recording);
   return 0;
 }
 

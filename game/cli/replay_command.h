@@ -18,6 +18,7 @@ struct ReplayOptions {
   std::optional<std::string> frames;
   std::optional<std::string> sheet;
   std::optional<std::string> gif;
+  std::optional<std::string> mcap;
   std::optional<double> every;  ///< seconds between pictures
   std::vector<double> view;     ///< X0, Y0, X1, Y1 of the plane to draw, or empty
   bool force = false;           ///< --frames may replace the frames in a folder that has some

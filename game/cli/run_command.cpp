@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "engine/recording.h"
+#include "game/mcap_export.h"
 #include "game/planner.h"
 #include "game/recorder.h"
 #include "game/simulation.h"
@@ -36,6 +37,8 @@ CLI::App* AddRunCommand(CLI::App& app, RunOptions& options) {
   command->add_option("--record", options.record,
                       "Record every tick to FILE (written to FILE.partial, moved into place "
                       "when the run is complete)");
+  command->add_option("--record-mcap", options.recordMcap,
+                      "Write the run as an MCAP file for Foxglove (as `replay --mcap` does)");
   AddSettingOptions(command, options.settings);
   command->footer(
       "Planners:\n" + PlannerHelp() + "\nSettings (--set planner.KEY=VALUE):\n" + SettingsHelp() +
@@ -57,14 +60,24 @@ int Run(const RunOptions& options) {
   if (options.record) {
     recorder.emplace(*options.record, game::MakeRecordingHeader(scenario, options.planner, seed));
   }
+  // The MCAP export reads the rows a recording holds: kept in memory for it.
+  engine::Recording rows;
+  if (options.recordMcap) {
+    rows.header = game::MakeRecordingHeader(scenario, options.planner, seed);
+  }
   Progress progress("run", scenario.TickLimit());
   const game::RunResult result = game::RunScenario(
       scenario, options.planner, seed, [&](game::Simulation& simulation, engine::Entity robot) {
-        if (recorder) recorder->Append(game::StateRow(planner, simulation, robot));
+        if (recorder || options.recordMcap) {
+          const auto row = game::StateRow(planner, simulation, robot);
+          if (recorder) recorder->Append(row);
+          if (options.recordMcap) rows.values.insert(rows.values.end(), row.begin(), row.end());
+        }
         progress.Update(simulation.TickCount());
       });
   progress.Done();
   if (recorder) recorder->Finish(game::SummaryOf(result));
+  if (options.recordMcap) game::WriteMcap(*options.recordMcap, rows, scenario, options.scenario);
   if (scenario.otherRobots.empty()) {
     if (options.json) {
       std::cout << RunJson(options.planner, seed, result).dump() << "\n";

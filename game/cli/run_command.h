@@ -16,6 +16,7 @@ struct RunOptions {
   std::optional<std::string> seed;
   bool json = false;
   std::optional<std::string> record;
+  std::optional<std::string> recordMcap;
   SettingOverrides settings;
 };
 
