@@ -17,6 +17,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 option(DBUGSIM_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(DBUGSIM_BUILD_BENCHMARKS "Build the Google Benchmark programs in tools/" ON)
 option(DBUGSIM_FUZZ "Build the libFuzzer targets in tests/fuzz (clang; implies sanitizers)" OFF)
+option(DBUGSIM_BUILD_PYTHON "Build the Python module dbugsim (game/python) for /usr/bin/python3" ON)
 
 find_package(box2d 2.4 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
@@ -50,8 +51,22 @@ if(DBUGSIM_SANITIZE)
   add_link_options(-fsanitize=${DBUGSIM_SANITIZE})
 endif()
 
+# The Python module is loaded into an interpreter built without sanitizers: not in those builds.
+if(DBUGSIM_SANITIZE OR DBUGSIM_FUZZ)
+  set(DBUGSIM_BUILD_PYTHON OFF)
+endif()
+if(DBUGSIM_BUILD_PYTHON)
+  # The libraries go into a shared module too. Without interposition (nothing replaces our
+  # functions at load time) the compiler inlines as it does for the executables.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 add_subdirectory(engine)
 add_subdirectory(game)
+if(DBUGSIM_BUILD_PYTHON)
+  add_subdirectory(game/python)
+endif()
 if(DBUGSIM_BUILD_BENCHMARKS)
   add_subdirectory(tools)
 endif()

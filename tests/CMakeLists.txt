@@ -64,3 +64,11 @@ target_link_libraries(dbugsim_editor_tests PRIVATE editor GTest::gtest_main)
 target_compile_definitions(dbugsim_editor_tests PRIVATE DBUGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(dbugsim_editor_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
                      PROPERTIES ENVIRONMENT SDL_VIDEODRIVER=dummy)
+
+# The Python module's tests (pytest, Debian's /usr/bin/python3), in builds that have the module.
+if(DBUGSIM_BUILD_PYTHON)
+  add_test(NAME python COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                               ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python PROPERTIES ENVIRONMENT
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python;DBUGSIM_BINARY=$<TARGET_FILE:dbugsim>;DBUGSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()

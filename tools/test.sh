@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The whole test suite, as CI runs it: set up, then
-#   1. build (Release) and run every test with CTest;
+#   1. build (Release) and run every test with CTest (the Python module's and the MCAP
+#      conformance test among them);
 #   2. build with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/) and run every
 #      test again; any sanitizer report fails its test;
-#   3. run both libFuzzer targets for FUZZ_SECONDS each (default 60) on a fixed seed.
+#   3. run the libFuzzer targets for FUZZ_SECONDS each (default 60) on a fixed seed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # Nothing here needs a display; anything that opens SDL video gets the dummy driver.

@@ -365,4 +365,13 @@ void WriteRecording(const std::filesystem::path& path, const Recording& recordin
                       std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
+std::size_t FieldIndex(const Recording& recording, const std::string& name,
+                       const std::string& file) {
+  const auto& fields = recording.header.fields;
+  for (std::size_t i = 0; i < fields.size(); ++i) {
+    if (fields[i].name == name) return i;
+  }
+  throw InputError(file, 0, 0, "recording has no field '" + name + "'");
+}
+
 }  // namespace engine

@@ -165,15 +165,6 @@ Json RobotEntity(const std::string& id, std::uint64_t ns, const engine::Pose2& p
   return entity;
 }
 
-std::size_t Column(const engine::Recording& recording, const std::string& name,
-                   const std::string& file) {
-  const auto& fields = recording.header.fields;
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    if (fields[i].name == name) return i;
-  }
-  throw engine::InputError(file, 0, 0, "recording has no " + name + " column");
-}
-
 // The columns that go to /planner: the state's values that are not positions of other things.
 bool PlannerColumn(const std::string& name) {
   for (const char* prefix : {"obstacle", "contact", "lidar", "robot"}) {
@@ -187,7 +178,7 @@ bool PlannerColumn(const std::string& name) {
 void WriteMcap(const std::filesystem::path& out, const engine::Recording& recording,
                const Scenario& scenario, const std::string& file) {
   const RecordedRun run(recording, scenario, file);
-  const std::size_t time = Column(recording, "time_s", file);
+  const std::size_t time = engine::FieldIndex(recording, "time_s", file);
   std::vector<std::size_t> plannerColumns;
   for (std::size_t i = 0; i < recording.header.fields.size(); ++i) {
     if (PlannerColumn(recording.header.fields[i].name)) plannerColumns.push_back(i);

@@ -32,15 +32,6 @@ std::string Label(double value, double step) {
   return text;
 }
 
-std::size_t FieldIndex(const engine::Recording& recording, const std::string& name,
-                       const std::string& file) {
-  const auto& fields = recording.header.fields;
-  for (std::size_t i = 0; i < fields.size(); ++i) {
-    if (fields[i].name == name) return i;
-  }
-  throw engine::InputError(file, 0, 0, "recording has no field '" + name + "'");
-}
-
 }  // namespace
 
 namespace {
@@ -153,31 +144,31 @@ RecordedRun::RecordedRun(const engine::Recording& recording, const Scenario& sce
                          const std::string& file)
     : m_scenario(&scenario) {
   if (recording.RowCount() == 0) throw engine::InputError(file, 0, 0, "recording has no ticks");
-  const std::size_t x = FieldIndex(recording, "x_m", file);
-  const std::size_t y = FieldIndex(recording, "y_m", file);
-  const std::size_t theta = FieldIndex(recording, "theta_rad", file);
+  const std::size_t x = engine::FieldIndex(recording, "x_m", file);
+  const std::size_t y = engine::FieldIndex(recording, "y_m", file);
+  const std::size_t theta = engine::FieldIndex(recording, "theta_rad", file);
   struct PoseFields {
     std::size_t x, y, theta;
   };
   std::vector<PoseFields> obstacleFields;
   for (std::size_t k = 0; k < scenario.obstacles.size(); ++k) {
     const std::string prefix = "obstacle" + std::to_string(k + 1) + "_";
-    obstacleFields.push_back({FieldIndex(recording, prefix + "x_m", file),
-                              FieldIndex(recording, prefix + "y_m", file),
-                              FieldIndex(recording, prefix + "theta_rad", file)});
+    obstacleFields.push_back({engine::FieldIndex(recording, prefix + "x_m", file),
+                              engine::FieldIndex(recording, prefix + "y_m", file),
+                              engine::FieldIndex(recording, prefix + "theta_rad", file)});
   }
   std::vector<std::size_t> beamFields;
   if (const auto& lidar = scenario.robot.lidar) {
     for (int i = 1; i <= lidar->beams; ++i) {
-      beamFields.push_back(FieldIndex(recording, "lidar" + std::to_string(i) + "_m", file));
+      beamFields.push_back(engine::FieldIndex(recording, "lidar" + std::to_string(i) + "_m", file));
     }
   }
   std::vector<PoseFields> robotFields;
   for (std::size_t k = 1; k <= scenario.otherRobots.size(); ++k) {
     const std::string prefix = OtherRobotPrefix(k);
-    robotFields.push_back({FieldIndex(recording, prefix + "x_m", file),
-                           FieldIndex(recording, prefix + "y_m", file),
-                           FieldIndex(recording, prefix + "theta_rad", file)});
+    robotFields.push_back({engine::FieldIndex(recording, prefix + "x_m", file),
+                           engine::FieldIndex(recording, prefix + "y_m", file),
+                           engine::FieldIndex(recording, prefix + "theta_rad", file)});
   }
   m_otherPaths.resize(robotFields.size());
   for (std::size_t row = 0; row < recording.RowCount(); ++row) {

@@ -84,6 +84,10 @@ struct Recording {
   }
 };
 
+/// The index of the field named name. Throws InputError naming file if the recording has none.
+std::size_t FieldIndex(const Recording& recording, const std::string& name,
+                       const std::string& file);
+
 /// What reading gave: everything up to the first problem, and the problem if there was one.
 struct RecordingRead {
   Recording recording;

@@ -1,0 +1,136 @@
+"""The Python module against the CLI and against cases worked out by hand.
+
+Run by CTest (tests/CMakeLists.txt) as
+    PYTHONPATH=build/python /usr/bin/python3 -m pytest tests/python
+"""
+import json
+import os
+import subprocess
+
+import numpy as np
+import pandas
+import pytest
+
+import dbugsim
+
+SOURCE = os.environ.get("DBUGSIM_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+BINARY = os.environ.get("DBUGSIM_BINARY", os.path.join(SOURCE, "build", "dbugsim"))
+PAPER = os.path.join(SOURCE, "scenarios", "paper.yaml")
+
+
+def cli(*arguments):
+    return subprocess.run([BINARY, *arguments], capture_output=True, text=True, check=True)
+
+
+def test_bad_input_is_an_input_error_with_its_place(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: x\ndt: 0.03\nduration: -1\n")
+    with pytest.raises(dbugsim.InputError) as error:
+        dbugsim.load_scenario(str(bad))
+    assert str(error.value).startswith(f"{bad}:3:11: ")
+    assert isinstance(error.value, ValueError)
+    with pytest.raises(dbugsim.InputError, match=r"^here\.yaml:1:1: "):
+        dbugsim.Scenario.from_yaml("- a list\n", "here.yaml")
+
+
+def test_yaml_round_trips():
+    scenario = dbugsim.load_scenario(PAPER)
+    again = dbugsim.Scenario.from_yaml(scenario.to_yaml())
+    assert again.to_yaml() == scenario.to_yaml()
+    assert (scenario.name, scenario.dt, scenario.obstacle_count) == (again.name, 0.03, 7)
+
+
+def test_a_run_is_the_cli_run_bit_for_bit(tmp_path):
+    recording = tmp_path / "run.rec"
+    out = cli("run", PAPER, "--planner", "dbug0", "--seed", "4", "--record", str(recording), "--json")
+    summary, states = dbugsim.run(dbugsim.load_scenario(PAPER), "dbug0", seed=4)
+    recorded_summary, recorded = dbugsim.read_recording(str(recording))
+    assert list(states) == list(recorded)
+    for name in states:
+        assert states[name].dtype == recorded[name].dtype, name
+        assert np.array_equal(states[name], recorded[name]), name
+    printed = json.loads(out.stdout)
+    del printed["exec_time_s"], summary["exec_time_s"]
+    assert summary == printed
+    assert recorded_summary["ticks"] == summary["ticks"] == len(states["tick"]) - 1
+    assert states["tick"].tolist() == list(range(len(states["tick"])))
+
+
+def test_settings_change_the_run_as_set_does():
+    scenario = dbugsim.load_scenario(PAPER)
+    summary, _ = dbugsim.run(scenario, "dbug0", seed=2, settings={"planner.dbug0.population": 10})
+    printed = json.loads(cli("run", PAPER, "--planner", "dbug0", "--seed", "2", "--json",
+                             "--set", "planner.dbug0.population=10").stdout)
+    assert summary["path_length_m"] == printed["path_length_m"]
+    with pytest.raises(ValueError, match="population"):
+        dbugsim.run(scenario, "dbug0", settings={"planner.dbug0.population": 3})
+
+
+def test_experiment_rows_make_a_data_frame():
+    scenario = dbugsim.load_scenario(PAPER)
+    rows = dbugsim.experiment([scenario], planners=["bug0+", "bug0-"], runs=3, seed_base=5, jobs=2)
+    frame = pandas.DataFrame(rows)
+    assert frame.shape[0] == 6
+    assert list(frame.columns[:4]) == ["scenario", "run", "planner", "seed"]
+    assert frame["seed"].tolist() == [5, 6, 7, 5, 6, 7]
+    assert set(frame["outcome"]) <= {"success", "collision", "timeout"}
+    one, _ = dbugsim.run(scenario, "bug0+", seed=6)
+    assert frame.loc[1, "path_length_m"] == one["path_length_m"]
+
+
+def test_a_damaged_recording_is_refused(tmp_path):
+    recording = tmp_path / "run.rec"
+    cli("run", PAPER, "--planner", "bug0+", "--record", str(recording))
+    data = bytearray(recording.read_bytes())
+    data[len(data) // 2] ^= 0x01
+    recording.write_bytes(bytes(data))
+    with pytest.raises(dbugsim.InputError, match=str(recording)):
+        dbugsim.read_recording(str(recording))
+
+
+def test_a_python_driven_robot_moves_as_worked_out_by_hand():
+    # The paper's robot starts at (0, 0) facing x with no limits; dt = 0.03 s, explicit Euler
+    # (spec 1): (0.5, 0) for a tick moves it 0.015 m along x; then (0, 1) turns it 0.03 rad.
+    env = dbugsim.Env(dbugsim.load_scenario(PAPER))
+    obs, info = env.reset()
+    assert obs["pose"] == (0.0, 0.0, 0.0) and obs["time"] == 0.0 and info["tick"] == 0
+    assert obs["obstacles"].shape == (7, 3)
+    obs, info, done = env.step((0.5, 0.0))
+    assert obs["pose"] == (0.5 * 0.03, 0.0, 0.0)
+    assert obs["twist"] == (0.5, 0.0)
+    assert not done and info["tick"] == 1
+    obs, _, _ = env.step((0.0, 1.0))
+    assert obs["pose"] == (0.015, 0.0, 0.03)
+    with pytest.raises(ValueError):
+        env.step(None)
+
+
+def test_an_env_with_a_planner_is_the_run():
+    scenario = dbugsim.load_scenario(PAPER)
+    _, states = dbugsim.run(scenario, "bug0+")
+    env = dbugsim.Env(scenario, "bug0+")
+    obs, _ = env.reset()
+    xs, ys = [obs["pose"][0]], [obs["pose"][1]]
+    done = False
+    while not done:
+        obs, info, done = env.step()
+        xs.append(obs["pose"][0])
+        ys.append(obs["pose"][1])
+    assert np.array_equal(np.array(xs), states["x_m"])
+    assert np.array_equal(np.array(ys), states["y_m"])
+    assert info["outcome"] == "collision"
+    with pytest.raises(ValueError):
+        env.step((1.0, 0.0))
+
+
+def test_the_example_planner_prints_its_metrics():
+    script = os.path.join(SOURCE, "tools", "python_planner.py")
+    out = subprocess.run(["/usr/bin/python3", script, PAPER], capture_output=True, text=True,
+                         check=True, env={**os.environ})
+    assert "outcome" in out.stdout and "path length" in out.stdout
+
+
+def test_help_explains_itself():
+    assert "summary" in dbugsim.run.__doc__ and "numpy" in dbugsim.run.__doc__
+    assert "Gymnasium" in dbugsim.Env.__doc__
+    assert "bug0+" in dbugsim.planners
