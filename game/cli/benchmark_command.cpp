@@ -5,23 +5,20 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <atomic>
 #include <cerrno>
-#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstring>
-#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <map>
 #include <mutex>
-#include <thread>
 
 #include "benchmark_report.h"
 #include "engine/file_input.h"
 #include "engine/file_output.h"
 #include "engine/input_error.h"
+#include "engine/workers.h"
 #include "game/planner.h"
 #include "progress.h"
 #include "usage_error.h"
@@ -57,25 +54,11 @@ std::string Joined(const std::vector<std::string>& names) {
   return joined;
 }
 
-game::Shard ParseShard(const std::string& text) {
-  const auto slash = text.find('/');
-  const auto number = [&](std::string_view part) -> std::uint64_t {
-    std::uint64_t value = 0;
-    const auto [ptr, error] = std::from_chars(part.data(), part.data() + part.size(), value);
-    if (error != std::errc() || ptr != part.data() + part.size() || part.empty()) {
-      throw UsageError("--shard", "expected K/N (for example 2/8), got '" + text + "'");
-    }
-    return value;
-  };
-  if (slash == std::string::npos) {
-    throw UsageError("--shard", "expected K/N (for example 2/8), got '" + text + "'");
-  }
-  const game::Shard shard{number(std::string_view(text).substr(0, slash)),
-                          number(std::string_view(text).substr(slash + 1))};
-  if (shard.n < 1 || shard.k < 1 || shard.k > shard.n || shard.n > 100000) {
-    throw UsageError("--shard", "K/N needs 1 <= K <= N <= 100000, got '" + text + "'");
-  }
-  return shard;
+game::Shard ShardOption(const std::string& text) {
+  if (const auto shard = game::ParseShard(text)) return *shard;
+  throw UsageError("--shard",
+                   "expected K/N with 1 <= K <= N <= " + std::to_string(game::kMaxShards) +
+                       " (for example 2/8), got '" + text + "'");
 }
 
 // Checks records read back from a folder against the plan: each is an episode of the list, in
@@ -255,7 +238,7 @@ int Benchmark(const BenchmarkOptions& options) {
   plan.settings = Assignments(options.settings);
   plan.unlimitedWork = options.settings.unlimitedWork;
   plan.discomfortDistance = options.discomfortDistance;
-  if (options.shard) plan.shard = ParseShard(*options.shard);
+  if (options.shard) plan.shard = ShardOption(*options.shard);
   if (plan.Episodes() > kMaxEpisodes) {
     throw UsageError("--seeds", std::to_string(plan.Episodes()) + " episodes; at most " +
                                     std::to_string(kMaxEpisodes) + " in one benchmark");
@@ -318,21 +301,16 @@ int Benchmark(const BenchmarkOptions& options) {
 
   const auto begin = std::chrono::steady_clock::now();
   Progress progress("benchmark", inShard, "episodes", done.size());
-  std::atomic<std::size_t> next{0};
   std::mutex mutex;
-  std::exception_ptr failure;
-  std::atomic<bool> failed{false};
   {
     const engine::InterruptRequest interrupt(
         "\ndbugsim: stopping once the episodes under way end (Ctrl-C again to abandon them)\n");
-    auto worker = [&] {
-      while (!engine::InterruptRequest::Requested() && !failed) {
-        const std::size_t job = next++;
-        if (job >= todo.size()) return;
-        const game::Episode& e = list[todo[job]];
-        try {
-          game::EpisodeOptions episodeOptions;
-          episodeOptions.discomfortDistance = plan.discomfortDistance;
+    game::EpisodeOptions episodeOptions;
+    episodeOptions.discomfortDistance = plan.discomfortDistance;
+    engine::ForEachIndex(
+        todo.size(), jobs,
+        [&](std::size_t job) {
+          const game::Episode& e = list[todo[job]];
           game::EpisodeRecord record =
               game::RunEpisode(scenes[e.scene], plan.planners[e.planner], e.seed, episodeOptions);
           record.episode = e.index;
@@ -341,22 +319,10 @@ int Benchmark(const BenchmarkOptions& options) {
           journal.Append(game::EpisodeCsvRow(record));
           done.emplace(e.index, std::move(record));
           progress.Update(done.size());
-        } catch (...) {
-          const std::lock_guard lock(mutex);
-          if (!failure) failure = std::current_exception();
-          failed = true;
-        }
-      }
-    };
-    std::vector<std::jthread> workers;
-    for (int j = 1;
-         j < std::min<int>(jobs, static_cast<int>(std::max<std::size_t>(todo.size(), 1))); ++j) {
-      workers.emplace_back(worker);
-    }
-    worker();
-  }  // joins the workers (declared after the request), then restores Ctrl-C
+        },
+        [] { return engine::InterruptRequest::Requested(); });
+  }  // restores Ctrl-C once the workers have ended
   progress.Done();
-  if (failure) std::rethrow_exception(failure);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
 

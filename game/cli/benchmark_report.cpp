@@ -3,18 +3,17 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <map>
 #include <sstream>
-#include <thread>
 
 #include "engine/chart.h"
 #include "engine/decimal.h"
 #include "engine/file_input.h"
 #include "engine/file_output.h"
 #include "engine/input_error.h"
+#include "engine/workers.h"
 #include "game/intervals.h"
 #include "game/scene_view.h"
 
@@ -144,18 +143,6 @@ std::vector<const game::EpisodeRecord*> EpisodesOf(const std::vector<game::Episo
   return selected;
 }
 
-// Runs task(i) for i in [0, count) on jobs threads.
-template <typename Task>
-void OnWorkers(std::size_t count, int jobs, const Task& task) {
-  std::atomic<std::size_t> next{0};
-  const auto work = [&] {
-    for (std::size_t i = next++; i < count; i = next++) task(i);
-  };
-  std::vector<std::jthread> workers;
-  for (int j = 1; j < std::min<int>(jobs, static_cast<int>(count)); ++j) workers.emplace_back(work);
-  work();
-}
-
 std::vector<PlannerResults> Results(const BenchmarkPlan& plan,
                                     const std::vector<game::EpisodeRecord>& episodes, int jobs) {
   std::vector<PlannerResults> results;
@@ -185,7 +172,7 @@ std::vector<PlannerResults> Results(const BenchmarkPlan& plan,
   }
   // The bootstraps are most of a report's time: on the workers, each seeded by its planner's
   // and metric's places, so that a report made again (on any number of workers) is the same.
-  OnWorkers(samples.size(), jobs, [&](std::size_t i) {
+  engine::ForEachIndex(samples.size(), jobs, [&](std::size_t i) {
     const std::size_t p = i / specs.size(), m = i % specs.size();
     if (!samples[i].empty()) {
       results[p].means[m].interval = game::BootstrapMeanInterval(samples[i], 1000 * (p + 1) + m);
@@ -303,23 +290,18 @@ StoredPlan ReadSummary(const fs::path& file) {
     plan.unlimitedWork = json.at("no_work_budget").get<bool>();
     plan.discomfortDistance = json.at("discomfort_distance_m").get<double>();
     if (!json.at("shard").is_null()) {
-      const std::string shard = json.at("shard").get<std::string>();
-      const auto slash = shard.find('/');
-      game::Shard s;
-      s.k = std::stoull(shard.substr(0, slash));
-      s.n = std::stoull(shard.substr(slash + 1));
-      if (slash == std::string::npos || s.k < 1 || s.k > s.n) {
-        throw engine::InputError(name, 0, 0, "'shard' must be K/N with 1 <= K <= N");
+      plan.shard = game::ParseShard(json.at("shard").get<std::string>());
+      if (!plan.shard) {
+        throw engine::InputError(
+            name, 0, 0,
+            "'shard' must be K/N with 1 <= K <= N <= " + std::to_string(game::kMaxShards));
       }
-      plan.shard = s;
     }
     plan.scenes = json.at("scenes").get<std::vector<std::string>>();
     stored.complete = json.at("complete").get<bool>();
     stored.done = json.at("episodes_done").get<std::size_t>();
   } catch (const nlohmann::json::exception& error) {
     throw engine::InputError(name, 0, 0, std::string("not a benchmark summary: ") + error.what());
-  } catch (const std::logic_error&) {  // stoull
-    throw engine::InputError(name, 0, 0, "'shard' must be K/N with 1 <= K <= N");
   }
   if (plan.planners.empty() || plan.seeds == 0 || plan.scenes.empty()) {
     throw engine::InputError(name, 0, 0, "the summary names no planners, seeds or scenes");
@@ -353,12 +335,8 @@ std::optional<std::string> PlanDifference(const BenchmarkPlan& a, const std::str
 }
 
 std::string EpisodesCsv(const std::vector<game::EpisodeRecord>& episodes) {
-  std::vector<const game::EpisodeRecord*> sorted;
-  for (const auto& e : episodes) sorted.push_back(&e);
-  std::sort(sorted.begin(), sorted.end(),
-            [](const auto* a, const auto* b) { return a->episode < b->episode; });
   std::string csv = game::EpisodeCsvHeader();
-  for (const auto* e : sorted) csv += game::EpisodeCsvRow(*e);
+  for (const auto& e : episodes) csv += game::EpisodeCsvRow(e);
   return csv;
 }
 
@@ -544,7 +522,7 @@ std::string WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, const
     }
   }
   std::vector<Replayed> replays(worst.size());
-  OnWorkers(worst.size(), jobs, [&](std::size_t i) {
+  engine::ForEachIndex(worst.size(), jobs, [&](std::size_t i) {
     replays[i] = Replay(scenes[worstScene[i]], sorted[worst[i]], plan.discomfortDistance);
   });
   std::string settings;

@@ -73,7 +73,7 @@ std::string WriteBenchmark(const std::filesystem::path& out, const BenchmarkPlan
                            const game::Suite& suite, const std::vector<game::Scenario>& scenes,
                            const std::vector<game::EpisodeRecord>& episodes, int jobs);
 
-/// episodes.csv of episodes (sorted by episode index).
+/// episodes.csv of episodes, which are in episode order.
 std::string EpisodesCsv(const std::vector<game::EpisodeRecord>& episodes);
 
 }  // namespace cli

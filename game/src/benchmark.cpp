@@ -102,6 +102,22 @@ void EpisodeMeter::Observe(const std::vector<engine::Pose2>& obstacles, engine::
   if (nearest < m_options.discomfortDistance) ++m_uncomfortable;
 }
 
+std::optional<Shard> ParseShard(std::string_view text) {
+  const auto slash = text.find('/');
+  if (slash == std::string_view::npos) return std::nullopt;
+  const auto number = [](std::string_view part) -> std::optional<std::uint64_t> {
+    std::uint64_t value = 0;
+    const auto [ptr, error] = std::from_chars(part.data(), part.data() + part.size(), value);
+    if (part.empty() || error != std::errc() || ptr != part.data() + part.size()) {
+      return std::nullopt;
+    }
+    return value;
+  };
+  const auto k = number(text.substr(0, slash)), n = number(text.substr(slash + 1));
+  if (!k || !n || *k < 1 || *k > *n || *n > kMaxShards) return std::nullopt;
+  return Shard{*k, *n};
+}
+
 std::optional<double> NearestRank(std::vector<double> values, double q) {
   if (values.empty()) return std::nullopt;
   const auto n = static_cast<double>(values.size());
@@ -208,8 +224,9 @@ EpisodeRecord RunEpisode(const Scenario& scenario, const std::string& planner, s
       RunRobots(scenario, std::move(robots), [&](Simulation& simulation, engine::Entity robot) {
         const RobotState& state = simulation.Robot(robot);
         const std::uint64_t ticks = simulation.Metrics(robot).ticks;
-        meter.Observe(simulation.ObstaclePoses(), state.pose, ticks > driven, state.applied,
-                      scenario.dt);
+        static const std::vector<engine::Pose2> kNone;
+        meter.Observe(meter.NeedsObstacles() ? simulation.ObstaclePoses() : kNone, state.pose,
+                      ticks > driven, state.applied, scenario.dt);
         driven = ticks;
         if (observe) observe(simulation, robot);
       });

@@ -2,10 +2,10 @@
 #include "game/experiment.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <mutex>
-#include <thread>
+
+#include "engine/workers.h"
 
 namespace game {
 
@@ -26,26 +26,17 @@ std::vector<ExperimentRun> RunExperiment(const std::vector<const Scenario*>& sce
     }
   }
 
-  std::atomic<std::size_t> next{0};
   std::size_t done = 0;
   std::mutex progressMutex;
-  auto worker = [&] {
-    // Runs only read the shared scenario: each Simulation compiles its own copy of the
-    // expressions (whose parsers keep evaluation state) from their text.
-    for (std::size_t job = next++; job < runs.size(); job = next++) {
-      runs[job].result = RunScenario(*scenes[runs[job].scene], runs[job].planner, runs[job].seed);
-      if (progress) {
-        const std::lock_guard lock(progressMutex);
-        progress(++done, runs.size());
-      }
+  // Runs only read the shared scenario: each Simulation compiles its own copy of the
+  // expressions (whose parsers keep evaluation state) from their text.
+  engine::ForEachIndex(runs.size(), plan.jobs, [&](std::size_t job) {
+    runs[job].result = RunScenario(*scenes[runs[job].scene], runs[job].planner, runs[job].seed);
+    if (progress) {
+      const std::lock_guard lock(progressMutex);
+      progress(++done, runs.size());
     }
-  };
-  const int jobs =
-      std::clamp(plan.jobs, 1, static_cast<int>(std::max<std::size_t>(runs.size(), 1)));
-  std::vector<std::jthread> workers;
-  for (int j = 1; j < jobs; ++j) workers.emplace_back(worker);
-  worker();
-  workers.clear();  // joins
+  });
   return runs;
 }
 

@@ -207,15 +207,18 @@ void WriteMcap(const std::filesystem::path& out, const engine::Recording& record
       mcap.AddSchema("dbugsim.PlannerValues", "jsonschema", plannerSchema.dump()), kPlannerTopic,
       "json", {{"planner", engine::Lookup(recording.header.metadata, "planner").value_or("")}});
 
+  // Every row's state first: the first message carries the whole driven path.
+  std::vector<SceneState> states;
   std::vector<engine::Vec2> path;
   for (std::size_t row = 0; row < recording.RowCount(); ++row) {
-    path.push_back(run.StateAt(recording.Row(row)[time].AsF64()).robot.Position());
+    states.push_back(run.StateAt(recording.Row(row)[time].AsF64()));
+    path.push_back(states.back().robot.Position());
   }
   for (std::size_t row = 0; row < recording.RowCount(); ++row) {
     const auto values = recording.Row(row);
     const double t = values[time].AsF64();
     const auto ns = static_cast<std::uint64_t>(std::llround(std::max(0.0, t) * 1e9));
-    const SceneState state = run.StateAt(t);
+    const SceneState& state = states[row];
 
     Json update = {{"deletions", Json::array()}, {"entities", Json::array()}};
     if (row == 0) {

@@ -227,6 +227,18 @@ TEST(Benchmark, ShardsDealEveryEpisodeToExactlyOne) {
   }
 }
 
+TEST(Benchmark, ShardsParseOnlyKOverNInRange) {
+  const auto shard = game::ParseShard("2/8");
+  ASSERT_TRUE(shard.has_value());
+  EXPECT_EQ(shard->k, 2u);
+  EXPECT_EQ(shard->n, 8u);
+  EXPECT_TRUE(game::ParseShard("100000/100000").has_value());
+  for (const char* bad : {"", "2", "/8", "2/", "0/8", "9/8", "2/8x", " 2/8", "-1/8", "2/100001",
+                          "1/2/3", "18446744073709551616/1"}) {
+    EXPECT_FALSE(game::ParseShard(bad).has_value()) << bad;
+  }
+}
+
 TEST(Benchmark, FingerprintsSeparateTheirParts) {
   game::Fingerprint a, b;
   a.Add("ab");

@@ -6,6 +6,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "game/brain.h"
@@ -71,6 +72,10 @@ struct Shard {
   std::uint64_t k = 1, n = 1;
   bool Holds(std::size_t index) const { return index % n == k - 1; }
 };
+/// The largest N of a shard K/N.
+inline constexpr std::uint64_t kMaxShards = 100000;
+/// K/N in decimal with 1 <= K <= N <= kMaxShards, or nothing if text is not that.
+std::optional<Shard> ParseShard(std::string_view text);
 
 /// The columns of episodes.csv after its identity (episode, scene, planner, seed, outcome), in
 /// order; the timing ones last, so that the rest compares byte for byte between runs.
@@ -138,8 +143,10 @@ struct EpisodeOptions {
 class EpisodeMeter {
  public:
   EpisodeMeter(const Scenario& scenario, EpisodeOptions options);
+  /// Whether Observe reads the obstacles' poses (only the scenario's agents count for discomfort).
+  bool NeedsObstacles() const { return !m_agents.empty(); }
   /// Observes the state after a tick (or the initial one) with whether the robot was driven on it
-  /// and, if so, the twist it applied.
+  /// and, if so, the twist it applied; obstacles may be empty when NeedsObstacles() is false.
   void Observe(const std::vector<engine::Pose2>& obstacles, engine::Pose2 robot, bool driven,
                const Twist& applied, double dt);
   /// Counts one decision's CPU time, s.
