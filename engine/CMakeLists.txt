@@ -17,14 +17,26 @@ add_library(engine STATIC
 )
 target_include_directories(engine PUBLIC include PRIVATE src)
 find_package(GIF REQUIRED)
-find_package(SDL2 REQUIRED)
-pkg_check_modules(SDL2_TTF REQUIRED IMPORTED_TARGET SDL2_ttf)
-target_link_libraries(engine PRIVATE box2d::box2d ZLIB::ZLIB GIF::GIF SDL2::SDL2
-                      PkgConfig::SDL2_TTF PkgConfig::STB)
+target_link_libraries(engine PRIVATE box2d::box2d ZLIB::ZLIB GIF::GIF PkgConfig::STB
+                      ${CMAKE_DL_LIBS})
 # Text in pictures uses DejaVu Sans from Debian's fonts-dejavu-core (tools/setup.sh).
 set(DBUGSIM_FONT_PATH "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
     "TrueType font for text in pictures")
 target_compile_definitions(engine PRIVATE DBUGSIM_FONT_PATH="${DBUGSIM_FONT_PATH}")
+
+# The drawing library: Canvas's SDL2 backend, opened by the first Canvas (canvas_backend.h), so
+# that commands that draw nothing load no SDL. It sits beside the programs in the build folder;
+# canvas.cpp also knows its path there.
+find_package(SDL2 REQUIRED)
+pkg_check_modules(SDL2_TTF REQUIRED IMPORTED_TARGET SDL2_ttf)
+add_library(dbugsim_draw MODULE src/sdl_canvas.cpp)
+set_target_properties(dbugsim_draw PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+                      POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden)
+target_include_directories(dbugsim_draw PRIVATE include src)
+target_link_libraries(dbugsim_draw PRIVATE SDL2::SDL2 PkgConfig::SDL2_TTF)
+add_dependencies(engine dbugsim_draw)
+set_source_files_properties(src/canvas.cpp PROPERTIES COMPILE_DEFINITIONS
+                            DBUGSIM_DRAWING_LIBRARY="$<TARGET_FILE:dbugsim_draw>")
 
 # The interactive window (SDL2 + Dear ImGui), a separate target: only the editor links it.
 # Debian's Dear ImGui 1.86: libimgui.a has the core and the SDL2 platform backend; the

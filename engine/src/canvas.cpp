@@ -1,16 +1,17 @@
-// Offscreen drawing with SDL2's software renderer and SDL_ttf; PNG via stb, GIF via giflib.
+// Canvas, drawing through the drawing library (canvas_backend.h) opened on first use; PNG via
+// stb, GIF via giflib.
 #include "engine/canvas.h"
 
-#include <SDL.h>
-#include <SDL_ttf.h>
+#include <dlfcn.h>
 #include <gif_lib.h>
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
 #include <cmath>
-#include <map>
+#include <mutex>
 #include <stdexcept>
 
+#include "canvas_backend.h"
 #include "engine/assert.h"
 #include "engine/file_output.h"
 
@@ -18,15 +19,38 @@ namespace engine {
 
 namespace {
 
-SDL_Color ToSdl(Colour c) { return {c.r, c.g, c.b, c.a}; }
-
-// SDL_ttf is initialised once per process and kept: fonts outlive any one canvas.
-void InitialiseTtf() {
-  static const bool ready = [] {
-    if (TTF_Init() != 0) throw std::runtime_error(std::string("SDL_ttf: ") + TTF_GetError());
-    return true;
-  }();
-  (void)ready;
+// The drawing library's factory. It is looked for beside the program (or the module) that holds
+// this code, then where the build put it; opened once per process and never closed.
+detail::MakeCanvasBackend DrawingLibrary() {
+  static std::once_flag once;
+  static detail::MakeCanvasBackend make = nullptr;
+  static std::string problem;
+  std::call_once(once, [] {
+    std::vector<std::string> places;
+    Dl_info self{};
+    if (::dladdr(reinterpret_cast<void*>(&DrawingLibrary), &self) != 0 &&
+        self.dli_fname != nullptr) {
+      places.push_back(
+          (std::filesystem::path(self.dli_fname).parent_path() / detail::kDrawingLibrary).string());
+    }
+    places.push_back(DBUGSIM_DRAWING_LIBRARY);
+    for (const std::string& place : places) {
+      void* library = ::dlopen(place.c_str(), RTLD_NOW | RTLD_LOCAL);
+      if (library == nullptr) {
+        problem += (problem.empty() ? "" : "; ") + std::string(::dlerror());
+        continue;
+      }
+      make = reinterpret_cast<detail::MakeCanvasBackend>(
+          ::dlsym(library, detail::kMakeCanvasBackendSymbol));
+      if (make != nullptr) return;
+      problem += "; " + place + ": no " + detail::kMakeCanvasBackendSymbol;
+    }
+  });
+  if (make == nullptr) {
+    throw std::runtime_error(std::string("cannot open the drawing library ") +
+                             detail::kDrawingLibrary + ": " + problem);
+  }
+  return make;
 }
 
 }  // namespace
@@ -36,59 +60,7 @@ const std::filesystem::path& FontPath() {
   return path;
 }
 
-struct Canvas::Impl {
-  int scale;
-  SDL_Surface* surface = nullptr;
-  SDL_Renderer* renderer = nullptr;
-  std::map<int, TTF_Font*> fonts;  // by pixel size at the supersampled scale
-
-  ~Impl() {
-    for (auto& [size, font] : fonts) TTF_CloseFont(font);
-    if (renderer != nullptr) SDL_DestroyRenderer(renderer);
-    if (surface != nullptr) SDL_FreeSurface(surface);
-  }
-
-  float S(double value) const { return static_cast<float>(value * scale); }
-
-  TTF_Font* Font(int pointSize) {
-    const int size = pointSize * scale;
-    auto it = fonts.find(size);
-    if (it != fonts.end()) return it->second;
-    TTF_Font* font = TTF_OpenFont(FontPath().c_str(), size);
-    if (font == nullptr) {
-      throw std::runtime_error(FontPath().string() + ": cannot open font: " + TTF_GetError());
-    }
-    return fonts.emplace(size, font).first->second;
-  }
-
-  void Triangles(const std::vector<SDL_Vertex>& vertices) {
-    SDL_RenderGeometry(renderer, nullptr, vertices.data(), static_cast<int>(vertices.size()),
-                       nullptr, 0);
-  }
-
-  static SDL_Vertex Vertex(float x, float y, Colour c) { return {{x, y}, ToSdl(c), {0, 0}}; }
-
-  // A filled disc of radius (supersampled pixels) as a fan of triangles.
-  void Disc(Vec2 centre, double radius, Colour colour) {
-    const int segments = std::clamp(static_cast<int>(radius * 0.8) + 16, 16, 256);
-    std::vector<SDL_Vertex> vertices;
-    const float cx = S(centre.x), cy = S(centre.y);
-    const auto r = static_cast<float>(radius);
-    for (int i = 0; i < segments; ++i) {
-      const double a0 = 2 * std::numbers::pi * i / segments;
-      const double a1 = 2 * std::numbers::pi * (i + 1) / segments;
-      vertices.push_back(Vertex(cx, cy, colour));
-      vertices.push_back(Vertex(cx + r * static_cast<float>(std::cos(a0)),
-                                cy + r * static_cast<float>(std::sin(a0)), colour));
-      vertices.push_back(Vertex(cx + r * static_cast<float>(std::cos(a1)),
-                                cy + r * static_cast<float>(std::sin(a1)), colour));
-    }
-    Triangles(vertices);
-  }
-};
-
-Canvas::Canvas(int width, int height, int supersample)
-    : m_impl(std::make_unique<Impl>()), m_width(width), m_height(height) {
+Canvas::Canvas(int width, int height, int supersample) : m_width(width), m_height(height) {
   ENGINE_ASSERT(supersample >= 1);
   if (width <= 0 || height <= 0 ||
       static_cast<long long>(width) * static_cast<long long>(height) > kMaxCanvasPixels) {
@@ -96,58 +68,24 @@ Canvas::Canvas(int width, int height, int supersample)
                                 std::to_string(height) + " pixels is beyond the " +
                                 std::to_string(kMaxCanvasPixels) + " pixels this dbugsim draws");
   }
-  InitialiseTtf();
-  m_impl->scale = supersample;
-  m_impl->surface = SDL_CreateRGBSurfaceWithFormat(0, width * supersample, height * supersample, 32,
-                                                   SDL_PIXELFORMAT_RGBA32);
-  if (m_impl->surface == nullptr) throw std::runtime_error(std::string("SDL: ") + SDL_GetError());
-  m_impl->renderer = SDL_CreateSoftwareRenderer(m_impl->surface);
-  if (m_impl->renderer == nullptr) throw std::runtime_error(std::string("SDL: ") + SDL_GetError());
-  SDL_SetRenderDrawBlendMode(m_impl->renderer, SDL_BLENDMODE_BLEND);
+  std::string problem;
+  m_backend.reset(DrawingLibrary()(width, height, supersample, FontPath().c_str(), &problem));
+  if (m_backend == nullptr) throw std::runtime_error(problem);
 }
 
 Canvas::~Canvas() = default;
 
-void Canvas::Clear(Colour colour) {
-  SDL_SetRenderDrawColor(m_impl->renderer, colour.r, colour.g, colour.b, colour.a);
-  SDL_RenderClear(m_impl->renderer);
-}
-
-void Canvas::Clip(Vec2 topLeft, Vec2 bottomRight) {
-  const double k = m_impl->scale;
-  const SDL_Rect rect{static_cast<int>(std::floor(topLeft.x * k)),
-                      static_cast<int>(std::floor(topLeft.y * k)),
-                      static_cast<int>(std::ceil((bottomRight.x - topLeft.x) * k)),
-                      static_cast<int>(std::ceil((bottomRight.y - topLeft.y) * k))};
-  SDL_RenderSetClipRect(m_impl->renderer, &rect);
-}
-
-void Canvas::Unclip() { SDL_RenderSetClipRect(m_impl->renderer, nullptr); }
-
+void Canvas::Clear(Colour colour) { m_backend->Clear(colour); }
+void Canvas::Clip(Vec2 topLeft, Vec2 bottomRight) { m_backend->Clip(topLeft, bottomRight); }
+void Canvas::Unclip() { m_backend->Unclip(); }
 void Canvas::FillCircle(Vec2 centre, double radius, Colour colour) {
-  m_impl->Disc(centre, radius * m_impl->scale, colour);
+  m_backend->FillCircle(centre, radius, colour);
 }
-
 void Canvas::FillConvex(std::span<const Vec2> vertices, Colour colour) {
-  std::vector<SDL_Vertex> fan;
-  for (std::size_t i = 1; i + 1 < vertices.size(); ++i) {
-    for (const Vec2 v : {vertices[0], vertices[i], vertices[i + 1]}) {
-      fan.push_back(Impl::Vertex(m_impl->S(v.x), m_impl->S(v.y), colour));
-    }
-  }
-  if (!fan.empty()) m_impl->Triangles(fan);
+  m_backend->FillConvex(vertices, colour);
 }
-
 void Canvas::Line(Vec2 from, Vec2 to, double width, Colour colour) {
-  const Vec2 along = to - from;
-  const double length = Length(along);
-  if (length == 0.0) return;
-  const Vec2 normal = (width / 2 / length) * Vec2{-along.y, along.x};
-  const Vec2 corners[4] = {from + normal, to + normal, to - normal, from - normal};
-  auto v = [&](int i) {
-    return Impl::Vertex(m_impl->S(corners[i].x), m_impl->S(corners[i].y), colour);
-  };
-  m_impl->Triangles({v(0), v(1), v(2), v(0), v(2), v(3)});
+  m_backend->Line(from, to, width, colour);
 }
 
 void Canvas::Polyline(std::span<const Vec2> points, double width, Colour colour) {
@@ -160,44 +98,10 @@ void Canvas::Polyline(std::span<const Vec2> points, double width, Colour colour)
 void Canvas::Text(const std::string& text, Vec2 anchor, int pointSize, Colour colour,
                   TextAlign align) {
   if (text.empty()) return;
-  SDL_Surface* rendered =
-      TTF_RenderUTF8_Blended(m_impl->Font(pointSize), text.c_str(), ToSdl(colour));
-  if (rendered == nullptr) throw std::runtime_error(std::string("SDL_ttf: ") + TTF_GetError());
-  SDL_Texture* texture = SDL_CreateTextureFromSurface(m_impl->renderer, rendered);
-  const double width = static_cast<double>(rendered->w) / m_impl->scale;
-  const double left = align == TextAlign::Left     ? anchor.x
-                      : align == TextAlign::Centre ? anchor.x - width / 2
-                                                   : anchor.x - width;
-  const SDL_FRect target{m_impl->S(left), m_impl->S(anchor.y), static_cast<float>(rendered->w),
-                         static_cast<float>(rendered->h)};
-  SDL_RenderCopyF(m_impl->renderer, texture, nullptr, &target);
-  SDL_DestroyTexture(texture);
-  SDL_FreeSurface(rendered);
+  m_backend->Text(text, anchor, pointSize, colour, align);
 }
 
-Image Canvas::Snapshot() const {
-  SDL_RenderFlush(m_impl->renderer);
-  const SDL_Surface* surface = m_impl->surface;
-  const int s = m_impl->scale;
-  Image image{m_width, m_height, std::vector<std::uint8_t>(4u * m_width * m_height)};
-  const auto* pixels = static_cast<const std::uint8_t*>(surface->pixels);
-  for (int y = 0; y < m_height; ++y) {
-    for (int x = 0; x < m_width; ++x) {
-      unsigned sum[4] = {0, 0, 0, 0};
-      for (int dy = 0; dy < s; ++dy) {
-        const std::uint8_t* row = pixels + static_cast<std::size_t>(y * s + dy) * surface->pitch;
-        for (int dx = 0; dx < s; ++dx) {
-          for (int c = 0; c < 4; ++c) sum[c] += row[4 * (x * s + dx) + c];
-        }
-      }
-      for (int c = 0; c < 4; ++c) {
-        image.rgba[4 * (static_cast<std::size_t>(y) * m_width + x) + c] =
-            static_cast<std::uint8_t>((sum[c] + s * s / 2) / (s * s));
-      }
-    }
-  }
-  return image;
-}
+Image Canvas::Snapshot() const { return m_backend->Snapshot(); }
 
 std::optional<std::string> EncodePng(const Image& image) {
   std::string bytes;

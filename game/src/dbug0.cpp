@@ -2,7 +2,10 @@
 #include "game/dbug0.h"
 
 #include <cmath>
+#include <limits>
 #include <string>
+
+#include "game/reference_paths.h"
 
 namespace game {
 
@@ -99,12 +102,38 @@ Evaluation EvaluateDesign(const Dbug0Problem& problem, const Dbug0Settings::Vect
           static_cast<double>(outcome.collisions)};
 }
 
-DeResult<3> OptimiseBug0(const Dbug0Problem& problem, const Dbug0Settings& settings,
-                         Random& random) {
-  std::vector<double> scratch;
-  return MinimiseDe<3>(
-      [&](const Dbug0Settings::Vector& p) { return EvaluateDesign(problem, p, scratch); },
-      settings.lower, settings.upper, settings.de, random);
+DeResult<3> OptimiseBug0(const Dbug0Problem& problem, const Dbug0Settings& settings, Random& random,
+                         Dbug0Evaluation evaluation, DeSelections* selections) {
+  using Vector = Dbug0Settings::Vector;
+  if (evaluation == Dbug0Evaluation::Reference) {
+    std::vector<double> scratch;
+    return MinimiseDeBatch<3>(
+        [&](std::span<const Vector> points, std::span<const double>, std::span<Evaluation> scores) {
+          for (std::size_t i = 0; i < points.size(); ++i) {
+            scores[i] = EvaluateDesign(problem, points[i], scratch);
+          }
+        },
+        settings.lower, settings.upper, settings.de, random, selections);
+  }
+  RolloutBatch rollouts;
+  rollouts.Prepare(problem.pose, problem.model, problem.forecast);
+  return MinimiseDeBatch<3>(
+      [&](std::span<const Vector> points, std::span<const double> bounds,
+          std::span<Evaluation> scores) {
+        for (std::size_t i = 0; i < points.size(); ++i) {
+          // Violations are collision counts: past the target's, a trial has lost.
+          const int limit = bounds[i] < std::numeric_limits<int>::max()
+                                ? static_cast<int>(bounds[i])
+                                : std::numeric_limits<int>::max();
+          const RolloutOutcome outcome = rollouts.Run(ParamsFromDesign(points[i]), limit);
+          // As EvaluateDesign (eqs. 13, 17); a stopped trial's objective is never read.
+          scores[i] = {outcome.stopped
+                           ? INFINITY
+                           : engine::Distance(outcome.final.Position(), problem.model.goal),
+                       static_cast<double>(outcome.collisions)};
+        }
+      },
+      settings.lower, settings.upper, settings.de, random, selections);
 }
 
 void BuildProblem(const BrainInput& input, const Dbug0Settings& settings, double dMin,
@@ -130,13 +159,14 @@ Dbug0Brain::Dbug0Brain(const Dbug0Settings& settings, const Bug0Params& initial,
       m_params(initial),
       m_dMin(dMin),
       m_obstacleDistance(obstacleDistance),
-      m_random(seed) {}
+      m_random(seed),
+      m_evaluation(ReferencePaths() ? Dbug0Evaluation::Reference : Dbug0Evaluation::Batch) {}
 
 BrainDecision Dbug0Brain::Decide(const BrainInput& input) {
   BrainDecision decision;
   if (input.nearest.distance < m_dMin && input.obstacles != nullptr) {  // spec 3, "When"
     BuildProblem(input, m_settings, m_dMin, m_obstacleDistance, m_problem);
-    const DeResult<3> result = OptimiseBug0(m_problem, m_settings, m_random);
+    const DeResult<3> result = OptimiseBug0(m_problem, m_settings, m_random, m_evaluation);
     m_params = ParamsFromDesign(result.best);
     decision.optimised = true;
     if (m_tracing) {

@@ -1,43 +1,114 @@
 // Bug0 rollouts over a horizon (spec 3).
 #include "game/rollout.h"
 
+#include <limits>
+
 namespace game {
 
 namespace {
 
-// Core distances from point to every obstacle of a forecast row.
-void MeasureRow(engine::Vec2 point, const ObstacleForecast& forecast, int l,
-                std::vector<double>& cores) {
-  const auto row = forecast.Row(l);
-  for (std::size_t k = 0; k < row.size(); ++k) {
-    cores[k] = engine::CoreDistance(point, forecast.shapes[k], row[k]);
+// Sensing for Rollout: core distances from a point to every obstacle of a forecast row, any
+// shape.
+class ShapeSensor {
+ public:
+  ShapeSensor(const ObstacleForecast& forecast, std::vector<double>& cores)
+      : m_forecast(forecast), m_cores(cores) {
+    m_cores.resize(forecast.shapes.size());
   }
-}
+  void Measure(engine::Vec2 point, int l) {
+    const auto row = m_forecast.Row(l);
+    for (std::size_t k = 0; k < row.size(); ++k) {
+      m_cores[k] = engine::CoreDistance(point, m_forecast.shapes[k], row[k]);
+    }
+  }
+  std::optional<engine::NearestShape> Nearest(const RolloutModel& model) const {
+    return engine::FindNearestShape(m_cores, model.robotRadius, model.sensorRange,
+                                    model.obstacleDistance, m_forecast.shapes);
+  }
+  double Bearing(engine::Vec2 point, const RolloutModel& model, std::size_t k, int l) const {
+    return engine::MeasureShape(point, model.robotRadius, m_forecast.shapes[k],
+                                m_forecast.Row(l)[k], model.obstacleDistance)
+        .bearing;
+  }
+  int Collisions(const RolloutModel& model) const {
+    int collisions = 0;
+    for (std::size_t k = 0; k < m_cores.size(); ++k) {
+      collisions += engine::DiscOverlaps(m_cores[k], model.robotRadius, m_forecast.shapes[k]);
+    }
+    return collisions;
+  }
 
-}  // namespace
+ private:
+  const ObstacleForecast& m_forecast;
+  std::vector<double>& m_cores;
+};
 
-RolloutOutcome Rollout(const engine::Pose2& start, const Bug0Params& params,
-                       const RolloutModel& model, const ObstacleForecast& forecast,
-                       std::vector<double>& scratch, std::vector<engine::Pose2>* path) {
-  const std::size_t count = forecast.shapes.size();
-  scratch.resize(count);
+// The same sensing for a forecast of circles from RolloutBatch's arrays: the same expressions
+// in the same order (so the same bits), without a shape dispatch per obstacle, in loops the
+// compiler vectorises.
+class CircleSensor {
+ public:
+  CircleSensor(const RolloutBatch::Circles& circles, std::vector<double>& cores)
+      : m_c(circles), m_cores(cores) {
+    m_cores.resize(m_c.radius.size());
+  }
+  void Measure(engine::Vec2 point, int l) {
+    const std::size_t count = m_c.radius.size();
+    const double* x = m_c.x.data() + static_cast<std::size_t>(l) * count;
+    const double* y = m_c.y.data() + static_cast<std::size_t>(l) * count;
+    double* cores = m_cores.data();
+    for (std::size_t k = 0; k < count; ++k) {
+      const double dx = x[k] - point.x, dy = y[k] - point.y;  // engine::Distance
+      cores[k] = std::sqrt(dx * dx + dy * dy);
+    }
+  }
+  std::optional<engine::NearestShape> Nearest(const RolloutModel& model) const {
+    // engine::FindNearestShape with engine::ModeDistance for circles.
+    std::optional<engine::NearestShape> best;
+    const bool centre = model.obstacleDistance == engine::DistanceMode::Centre;
+    for (std::size_t k = 0; k < m_cores.size(); ++k) {
+      const double core = m_cores[k];
+      if (core - m_c.radius[k] > model.sensorRange) continue;
+      const double distance = centre ? core : core - m_c.radius[k] - model.robotRadius;
+      if (!best || distance < best->distance) best = engine::NearestShape{k, distance};
+    }
+    return best;
+  }
+  double Bearing(engine::Vec2 point, const RolloutModel&, std::size_t k, int l) const {
+    const std::size_t at = static_cast<std::size_t>(l) * m_c.radius.size() + k;
+    return std::atan2(m_c.y[at] - point.y, m_c.x[at] - point.x);  // engine::MeasureShape
+  }
+  int Collisions(const RolloutModel& model) const {
+    int collisions = 0;
+    for (std::size_t k = 0; k < m_cores.size(); ++k) {
+      collisions += m_cores[k] < model.robotRadius + m_c.radius[k];  // engine::DiscOverlaps
+    }
+    return collisions;
+  }
+
+ private:
+  const RolloutBatch::Circles& m_c;
+  std::vector<double>& m_cores;
+};
+
+// spec 3, eqs. 13-14, with any sensor; stops once the collisions exceed limit.
+template <typename Sensor>
+RolloutOutcome RollOut(const engine::Pose2& start, const Bug0Params& params,
+                       const RolloutModel& model, int steps, Sensor& sensor, int limit,
+                       std::vector<engine::Pose2>* path) {
   RolloutOutcome outcome;
   engine::Pose2 pose = start;
   Twist applied = model.velocity;
   if (path != nullptr) path->assign(1, pose);
-  MeasureRow(pose.Position(), forecast, 0, scratch);
-  for (int l = 1; l <= forecast.steps; ++l) {
-    // Sense z_{l-1} against the obstacles at t + (l-1) dt, whose distances are in scratch.
+  sensor.Measure(pose.Position(), 0);
+  for (int l = 1; l <= steps; ++l) {
+    // Sense z_{l-1} against the obstacles at t + (l-1) dt, whose distances the sensor holds.
     Perception nearest;
-    if (const auto found = engine::FindNearestShape(scratch, model.robotRadius, model.sensorRange,
-                                                    model.obstacleDistance, forecast.shapes)) {
+    if (const auto found = sensor.Nearest(model)) {
       nearest.distance = found->distance;
       // Bug0 reads the bearing only in its avoid branch (d_obs <= d_min); skip atan2 otherwise.
       if (found->distance <= model.dMin) {
-        nearest.bearing =
-            engine::MeasureShape(pose.Position(), model.robotRadius, forecast.shapes[found->index],
-                                 forecast.Row(l - 1)[found->index], model.obstacleDistance)
-                .bearing;
+        nearest.bearing = sensor.Bearing(pose.Position(), model, found->index, l - 1);
       }
     }
     const Bug0Command command = Bug0Law(pose, model.goal, nearest, params, model.dMin);
@@ -46,15 +117,57 @@ RolloutOutcome Rollout(const engine::Pose2& start, const Bug0Params& params,
     if (path != nullptr) path->push_back(pose);
     // spec 3, eq. 14: h = 1 if d_k(t + l dt) < L/2 + L_k/2; these distances are also what
     // the next step senses.
-    MeasureRow(pose.Position(), forecast, l, scratch);
-    for (std::size_t k = 0; k < count; ++k) {
-      if (engine::DiscOverlaps(scratch[k], model.robotRadius, forecast.shapes[k])) {
-        ++outcome.collisions;
-      }
+    sensor.Measure(pose.Position(), l);
+    outcome.collisions += sensor.Collisions(model);
+    if (outcome.collisions > limit) {
+      outcome.stopped = true;
+      break;
     }
   }
   outcome.final = pose;
   return outcome;
+}
+
+}  // namespace
+
+RolloutOutcome Rollout(const engine::Pose2& start, const Bug0Params& params,
+                       const RolloutModel& model, const ObstacleForecast& forecast,
+                       std::vector<double>& scratch, std::vector<engine::Pose2>* path) {
+  ShapeSensor sensor(forecast, scratch);
+  return RollOut(start, params, model, forecast.steps, sensor, std::numeric_limits<int>::max(),
+                 path);
+}
+
+void RolloutBatch::Prepare(const engine::Pose2& start, const RolloutModel& model,
+                           const ObstacleForecast& forecast) {
+  m_start = start;
+  m_model = &model;
+  m_forecast = &forecast;
+  m_allCircles = true;
+  for (const engine::Shape& shape : forecast.shapes) {
+    m_allCircles = m_allCircles && std::holds_alternative<engine::CircleShape>(shape);
+  }
+  if (!m_allCircles) return;
+  const std::size_t count = forecast.shapes.size();
+  m_circles.radius.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    m_circles.radius[k] = std::get<engine::CircleShape>(forecast.shapes[k]).radius;
+  }
+  m_circles.x.resize(forecast.poses.size());
+  m_circles.y.resize(forecast.poses.size());
+  for (std::size_t i = 0; i < forecast.poses.size(); ++i) {
+    m_circles.x[i] = forecast.poses[i].x;
+    m_circles.y[i] = forecast.poses[i].y;
+  }
+}
+
+RolloutOutcome RolloutBatch::Run(const Bug0Params& params, int limit) {
+  if (m_allCircles) {
+    CircleSensor sensor(m_circles, m_scratch);
+    return RollOut(m_start, params, *m_model, m_forecast->steps, sensor, limit, nullptr);
+  }
+  ShapeSensor sensor(*m_forecast, m_scratch);
+  return RollOut(m_start, params, *m_model, m_forecast->steps, sensor, limit, nullptr);
 }
 
 }  // namespace game

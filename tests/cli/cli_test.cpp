@@ -615,6 +615,27 @@ TEST(Cli, ReplayDrawsSheetsFramesAndAnimations) {
   EXPECT_EQ(Dbugsim("replay '" + rec + "' --sheet x.png --every 0").status, 2);
 }
 
+// The commands that draw nothing load no SDL; the drawing library is opened by those that draw.
+TEST(Cli, OnlyCommandsThatDrawLoadSdl) {
+  const Scratch scratch("libraries");
+  const std::string rec = scratch / "run.rec";
+  ::setenv("LD_DEBUG", "libs", 1);  // the dynamic loader names every library it opens
+  const Outcome run = Dbugsim("run scenarios/paper.yaml --planner bug0+ --record '" + rec + "'");
+  const Outcome verify = Dbugsim("replay '" + rec + "' --verify");
+  const Outcome sheet = Dbugsim("replay '" + rec + "' --sheet '" + (scratch / "sheet.png") + "'");
+  ::unsetenv("LD_DEBUG");
+  ASSERT_EQ(run.status, 0) << run.err;
+  ASSERT_EQ(verify.status, 0) << verify.err;
+  ASSERT_EQ(sheet.status, 0) << sheet.err;
+  for (const Outcome* headless : {&run, &verify}) {
+    EXPECT_NE(headless->err.find("libbox2d"), std::string::npos);  // the loader did report
+    EXPECT_EQ(headless->err.find("libSDL2"), std::string::npos);
+    EXPECT_EQ(headless->err.find("libdbugsim_draw"), std::string::npos);
+  }
+  EXPECT_NE(sheet.err.find("libdbugsim_draw.so"), std::string::npos);
+  EXPECT_NE(sheet.err.find("libSDL2"), std::string::npos);
+}
+
 TEST(Cli, EditRunsTheEditorHeadlessWithAScriptAndWritesAScreenshot) {
   const Scratch scratch("edit");
   std::ofstream(scratch / "session.script")

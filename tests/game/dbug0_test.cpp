@@ -80,6 +80,87 @@ TEST(Dbug0, RolloutDrivesTheLiveBug0LawAndKinematicsAndCountsCollisionsPerStep) 
   EXPECT_GT(collisions, 0);  // 25 cm ahead at 2 m/s: the robot cannot avoid it in time
 }
 
+TEST(Dbug0, BatchRolloutsEqualRolloutAndStopOnceTheirCollisionsPassTheLimit) {
+  // The case above: 25 cm ahead at 2 m/s, contact from some step on.
+  const game::ObstacleForecast forecast = StillObstacle({0.25, 0.02}, 12);
+  const game::RolloutModel model = PaperModel();
+  const game::Bug0Params params{-1, 0.4, 3.0};
+  std::vector<double> scratch;
+  std::vector<engine::Pose2> path;
+  const auto whole = game::Rollout({0.0, 0.0, 0.0}, params, model, forecast, scratch, &path);
+  int first = 0;  // the first step in contact, worked out from the path
+  while (engine::Distance(path[first].Position(), {0.25, 0.02}) >= 0.15) ++first;
+  ASSERT_GE(first, 1);
+  ASSERT_GE(whole.collisions, 2);
+
+  game::RolloutBatch batch;
+  batch.Prepare({0.0, 0.0, 0.0}, model, forecast);
+  const auto unlimited = batch.Run(params, whole.collisions);
+  EXPECT_FALSE(unlimited.stopped);
+  EXPECT_EQ(unlimited.final, whole.final);
+  EXPECT_EQ(unlimited.collisions, whole.collisions);
+  const auto stopped = batch.Run(params, 0);
+  EXPECT_TRUE(stopped.stopped);
+  EXPECT_EQ(stopped.collisions, 1);
+  EXPECT_EQ(stopped.final, path[first]);  // where the rollout stopped
+  EXPECT_TRUE(batch.Run(params, whole.collisions - 1).stopped);
+
+  // Shapes other than circles take the general sensing, to the same bits.
+  game::ObstacleForecast box = forecast;
+  box.shapes = {engine::MakeBox(0.15, 0.15)};
+  const auto boxed = game::Rollout({0.0, 0.0, 0.0}, params, model, box, scratch);
+  batch.Prepare({0.0, 0.0, 0.0}, model, box);
+  const auto batched = batch.Run(params, 1000);
+  EXPECT_EQ(batched.final, boxed.final);
+  EXPECT_EQ(batched.collisions, boxed.collisions);
+}
+
+// Every optimisation of paper runs (with and without limits, both distance modes): the batch
+// evaluation, which stops losing trials early, decides every DE selection as the reference
+// evaluation of whole rollouts does, and so chooses the same parameters.
+TEST(Dbug0, BatchAndReferenceEvaluationDecideEverySelectionOfAPaperRunAlike) {
+  for (const char* file : {"/scenarios/paper.yaml", "/scenarios/paper_limited.yaml"}) {
+    for (const char* distance : {"centre", "surface"}) {
+      game::Scenario scenario = game::LoadScenario(std::string(DBUGSIM_SOURCE_DIR) + file);
+      ASSERT_FALSE(scenario.planner.Set("planner.obstacle_distance", std::string(distance)));
+      std::vector<game::RobotSetup> robots;
+      robots.push_back(
+          {scenario.robot, scenario.goal, game::MakeBrain("dbug0", scenario.planner, 2)});
+      game::Simulation simulation(scenario, std::move(robots));
+      const engine::Entity robot = simulation.Robots().front();
+      const game::Dbug0Settings settings = game::Dbug0SettingsFrom(scenario.planner);
+      const game::Bug0Config bug0 = game::Bug0ConfigFrom(scenario.planner);
+      int optimisations = 0;
+      std::size_t replaced = 0, kept = 0;
+      while (!simulation.Done()) {
+        const game::BrainInput input = simulation.NextBrainInput(robot);
+        simulation.Tick();
+        if (!simulation.Robot(robot).decision.optimised) continue;
+        game::Dbug0Problem problem;
+        game::BuildProblem(input, settings, bug0.dMin, bug0.obstacleDistance, problem);
+        game::Random a(input.tick), b(input.tick);
+        game::DeSelections batchSelections, referenceSelections;
+        const auto batch = game::OptimiseBug0(problem, settings, a, game::Dbug0Evaluation::Batch,
+                                              &batchSelections);
+        const auto reference = game::OptimiseBug0(
+            problem, settings, b, game::Dbug0Evaluation::Reference, &referenceSelections);
+        ASSERT_EQ(batchSelections, referenceSelections)
+            << file << " " << distance << " tick " << input.tick;
+        ASSERT_EQ(batch.best, reference.best);
+        ASSERT_EQ(batch.evaluation.objective, reference.evaluation.objective);
+        ASSERT_EQ(batch.evaluation.violation, reference.evaluation.violation);
+        ASSERT_EQ(batch.population, reference.population);
+        for (const auto selection : batchSelections) ++(selection ? replaced : kept);
+        ++optimisations;
+      }
+      EXPECT_GT(optimisations, 10) << file << " " << distance;
+      EXPECT_EQ(replaced + kept, static_cast<std::size_t>(optimisations) * 20 * 100);
+      EXPECT_GT(replaced, 0u);
+      EXPECT_GT(kept, 0u);
+    }
+  }
+}
+
 TEST(Dbug0, ObjectiveIsDistanceToGoalAtTheHorizonAndViolationCountsCollisions) {
   game::Dbug0Problem problem;
   problem.pose = {1.0, -0.2, 0.3};

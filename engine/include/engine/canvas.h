@@ -1,5 +1,6 @@
 // Offscreen 2D drawing through SDL2's software renderer (no display, no GPU), and writing
-// the result as PNG or animated GIF. Coordinates are output pixels, y down.
+// the result as PNG or animated GIF. Coordinates are output pixels, y down. SDL lives in the
+// drawing library, opened by the first Canvas: programs that never draw never load it.
 #pragma once
 
 #include <cstdint>
@@ -13,6 +14,10 @@
 #include "engine/math.h"
 
 namespace engine {
+
+namespace detail {
+class CanvasBackend;
+}
 
 /// An sRGB colour with alpha.
 struct Colour {
@@ -44,8 +49,8 @@ inline constexpr long long kMaxCanvasPixels = 16'000'000;
 /// which smooths edges; the centre of a shape keeps its exact colour.
 class Canvas {
  public:
-  /// Throws std::runtime_error if SDL or the font cannot be set up, and std::invalid_argument
-  /// for a size that is not positive or above kMaxCanvasPixels.
+  /// Throws std::runtime_error if the drawing library, SDL or the font cannot be set up, and
+  /// std::invalid_argument for a size that is not positive or above kMaxCanvasPixels.
   Canvas(int width, int height, int supersample = 2);
   ~Canvas();
   Canvas(const Canvas&) = delete;
@@ -72,8 +77,7 @@ class Canvas {
   Image Snapshot() const;
 
  private:
-  struct Impl;
-  std::unique_ptr<Impl> m_impl;
+  std::unique_ptr<detail::CanvasBackend> m_backend;
   int m_width;
   int m_height;
 };

@@ -51,9 +51,17 @@ void BuildProblem(const BrainInput& input, const Dbug0Settings& settings, double
 Evaluation EvaluateDesign(const Dbug0Problem& problem, const Dbug0Settings::Vector& p,
                           std::vector<double>& scratch);
 
-/// Runs DE on one problem (spec 3, Algorithm 2).
-DeResult<3> OptimiseBug0(const Dbug0Problem& problem, const Dbug0Settings& settings,
-                         Random& random);
+/// How OptimiseBug0 evaluates DE's candidates. Both decide every selection alike (a test checks
+/// a paper run's), so both give the same result.
+enum class Dbug0Evaluation {
+  Batch,      ///< a generation at a time through RolloutBatch, losing trials stopped early
+  Reference,  ///< one whole Rollout per candidate (the path before RolloutBatch)
+};
+
+/// Runs DE on one problem (spec 3, Algorithm 2); selections as MinimiseDeBatch's.
+DeResult<3> OptimiseBug0(const Dbug0Problem& problem, const Dbug0Settings& settings, Random& random,
+                         Dbug0Evaluation evaluation = Dbug0Evaluation::Batch,
+                         DeSelections* selections = nullptr);
 
 /// What the last optimisation looked at, for display: the rollout of every member of DE's
 /// initial (random) and final populations, and of the one chosen.
@@ -86,6 +94,7 @@ class Dbug0Brain final : public Brain {
   double m_dMin;
   engine::DistanceMode m_obstacleDistance;
   Random m_random;
+  Dbug0Evaluation m_evaluation;
   Dbug0Problem m_problem;  // reused every tick so its buffers are allocated once
   bool m_tracing = false;
   std::optional<Dbug0Trace> m_trace;

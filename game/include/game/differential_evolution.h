@@ -4,7 +4,9 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "engine/assert.h"
@@ -53,13 +55,22 @@ struct DeResult {
   std::vector<Vector> initial;     ///< the random initial population
 };
 
-/// Minimises objective over [lower, upper] with DE rand/1/bin (spec 3, eqs. 15-16).
-/// objective maps a Vector to an Evaluation. Every draw comes from random, so the same
-/// seed gives the same result.
-template <int Dim, typename Objective>
-DeResult<Dim> MinimiseDe(Objective&& objective, const Eigen::Matrix<double, Dim, 1>& lower,
-                         const Eigen::Matrix<double, Dim, 1>& upper, const DeSettings& settings,
-                         Random& random) {
+/// The selections of one minimisation, for checking that two ways of evaluating decide alike:
+/// per generation and target, 1 if the trial replaced its target.
+using DeSelections = std::vector<std::uint8_t>;
+
+/// Minimises over [lower, upper] with DE rand/1/bin (spec 3, eqs. 15-16), evaluating a
+/// generation at a time: evaluate(points, bounds, scores) sets scores[i] for points[i]. A trial
+/// whose violation exceeds bounds[i] (its target's) can never replace its target by Deb's rules,
+/// so evaluate may stop early and leave any violation above bounds[i] and no objective there;
+/// the initial population's bounds are infinite. Every draw comes from random, in the order
+/// MinimiseDe makes them, so the same seed gives the same result. If selections is given, every
+/// selection is appended to it.
+template <int Dim, typename BatchObjective>
+DeResult<Dim> MinimiseDeBatch(BatchObjective&& evaluate, const Eigen::Matrix<double, Dim, 1>& lower,
+                              const Eigen::Matrix<double, Dim, 1>& upper,
+                              const DeSettings& settings, Random& random,
+                              DeSelections* selections = nullptr) {
   using Vector = Eigen::Matrix<double, Dim, 1>;
   const int np = settings.populationSize;
   ENGINE_ASSERT(np >= 4 && settings.generations >= 0);
@@ -70,14 +81,17 @@ DeResult<Dim> MinimiseDe(Objective&& objective, const Eigen::Matrix<double, Dim,
   std::vector<Evaluation> scores(np);
   for (int i = 0; i < np; ++i) {
     for (int j = 0; j < Dim; ++j) population[i][j] = random.Uniform(lower[j], upper[j]);
-    scores[i] = objective(population[i]);
   }
+  std::vector<double> bounds(np, INFINITY);
+  evaluate(std::span<const Vector>(population), std::span<const double>(bounds),
+           std::span<Evaluation>(scores));
   result.evaluations = np;
   result.initial = population;
 
-  std::vector<Vector> next(np);
-  std::vector<Evaluation> nextScores(np);
+  std::vector<Vector> trials(np);
+  std::vector<Evaluation> trialScores(np);
   for (int generation = 0; generation < settings.generations; ++generation) {
+    // Trials use only the previous generation, so all of them can be drawn first.
     for (int i = 0; i < np; ++i) {
       int r1, r2, r3;
       do r1 = static_cast<int>(random.Below(np));
@@ -93,19 +107,24 @@ DeResult<Dim> MinimiseDe(Objective&& objective, const Eigen::Matrix<double, Dim,
                                                          : random.Uniform(lower[j], upper[j]);
       }
       const int jRand = static_cast<int>(random.Below(Dim));
-      Vector trial = population[i];
+      trials[i] = population[i];
       for (int j = 0; j < Dim; ++j) {
-        if (random.Uniform01() < settings.CR || j == jRand) trial[j] = mutant[j];  // eq. 16
+        if (random.Uniform01() < settings.CR || j == jRand) trials[i][j] = mutant[j];  // eq. 16
       }
-      const Evaluation score = objective(trial);
-      ++result.evaluations;
-      // The trial replaces its target unless the target is strictly better.
-      const bool keepTarget = DebBetter(scores[i], score);
-      next[i] = keepTarget ? population[i] : trial;
-      nextScores[i] = keepTarget ? scores[i] : score;
+      bounds[i] = scores[i].violation;
     }
-    population.swap(next);
-    scores.swap(nextScores);
+    evaluate(std::span<const Vector>(trials), std::span<const double>(bounds),
+             std::span<Evaluation>(trialScores));
+    result.evaluations += np;
+    for (int i = 0; i < np; ++i) {
+      // The trial replaces its target unless the target is strictly better.
+      const bool keepTarget = DebBetter(scores[i], trialScores[i]);
+      if (!keepTarget) {
+        population[i] = trials[i];
+        scores[i] = trialScores[i];
+      }
+      if (selections != nullptr) selections->push_back(keepTarget ? 0 : 1);
+    }
   }
 
   int best = 0;
@@ -116,6 +135,21 @@ DeResult<Dim> MinimiseDe(Objective&& objective, const Eigen::Matrix<double, Dim,
   result.evaluation = scores[best];
   result.population = std::move(population);
   return result;
+}
+
+/// Minimises objective over [lower, upper] with DE rand/1/bin (spec 3, eqs. 15-16).
+/// objective maps a Vector to an Evaluation. Every draw comes from random, so the same
+/// seed gives the same result.
+template <int Dim, typename Objective>
+DeResult<Dim> MinimiseDe(Objective&& objective, const Eigen::Matrix<double, Dim, 1>& lower,
+                         const Eigen::Matrix<double, Dim, 1>& upper, const DeSettings& settings,
+                         Random& random) {
+  using Vector = Eigen::Matrix<double, Dim, 1>;
+  return MinimiseDeBatch<Dim>(
+      [&](std::span<const Vector> points, std::span<const double>, std::span<Evaluation> scores) {
+        for (std::size_t i = 0; i < points.size(); ++i) scores[i] = objective(points[i]);
+      },
+      lower, upper, settings, random);
 }
 
 }  // namespace game

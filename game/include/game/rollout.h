@@ -29,7 +29,8 @@ struct RolloutModel {
 /// Where a rollout ends and how many obstacle-step pairs were in collision on the way.
 struct RolloutOutcome {
   engine::Pose2 final;
-  int collisions = 0;  ///< sum over l = 1..h and obstacles k of eq. 14's h_{k,l}
+  int collisions = 0;    ///< sum over l = 1..h and obstacles k of eq. 14's h_{k,l}
+  bool stopped = false;  ///< ended early, its collisions past a limit (RolloutBatch)
 };
 
 /// Drives Bug0(params) for forecast.steps ticks from start (spec 3, eq. 13), the command of each
@@ -40,5 +41,32 @@ struct RolloutOutcome {
 RolloutOutcome Rollout(const engine::Pose2& start, const Bug0Params& params,
                        const RolloutModel& model, const ObstacleForecast& forecast,
                        std::vector<double>& scratch, std::vector<engine::Pose2>* path = nullptr);
+
+/// Rollouts of many candidates in one tick's problem, exactly Rollout's outcomes, faster: a
+/// forecast of circles is laid out in arrays (no shape dispatch per obstacle and step), and a
+/// rollout stops as soon as its collisions pass a limit, the point from which its candidate can
+/// no longer win a DE selection (Deb's rules).
+class RolloutBatch {
+ public:
+  /// The centres of a forecast of circles, row after row as in ObstacleForecast::poses.
+  struct Circles {
+    std::vector<double> x, y, radius;
+  };
+
+  /// Sets the problem up; model and forecast must outlive the Run calls.
+  void Prepare(const engine::Pose2& start, const RolloutModel& model,
+               const ObstacleForecast& forecast);
+  /// Rollout(start, params, model, forecast) if its collisions stay within limit; otherwise
+  /// an outcome with stopped set, collisions > limit and no meaningful final pose.
+  RolloutOutcome Run(const Bug0Params& params, int limit);
+
+ private:
+  engine::Pose2 m_start;
+  const RolloutModel* m_model = nullptr;
+  const ObstacleForecast* m_forecast = nullptr;
+  bool m_allCircles = false;
+  Circles m_circles;
+  std::vector<double> m_scratch;
+};
 
 }  // namespace game
