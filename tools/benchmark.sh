@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# Set up, build and run the benchmarks (tools/benchmarks): D-Bug0's optimisation at the paper
-# scenario's busiest tick and whole paper runs of D-Bug0 and Bug0+ side by side, then one
-# planning tick of each baseline (DWA, ORCA, MPPI) at that tick.
+# Set up, build and run the benchmarks: the performance targets, each by the current path and
+# the previous one in the same run with their ratio (tools/benchmarks/compare.py: D-Bug0's paper
+# run and busiest tick, a headless process's start, the paper experiment), then one planning
+# tick of each baseline (DWA, ORCA, MPPI) at the paper scenario's busiest tick.
+#   bash tools/benchmark.sh [GOOGLE BENCHMARK OPTIONS for dbug0_benchmark]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash tools/build.sh --target dbug0_benchmark --target baselines_benchmark
-for benchmark in dbug0_benchmark baselines_benchmark; do
-  build/$benchmark --benchmark_repetitions=3 --benchmark_report_aggregates_only=true "$@"
-done
+bash tools/build.sh --target dbugsim --target dbug0_benchmark --target baselines_benchmark
+/usr/bin/python3 tools/benchmarks/compare.py "$@"
+build/baselines_benchmark --benchmark_repetitions=3 --benchmark_report_aggregates_only=true

@@ -4,11 +4,35 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace {
 
 using Vector3 = Eigen::Vector3d;
 using Vector2 = Eigen::Vector2d;
+
+// Below's remainder by direct computation is x % n for every x, worked out here with %.
+TEST(RandomBelow, BoundedDrawsAreThoseOfTheDivisions) {
+  std::mt19937_64 bits(7);
+  for (const std::uint64_t n :
+       {std::uint64_t{1}, std::uint64_t{2}, std::uint64_t{3}, std::uint64_t{20},
+        std::uint64_t{1000003}, (std::uint64_t{1} << 32) + 1, UINT64_MAX / 3, UINT64_MAX - 1,
+        UINT64_MAX}) {
+    const game::Random::Bounded bounded(n);
+    EXPECT_EQ(bounded.Limit(), UINT64_MAX - UINT64_MAX % n) << n;
+    for (const std::uint64_t x : {std::uint64_t{0}, n - 1, n, 2 * n + 1, UINT64_MAX}) {
+      EXPECT_EQ(bounded.Remainder(x), x % n) << x << " mod " << n;
+    }
+    for (int i = 0; i < 20000; ++i) {
+      const std::uint64_t x = bits();
+      ASSERT_EQ(bounded.Remainder(x), x % n) << x << " mod " << n;
+    }
+  }
+  // The same stream of values as Below(n).
+  game::Random a(11), b(11);
+  const game::Random::Bounded twenty(20);
+  for (int i = 0; i < 1000; ++i) ASSERT_EQ(a.Below(twenty), b.Below(20));
+}
 
 TEST(DebRules, FeasibleBeatsInfeasibleWhateverTheObjective) {
   EXPECT_TRUE(game::DebBetter({100.0, 0.0}, {0.0, 1.0}));

@@ -1,12 +1,14 @@
-// D-Bug0's cost on the paper scenario: one optimisation at its busiest tick, and whole runs
-// of D-Bug0 and Bug0 (the baseline measured in the same process). Counters: per_eval is the
-// time per DE candidate evaluation; x_paper is the paper's 2.1533 s per D-Bug0 run divided
-// by ours.
+// D-Bug0's cost on the paper scenario: one optimisation at its busiest tick and whole runs of
+// D-Bug0, each by the current path (a generation at a time through RolloutBatch) and by the
+// previous one (--reference-paths: one whole rollout per candidate), and whole runs of Bug0 (the
+// baseline measured in the same process). Counters: per_eval is the time per DE candidate
+// evaluation; x_paper is the paper's 2.1533 s per D-Bug0 run divided by ours.
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include "game/dbug0.h"
+#include "game/reference_paths.h"
 #include "game/scenario.h"
 #include "game/simulation.h"
 
@@ -44,24 +46,28 @@ game::Dbug0Problem BusiestProblem(const game::Scenario& scenario) {
   return busiest;
 }
 
-void BM_Dbug0OptimisationAtBusiestTick(benchmark::State& state) {
+void Dbug0OptimisationAtBusiestTick(benchmark::State& state, game::Dbug0Evaluation evaluation) {
   const game::Scenario scenario = game::LoadScenario(kPaper);
   const game::Dbug0Problem problem = BusiestProblem(scenario);
   game::Random random(1);
   std::uint64_t evaluations = 0;
   for (auto _ : state) {
     const auto result =
-        game::OptimiseBug0(problem, game::Dbug0SettingsFrom(scenario.planner), random);
+        game::OptimiseBug0(problem, game::Dbug0SettingsFrom(scenario.planner), random, evaluation);
     benchmark::DoNotOptimize(result.best);
     evaluations += result.evaluations;
   }
   state.counters["per_eval"] = benchmark::Counter(
       static_cast<double>(evaluations), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_Dbug0OptimisationAtBusiestTick)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Dbug0OptimisationAtBusiestTick, batch, game::Dbug0Evaluation::Batch)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Dbug0OptimisationAtBusiestTick, reference, game::Dbug0Evaluation::Reference)
+    ->Unit(benchmark::kMicrosecond);
 
-void PaperRun(benchmark::State& state, const char* planner) {
+void PaperRun(benchmark::State& state, const char* planner, bool reference) {
   const game::Scenario scenario = game::LoadScenario(kPaper);
+  game::UseReferencePaths(reference);
   std::uint64_t optimisations = 0;
   std::uint64_t evaluations = 0;
   const auto de = game::Dbug0SettingsFrom(scenario.planner).de;
@@ -81,9 +87,11 @@ void PaperRun(benchmark::State& state, const char* planner) {
     state.counters["x_paper"] =
         benchmark::Counter(kPaperRunSeconds * state.iterations(), benchmark::Counter::kIsRate);
   }
+  game::UseReferencePaths(false);
 }
-BENCHMARK_CAPTURE(PaperRun, dbug0, "dbug0")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(PaperRun, bug0_plus, "bug0+")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(PaperRun, dbug0, "dbug0", false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(PaperRun, dbug0_reference, "dbug0", true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(PaperRun, bug0_plus, "bug0+", false)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -90,15 +90,16 @@ DeResult<Dim> MinimiseDeBatch(BatchObjective&& evaluate, const Eigen::Matrix<dou
 
   std::vector<Vector> trials(np);
   std::vector<Evaluation> trialScores(np);
+  const Random::Bounded member(static_cast<std::uint64_t>(np)), coordinate(Dim);
   for (int generation = 0; generation < settings.generations; ++generation) {
     // Trials use only the previous generation, so all of them can be drawn first.
     for (int i = 0; i < np; ++i) {
       int r1, r2, r3;
-      do r1 = static_cast<int>(random.Below(np));
+      do r1 = static_cast<int>(random.Below(member));
       while (r1 == i);
-      do r2 = static_cast<int>(random.Below(np));
+      do r2 = static_cast<int>(random.Below(member));
       while (r2 == i || r2 == r1);
-      do r3 = static_cast<int>(random.Below(np));
+      do r3 = static_cast<int>(random.Below(member));
       while (r3 == i || r3 == r1 || r3 == r2);
       Vector mutant = population[r1] + settings.F * (population[r2] - population[r3]);  // eq. 15
       for (int j = 0; j < Dim; ++j) {
@@ -106,10 +107,12 @@ DeResult<Dim> MinimiseDeBatch(BatchObjective&& evaluate, const Eigen::Matrix<dou
         mutant[j] = settings.repair == BoundRepair::Clip ? std::clamp(mutant[j], lower[j], upper[j])
                                                          : random.Uniform(lower[j], upper[j]);
       }
-      const int jRand = static_cast<int>(random.Below(Dim));
+      const int jRand = static_cast<int>(random.Below(coordinate));
       trials[i] = population[i];
       for (int j = 0; j < Dim; ++j) {
-        if (random.Uniform01() < settings.CR || j == jRand) trials[i][j] = mutant[j];  // eq. 16
+        // eq. 16; a select, not a branch: the draw is a coin toss no predictor can learn.
+        const bool crossed = random.Uniform01() < settings.CR || j == jRand;
+        trials[i][j] = crossed ? mutant[j] : trials[i][j];
       }
       bounds[i] = scores[i].violation;
     }

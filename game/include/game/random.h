@@ -41,13 +41,38 @@ class Random {
   }
 
   /// An integer uniform in [0, n), n > 0, without modulo bias (rejection sampling).
-  std::uint64_t Below(std::uint64_t n) {
-    const std::uint64_t limit = UINT64_MAX - UINT64_MAX % n;
+  std::uint64_t Below(std::uint64_t n) { return Below(Bounded(n)); }
+
+  /// Below(n) for an n drawn from many times: the same draws and values without Below's two
+  /// divisions per call. The bound is worked out once and the remainder by direct computation
+  /// (D. Lemire, O. Kaser and N. Kurz, "Faster remainder by direct computation", Software:
+  /// Practice and Experience 49, 2019): with M = ceil(2^128 / n), x mod n is the top 64 bits of
+  /// ((M x) mod 2^128) n.
+  class Bounded {
+   public:
+    explicit Bounded(std::uint64_t n)
+        : m_n(n), m_limit(UINT64_MAX - UINT64_MAX % n), m_magic(~U128{0} / n + 1) {}
+    std::uint64_t Limit() const { return m_limit; }
+    std::uint64_t Remainder(std::uint64_t x) const {
+      const U128 low = m_magic * x;
+      const U128 bottom = (static_cast<U128>(static_cast<std::uint64_t>(low)) * m_n) >> 64;
+      const U128 top = (low >> 64) * m_n;
+      return static_cast<std::uint64_t>((bottom + top) >> 64);
+    }
+
+   private:
+    __extension__ using U128 = unsigned __int128;
+    std::uint64_t m_n, m_limit;
+    U128 m_magic;
+  };
+
+  /// Below(bounded's n).
+  std::uint64_t Below(const Bounded& bounded) {
     std::uint64_t draw;
     do {
       draw = m_engine();
-    } while (draw >= limit);
-    return draw % n;
+    } while (draw >= bounded.Limit());
+    return bounded.Remainder(draw);
   }
 
  private:
