@@ -17,8 +17,10 @@ add_library(engine STATIC
 )
 target_include_directories(engine PUBLIC include PRIVATE src)
 find_package(GIF REQUIRED)
-target_link_libraries(engine PRIVATE box2d::box2d ZLIB::ZLIB GIF::GIF PkgConfig::STB
-                      ${CMAKE_DL_LIBS})
+# SLEEF: the elementary functions of robot motion (engine/elementary.h).
+pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET GLOBAL sleef)
+target_link_libraries(engine PUBLIC PkgConfig::SLEEF
+                      PRIVATE box2d::box2d ZLIB::ZLIB GIF::GIF PkgConfig::STB ${CMAKE_DL_LIBS})
 # Text in pictures uses DejaVu Sans from Debian's fonts-dejavu-core (tools/setup.sh).
 set(DBUGSIM_FONT_PATH "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
     "TrueType font for text in pictures")

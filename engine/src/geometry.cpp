@@ -8,6 +8,8 @@
 #include <utility>
 #include <vector>
 
+#include "engine/elementary.h"
+
 namespace engine {
 
 namespace {
@@ -295,7 +297,7 @@ ShapeMeasure MeasureShape(Vec2 point, double pointRadius, const Shape& shape, co
   if (const auto* circle = std::get_if<CircleShape>(&shape)) {
     const Vec2 offset = pose.Position() - point;
     measure.distance = ShapeDistance(point, pointRadius, shape, pose, mode);
-    measure.bearing = std::atan2(offset.y, offset.x);
+    measure.bearing = engine::Atan2(offset.y, offset.x);
     if (mode == DistanceMode::Centre) {
       measure.closestPoint = pose.Position();
     } else {
@@ -310,7 +312,7 @@ ShapeMeasure MeasureShape(Vec2 point, double pointRadius, const Shape& shape, co
   measure.distance = ModeDistance(core, pointRadius, shape, mode);
   measure.closestPoint = ToWorld(nearest, pose);
   const Vec2 offset = measure.closestPoint - point;
-  measure.bearing = std::atan2(offset.y, offset.x);
+  measure.bearing = engine::Atan2(offset.y, offset.x);
   return measure;
 }
 

@@ -84,8 +84,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.add_flag_callback(
       "--reference-paths", [] { game::UseReferencePaths(true); },
-      "Run the hot paths as they were before they were made fast (D-Bug0: one whole rollout "
-      "per candidate): the same results, slower; for measuring against (before the command: "
+      "Run the hot paths as they were before they were made fast (D-Bug0: one whole scalar "
+      "rollout per candidate, no SIMD lanes): the same results, slower; for measuring against "
+      "(before the command: "
       "dbugsim --reference-paths run ...)");
   app.footer("Exit status: 0 on success, 2 for bad input or usage.\n");
 

@@ -3,6 +3,8 @@
 
 #include <numbers>
 
+#include "engine/elementary.h"
+
 namespace game {
 
 namespace {
@@ -54,7 +56,7 @@ Bug0Command Bug0Law(const engine::Pose2& pose, engine::Vec2 goal, const Percepti
   if (nearest.distance > dMin) {
     const double dx = goal.x - pose.x;
     const double dy = goal.y - pose.y;
-    thetaRef = std::atan2(dy, dx);
+    thetaRef = engine::Atan2(dy, dx);
     linearGain = engine::Length({dx, dy}) / 2.0;  // variable gain d_g / 2
     mode = Bug0Mode::Goal;
   } else {
@@ -63,7 +65,7 @@ Bug0Command Bug0Law(const engine::Pose2& pose, engine::Vec2 goal, const Percepti
     mode = Bug0Mode::Avoid;
   }
   const double error = engine::WrapAngle(thetaRef - pose.theta);
-  return {{linearGain * std::abs(std::cos(error)), params.g2 * error}, mode};
+  return {{linearGain * std::abs(engine::Cos(error)), params.g2 * error}, mode};
 }
 
 Bug0Config Bug0ConfigFrom(const PlannerSettings& settings) {

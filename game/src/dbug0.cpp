@@ -117,20 +117,22 @@ DeResult<3> OptimiseBug0(const Dbug0Problem& problem, const Dbug0Settings& setti
   }
   RolloutBatch rollouts;
   rollouts.Prepare(problem.pose, problem.model, problem.forecast);
+  std::vector<Bug0Params> params;
+  std::vector<RolloutOutcome> outcomes;
   return MinimiseDeBatch<3>(
       [&](std::span<const Vector> points, std::span<const double> bounds,
           std::span<Evaluation> scores) {
+        params.clear();
+        for (const Vector& p : points) params.push_back(ParamsFromDesign(p));
+        outcomes.resize(points.size());
+        // Violations are collision counts: past the target's, a trial has lost.
+        rollouts.RunMany(params, bounds, outcomes, evaluation == Dbug0Evaluation::Vector);
         for (std::size_t i = 0; i < points.size(); ++i) {
-          // Violations are collision counts: past the target's, a trial has lost.
-          const int limit = bounds[i] < std::numeric_limits<int>::max()
-                                ? static_cast<int>(bounds[i])
-                                : std::numeric_limits<int>::max();
-          const RolloutOutcome outcome = rollouts.Run(ParamsFromDesign(points[i]), limit);
           // As EvaluateDesign (eqs. 13, 17); a stopped trial's objective is never read.
-          scores[i] = {outcome.stopped
+          scores[i] = {outcomes[i].stopped
                            ? INFINITY
-                           : engine::Distance(outcome.final.Position(), problem.model.goal),
-                       static_cast<double>(outcome.collisions)};
+                           : engine::Distance(outcomes[i].final.Position(), problem.model.goal),
+                       static_cast<double>(outcomes[i].collisions)};
         }
       },
       settings.lower, settings.upper, settings.de, random, selections);
@@ -160,7 +162,7 @@ Dbug0Brain::Dbug0Brain(const Dbug0Settings& settings, const Bug0Params& initial,
       m_dMin(dMin),
       m_obstacleDistance(obstacleDistance),
       m_random(seed),
-      m_evaluation(ReferencePaths() ? Dbug0Evaluation::Reference : Dbug0Evaluation::Batch) {}
+      m_evaluation(ReferencePaths() ? Dbug0Evaluation::Reference : Dbug0Evaluation::Vector) {}
 
 BrainDecision Dbug0Brain::Decide(const BrainInput& input) {
   BrainDecision decision;

@@ -1,7 +1,10 @@
 // Bug0 rollouts over a horizon (spec 3).
 #include "game/rollout.h"
 
+#include <algorithm>
 #include <limits>
+
+#include "rollout_lanes.h"
 
 namespace game {
 
@@ -76,7 +79,7 @@ class CircleSensor {
   }
   double Bearing(engine::Vec2 point, const RolloutModel&, std::size_t k, int l) const {
     const std::size_t at = static_cast<std::size_t>(l) * m_c.radius.size() + k;
-    return std::atan2(m_c.y[at] - point.y, m_c.x[at] - point.x);  // engine::MeasureShape
+    return engine::Atan2(m_c.y[at] - point.y, m_c.x[at] - point.x);  // engine::MeasureShape
   }
   int Collisions(const RolloutModel& model) const {
     int collisions = 0;
@@ -153,6 +156,10 @@ void RolloutBatch::Prepare(const engine::Pose2& start, const RolloutModel& model
   for (std::size_t k = 0; k < count; ++k) {
     m_circles.radius[k] = std::get<engine::CircleShape>(forecast.shapes[k]).radius;
   }
+  m_contact.resize(count);
+  for (std::size_t k = 0; k < count; ++k) {
+    m_contact[k] = model.robotRadius + m_circles.radius[k];  // as CircleSensor::Collisions
+  }
   m_circles.x.resize(forecast.poses.size());
   m_circles.y.resize(forecast.poses.size());
   for (std::size_t i = 0; i < forecast.poses.size(); ++i) {
@@ -169,5 +176,62 @@ RolloutOutcome RolloutBatch::Run(const Bug0Params& params, int limit) {
   ShapeSensor sensor(*m_forecast, m_scratch);
   return RollOut(m_start, params, *m_model, m_forecast->steps, sensor, limit, nullptr);
 }
+
+bool RolloutBatch::Vectorisable() const {
+  static const bool avx512 = __builtin_cpu_supports("avx512f");
+  return avx512 && m_allCircles && !m_model->limits.Any();
+}
+
+void RolloutBatch::RunMany(std::span<const Bug0Params> params, std::span<const double> limits,
+                           std::span<RolloutOutcome> outcomes, bool lanes) {
+  const auto limitOf = [](double limit) {
+    return limit < std::numeric_limits<int>::max() ? static_cast<int>(limit)
+                                                   : std::numeric_limits<int>::max();
+  };
+  if (!lanes || !Vectorisable()) {
+    for (std::size_t i = 0; i < params.size(); ++i)
+      outcomes[i] = Run(params[i], limitOf(limits[i]));
+    return;
+  }
+  lanes::Problem problem;
+  problem.steps = m_forecast->steps;
+  problem.obstacles = static_cast<int>(m_circles.radius.size());
+  problem.x = m_circles.x.data();
+  problem.y = m_circles.y.data();
+  problem.radius = m_circles.radius.data();
+  problem.contact = m_contact.data();
+  problem.robotRadius = m_model->robotRadius;
+  problem.sensorRange = m_model->sensorRange;
+  problem.dMin = m_model->dMin;
+  problem.dt = m_model->dt;
+  problem.goalX = m_model->goal.x;
+  problem.goalY = m_model->goal.y;
+  problem.centre = m_model->obstacleDistance == engine::DistanceMode::Centre;
+  problem.startX = m_start.x;
+  problem.startY = m_start.y;
+  problem.startTheta = m_start.theta;
+  for (std::size_t first = 0; first < params.size(); first += lanes::kMaxLanes) {
+    lanes::Candidates candidates;
+    candidates.count =
+        static_cast<int>(std::min<std::size_t>(lanes::kMaxLanes, params.size() - first));
+    for (int lane = 0; lane < lanes::kMaxLanes; ++lane) {
+      const std::size_t i = first + static_cast<std::size_t>(std::min(lane, candidates.count - 1));
+      candidates.side[lane] = params[i].side;
+      candidates.g1[lane] = params[i].g1;
+      candidates.g2[lane] = params[i].g2;
+      candidates.limit[lane] = limitOf(limits[i]);
+    }
+    lanes::Outcomes lane;
+    lanes::RollOut8(problem, candidates, lane);
+    for (int j = 0; j < candidates.count; ++j) {
+      RolloutOutcome& outcome = outcomes[first + static_cast<std::size_t>(j)];
+      outcome.final = {lane.x[j], lane.y[j], lane.theta[j]};
+      outcome.collisions = static_cast<int>(lane.collisions[j]);
+      outcome.stopped = lane.stopped[j];
+    }
+  }
+}
+
+double lanes::WrapAngle(double angle) { return engine::WrapAngle(angle); }
 
 }  // namespace game

@@ -115,6 +115,57 @@ TEST(Dbug0, BatchRolloutsEqualRolloutAndStopOnceTheirCollisionsPassTheLimit) {
   EXPECT_EQ(batched.collisions, boxed.collisions);
 }
 
+// RolloutBatch's SIMD lanes against its one-at-a-time path on random problems: obstacles near
+// and far, either distance mode, a sensor range or none, limits that stop some candidates, and
+// headings beyond 3 pi that take the wrap's rare branch. Every outcome is the same to the bit.
+TEST(Dbug0, SimdLanesGiveEveryRolloutOutcomeOfTheScalarPath) {
+  game::Random random(5);
+  int stopped = 0, compared = 0;
+  for (int problem = 0; problem < 300; ++problem) {
+    game::RolloutModel model = PaperModel();
+    model.goal = {random.Uniform(-3, 3), random.Uniform(-3, 3)};
+    model.obstacleDistance =
+        problem % 2 ? engine::DistanceMode::Surface : engine::DistanceMode::Centre;
+    model.sensorRange = problem % 3 ? INFINITY : 0.5;
+    game::ObstacleForecast forecast;
+    forecast.steps = 1 + static_cast<int>(random.Below(15));
+    const std::size_t count = random.Below(12);
+    for (std::size_t k = 0; k < count; ++k) {
+      forecast.shapes.push_back(engine::CircleShape{random.Uniform(0.02, 0.3)});
+    }
+    for (int l = 0; l <= forecast.steps; ++l) {
+      for (std::size_t k = 0; k < count; ++k) {
+        forecast.poses.push_back({random.Uniform(-0.6, 0.6), random.Uniform(-0.6, 0.6), 0.0});
+      }
+    }
+    const engine::Pose2 start{random.Uniform(-0.1, 0.1), random.Uniform(-0.1, 0.1),
+                              problem % 10 == 0 ? random.Uniform(-30, 30) : random.Uniform(-3, 3)};
+    game::RolloutBatch batch;
+    batch.Prepare(start, model, forecast);
+    if (!batch.Vectorisable()) GTEST_SKIP() << "this CPU has no AVX-512F";
+    const std::size_t candidates = 1 + random.Below(21);
+    std::vector<game::Bug0Params> params;
+    std::vector<double> limits;
+    for (std::size_t i = 0; i < candidates; ++i) {
+      params.push_back(
+          {random.Uniform01() < 0.5 ? -1 : +1, random.Uniform(0, 1), random.Uniform(0, 10)});
+      limits.push_back(random.Uniform01() < 0.5 ? INFINITY : static_cast<double>(random.Below(4)));
+    }
+    std::vector<game::RolloutOutcome> lanes(candidates), scalar(candidates);
+    batch.RunMany(params, limits, lanes, true);
+    batch.RunMany(params, limits, scalar, false);
+    for (std::size_t i = 0; i < candidates; ++i) {
+      ASSERT_EQ(lanes[i].stopped, scalar[i].stopped) << "problem " << problem << " candidate " << i;
+      ASSERT_EQ(lanes[i].collisions, scalar[i].collisions) << "problem " << problem;
+      ASSERT_EQ(lanes[i].final, scalar[i].final) << "problem " << problem << " candidate " << i;
+      stopped += lanes[i].stopped;
+      ++compared;
+    }
+  }
+  EXPECT_GT(stopped, 50);
+  EXPECT_GT(compared - stopped, 1000);
+}
+
 // Every optimisation of paper runs (with and without limits, both distance modes): the batch
 // evaluation, which stops losing trials early, decides every DE selection as the reference
 // evaluation of whole rollouts does, and so chooses the same parameters.
@@ -140,7 +191,7 @@ TEST(Dbug0, BatchAndReferenceEvaluationDecideEverySelectionOfAPaperRunAlike) {
         game::BuildProblem(input, settings, bug0.dMin, bug0.obstacleDistance, problem);
         game::Random a(input.tick), b(input.tick);
         game::DeSelections batchSelections, referenceSelections;
-        const auto batch = game::OptimiseBug0(problem, settings, a, game::Dbug0Evaluation::Batch,
+        const auto batch = game::OptimiseBug0(problem, settings, a, game::Dbug0Evaluation::Vector,
                                               &batchSelections);
         const auto reference = game::OptimiseBug0(
             problem, settings, b, game::Dbug0Evaluation::Reference, &referenceSelections);

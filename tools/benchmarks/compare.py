@@ -2,8 +2,8 @@
 same run, with their ratio (run by tools/benchmark.sh, from the repository's top folder).
 
   1. a whole D-Bug0 paper run, and one optimisation at its busiest tick: dbug0_benchmark's
-     PaperRun/dbug0 against PaperRun/dbug0_reference, and the busiest tick's batch against
-     reference (--reference-paths: one whole rollout per candidate);
+     PaperRun/dbug0 against PaperRun/dbug0_reference, and the busiest tick's vector (SIMD lanes)
+     against reference (--reference-paths: one whole scalar rollout per candidate);
   4. `dbugsim run` of the Bug0+ paper scenario as a whole process, against the same binary with
      the drawing library (and so SDL) loaded at start, as the CLI linked it before;
   5. the paper experiment's 90 runs (30 x 3 planners) on 2 cores, against --reference-paths with
@@ -68,7 +68,7 @@ def main():
         ("1. D-Bug0 paper run (planning + simulation)", dbug0["PaperRun/dbug0_median"],
          dbug0["PaperRun/dbug0_reference_median"], "< 10 ms"),
         ("1. one optimisation at the busiest tick",
-         dbug0["Dbug0OptimisationAtBusiestTick/batch_median"],
+         dbug0["Dbug0OptimisationAtBusiestTick/vector_median"],
          dbug0["Dbug0OptimisationAtBusiestTick/reference_median"], "< 250 us"),
         ("4. dbugsim run, Bug0+ paper scene, process", start_now, start_before, "< 10 ms"),
         ("5. paper experiment, 90 runs, 2 cores", experiment_now, experiment_before, "< 1 s"),

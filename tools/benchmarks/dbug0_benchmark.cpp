@@ -1,6 +1,7 @@
 // D-Bug0's cost on the paper scenario: one optimisation at its busiest tick and whole runs of
-// D-Bug0, each by the current path (a generation at a time through RolloutBatch) and by the
-// previous one (--reference-paths: one whole rollout per candidate), and whole runs of Bug0 (the
+// D-Bug0, each by the current path (a generation at a time through RolloutBatch, in SIMD lanes)
+// and by the previous one (--reference-paths: one whole rollout per candidate), and the busiest
+// tick by RolloutBatch one candidate at a time too, and whole runs of Bug0 (the
 // baseline measured in the same process). Counters: per_eval is the time per DE candidate
 // evaluation; x_paper is the paper's 2.1533 s per D-Bug0 run divided by ours.
 #include <benchmark/benchmark.h>
@@ -60,7 +61,9 @@ void Dbug0OptimisationAtBusiestTick(benchmark::State& state, game::Dbug0Evaluati
   state.counters["per_eval"] = benchmark::Counter(
       static_cast<double>(evaluations), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK_CAPTURE(Dbug0OptimisationAtBusiestTick, batch, game::Dbug0Evaluation::Batch)
+BENCHMARK_CAPTURE(Dbug0OptimisationAtBusiestTick, vector, game::Dbug0Evaluation::Vector)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(Dbug0OptimisationAtBusiestTick, scalar, game::Dbug0Evaluation::Scalar)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(Dbug0OptimisationAtBusiestTick, reference, game::Dbug0Evaluation::Reference)
     ->Unit(benchmark::kMicrosecond);

@@ -54,13 +54,14 @@ Evaluation EvaluateDesign(const Dbug0Problem& problem, const Dbug0Settings::Vect
 /// How OptimiseBug0 evaluates DE's candidates. Both decide every selection alike (a test checks
 /// a paper run's), so both give the same result.
 enum class Dbug0Evaluation {
-  Batch,      ///< a generation at a time through RolloutBatch, losing trials stopped early
+  Vector,     ///< a generation at a time through RolloutBatch, in SIMD lanes where it can
+  Scalar,     ///< the same one candidate at a time
   Reference,  ///< one whole Rollout per candidate (the path before RolloutBatch)
 };
 
 /// Runs DE on one problem (spec 3, Algorithm 2); selections as MinimiseDeBatch's.
 DeResult<3> OptimiseBug0(const Dbug0Problem& problem, const Dbug0Settings& settings, Random& random,
-                         Dbug0Evaluation evaluation = Dbug0Evaluation::Batch,
+                         Dbug0Evaluation evaluation = Dbug0Evaluation::Vector,
                          DeSelections* selections = nullptr);
 
 /// What the last optimisation looked at, for display: the rollout of every member of DE's

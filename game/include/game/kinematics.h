@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "engine/elementary.h"
 #include "engine/math.h"
 
 namespace game {
@@ -80,8 +81,8 @@ double TurningRadius(const WheelSpeeds& wheels, const DriveGeometry& geometry);
 /// Inline: the live robot and every rollout step take it.
 inline engine::Pose2 IntegrateEuler(const engine::Pose2& pose, const Twist& twist, double dt) {
   // spec 1, eq. 1 / 8, explicit Euler
-  return {pose.x + twist.v * std::cos(pose.theta) * dt,
-          pose.y + twist.v * std::sin(pose.theta) * dt,
+  const engine::SineCosine heading = engine::SinCos(pose.theta);
+  return {pose.x + twist.v * heading.cos * dt, pose.y + twist.v * heading.sin * dt,
           engine::WrapAngle(pose.theta + twist.omega * dt)};
 }
 
