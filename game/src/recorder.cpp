@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "engine/decimal.h"
+#include "engine/elementary.h"
 #include "engine/input_error.h"
 #include "game/planner_settings.h"
 #include "game/scenario_writer.h"
@@ -146,6 +147,7 @@ engine::RecordingHeader MakeRecordingHeader(const Scenario& scenario, const std:
   header.metadata = {
       {"format", kFormatName},
       {"program_version", DBUGSIM_VERSION},
+      {"elementary_functions", engine::kElementaryFunctions},
       {"scenario_path", scenario.path},
       {"scenario_name", scenario.name},
       {"scenario_text", EmbeddedScenarioText(scenario)},
@@ -336,6 +338,14 @@ std::optional<Mismatch> FirstMetadataMismatch(
 
 std::optional<Mismatch> FirstMismatch(const engine::Recording& recording,
                                       const ReplaySource& source, const Replayed& again) {
+  // A recording made with other elementary functions (glibc's libm, before engine/elementary.h)
+  // drifts from its replay in the last bits: say why rather than name the first tick that does.
+  const auto functions = engine::Lookup(recording.header.metadata, "elementary_functions");
+  if (functions != engine::kElementaryFunctions) {
+    return Mismatch{"header", "elementary_functions",
+                    functions.value_or("(none: glibc's libm, a recording of an earlier dbugsim)"),
+                    engine::kElementaryFunctions};
+  }
   const engine::RecordingHeader header =
       MakeRecordingHeader(source.scenario, source.planner, source.seed);
   // scenario_path says only where the scenario was read from; a format-1 recording also holds

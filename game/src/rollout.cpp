@@ -179,7 +179,7 @@ RolloutOutcome RolloutBatch::Run(const Bug0Params& params, int limit) {
 
 bool RolloutBatch::Vectorisable() const {
   static const bool avx512 = __builtin_cpu_supports("avx512f");
-  return avx512 && m_allCircles && !m_model->limits.Any();
+  return avx512 && m_allCircles;
 }
 
 void RolloutBatch::RunMany(std::span<const Bug0Params> params, std::span<const double> limits,
@@ -210,6 +210,17 @@ void RolloutBatch::RunMany(std::span<const Bug0Params> params, std::span<const d
   problem.startX = m_start.x;
   problem.startY = m_start.y;
   problem.startTheta = m_start.theta;
+  problem.startV = m_model->velocity.v;
+  problem.startOmega = m_model->velocity.omega;
+  const RobotLimits& robot = m_model->limits;
+  problem.limits.any = robot.Any();
+  problem.limits.vMax = robot.vMax;
+  problem.limits.omegaMax = robot.omegaMax;
+  problem.limits.accelMax = robot.accelMax;
+  problem.limits.alphaMax = robot.alphaMax;
+  problem.limits.wheelSpeedMax = robot.wheelSpeedMax;
+  problem.limits.wheelRadius = m_model->drive.wheelRadius;
+  problem.limits.axleLength = m_model->drive.axleLength;
   for (std::size_t first = 0; first < params.size(); first += lanes::kMaxLanes) {
     lanes::Candidates candidates;
     candidates.count =

@@ -8,7 +8,14 @@ namespace game::lanes {
 
 inline constexpr int kMaxLanes = 8;
 
-/// One tick's problem for a forecast of circles, and a robot without limits.
+/// A robot's limits and drive (game::RobotLimits, game::DriveGeometry), for ApplyLimits.
+struct Limits {
+  bool any = false;  ///< RobotLimits::Any(): else commands are applied as they are
+  double vMax = 0.0, omegaMax = 0.0, accelMax = 0.0, alphaMax = 0.0, wheelSpeedMax = 0.0;
+  double wheelRadius = 0.0, axleLength = 0.0;
+};
+
+/// One tick's problem for a forecast of circles.
 struct Problem {
   int steps = 0;
   int obstacles = 0;
@@ -20,6 +27,8 @@ struct Problem {
   double goalX = 0.0, goalY = 0.0;
   bool centre = true;  ///< distances centre to centre, else surface to surface
   double startX = 0.0, startY = 0.0, startTheta = 0.0;
+  double startV = 0.0, startOmega = 0.0;  ///< the twist applied last (what limits start from)
+  Limits limits;
 };
 
 /// Up to kMaxLanes candidates: Bug0's parameters and collision limits; lanes past `count`

@@ -51,6 +51,64 @@ V Wrap(V angle) {
   return wrapped;
 }
 
+// std::clamp(value, low, high) and std::min, std::max as the standard library writes them.
+V Clamp(V value, V low, V high) {
+  const V upper = _mm512_mask_mov_pd(value, Less(high, value), high);
+  return _mm512_mask_mov_pd(upper, Less(value, low), low);
+}
+V Min(V a, V b) { return _mm512_mask_mov_pd(a, Less(b, a), b); }
+V Max(V a, V b) { return _mm512_mask_mov_pd(a, Less(a, b), b); }
+
+// game::WheelsFromTwist and the faster wheel's angular speed.
+struct Wheels {
+  V left, right;
+};
+Wheels WheelsOf(V v, V omega, const Limits& l) {
+  const V halfTrack = Set(l.axleLength / 2.0), radius = Set(l.wheelRadius);
+  return {_mm512_div_pd(_mm512_sub_pd(v, _mm512_mul_pd(omega, halfTrack)), radius),
+          _mm512_div_pd(_mm512_add_pd(v, _mm512_mul_pd(omega, halfTrack)), radius)};
+}
+V FasterWheel(V v, V omega, const Limits& l) {
+  const Wheels wheels = WheelsOf(v, omega, l);
+  return Max(_mm512_abs_pd(wheels.left), _mm512_abs_pd(wheels.right));
+}
+
+// game::ApplyLimits (kinematics.cpp), step by step: the commanded twist (v, omega) given the
+// previous one (pv, pomega).
+void ApplyLimits(V& v, V& omega, V pv, V pomega, const Limits& l, double dt) {
+  const V wheelMax = Set(l.wheelSpeedMax);
+  // 1. The motors.
+  const V fastest = FasterWheel(v, omega, l);
+  const M over = Greater(fastest, wheelMax);
+  const V scale = _mm512_div_pd(wheelMax, fastest);
+  v = _mm512_mask_mul_pd(v, over, v, scale);
+  omega = _mm512_mask_mul_pd(omega, over, omega, scale);
+  // 2. The speeds.
+  v = Clamp(v, Set(-l.vMax), Set(l.vMax));
+  omega = Clamp(omega, Set(-l.omegaMax), Set(l.omegaMax));
+  // 3. What one tick can change.
+  const V dv = Set(l.accelMax * dt), dw = Set(l.alphaMax * dt);
+  v = Clamp(v, _mm512_sub_pd(pv, dv), _mm512_add_pd(pv, dv));
+  omega = Clamp(omega, _mm512_sub_pd(pomega, dw), _mm512_add_pd(pomega, dw));
+  // 4. Back off toward the previous twist until the faster wheel is at its limit.
+  const M backOff = Greater(FasterWheel(v, omega, l), wheelMax);
+  if (backOff == 0) return;
+  const Wheels from = WheelsOf(pv, pomega, l), to = WheelsOf(v, omega, l);
+  V fraction = Set(1.0);
+  const V froms[2] = {from.left, from.right}, tos[2] = {to.left, to.right};
+  for (int wheel = 0; wheel < 2; ++wheel) {
+    const V a = froms[wheel], b = tos[wheel];
+    const M beyond = Greater(_mm512_abs_pd(b), wheelMax);
+    const V bound = _mm512_mask_mov_pd(Set(-l.wheelSpeedMax), Greater(b, Set(0.0)), wheelMax);
+    const V candidate = _mm512_div_pd(_mm512_sub_pd(bound, a), _mm512_sub_pd(b, a));
+    fraction = _mm512_mask_mov_pd(fraction, beyond, Min(fraction, candidate));
+  }
+  fraction = Clamp(fraction, Set(0.0), Set(1.0));
+  v = _mm512_mask_add_pd(v, backOff, pv, _mm512_mul_pd(fraction, _mm512_sub_pd(v, pv)));
+  omega = _mm512_mask_add_pd(omega, backOff, pomega,
+                             _mm512_mul_pd(fraction, _mm512_sub_pd(omega, pomega)));
+}
+
 // The nearest obstacle in range of each lane's position at row l (engine::FindNearestShape for
 // circles: the first of the least distance), and, when count is set, the collisions there
 // (eq. 14) added to collisions in the lanes of count.
@@ -92,6 +150,7 @@ void RollOut8(const Problem& p, const Candidates& c, Outcomes& o) {
   const V dMin = Set(p.dMin), dt = Set(p.dt), goalX = Set(p.goalX), goalY = Set(p.goalY);
   const V infinity = Set(__builtin_inf());
   V x = Set(p.startX), y = Set(p.startY), theta = Set(p.startTheta);
+  V appliedV = Set(p.startV), appliedOmega = Set(p.startOmega);
   V finalX = x, finalY = y, finalTheta = theta;
   V collisions = _mm512_setzero_pd();
   M active = kAll;  // lanes whose collisions are still within their limit
@@ -110,12 +169,15 @@ void RollOut8(const Problem& p, const Candidates& c, Outcomes& o) {
     const V contour =
         _mm512_add_pd(obstacleBearing, _mm512_div_pd(_mm512_mul_pd(side, Set(kPi)), Set(2.0)));
     const V reference = _mm512_mask_mov_pd(contour, goal, angle);
-    const V goalGain = _mm512_div_pd(
-        Sqrt(_mm512_add_pd(_mm512_mul_pd(gx, gx), _mm512_mul_pd(gy, gy))), Set(2.0));
+    const V goalGain =
+        _mm512_div_pd(Sqrt(_mm512_add_pd(_mm512_mul_pd(gx, gx), _mm512_mul_pd(gy, gy))), Set(2.0));
     const V gain = _mm512_mask_mov_pd(g1, goal, goalGain);
     const V error = Wrap(_mm512_sub_pd(reference, theta));
-    const V v = _mm512_mul_pd(gain, _mm512_abs_pd(Sleef_cinz_cosd8_u10avx512fnofma(error)));
-    const V omega = _mm512_mul_pd(g2, error);
+    V v = _mm512_mul_pd(gain, _mm512_abs_pd(Sleef_cinz_cosd8_u10avx512fnofma(error)));
+    V omega = _mm512_mul_pd(g2, error);
+    if (p.limits.any) ApplyLimits(v, omega, appliedV, appliedOmega, p.limits, p.dt);  // Limited
+    appliedV = v;
+    appliedOmega = omega;
     // IntegrateEuler (spec 1, eq. 8).
     const Sleef___m512d_2 heading = Sleef_cinz_sincosd8_u10avx512fnofma(theta);
     x = _mm512_add_pd(x, _mm512_mul_pd(_mm512_mul_pd(v, heading.y), dt));

@@ -615,6 +615,19 @@ TEST(Cli, ReplayDrawsSheetsFramesAndAnimations) {
   EXPECT_EQ(Dbugsim("replay '" + rec + "' --sheet x.png --every 0").status, 2);
 }
 
+// A recording made before the robot's maths were SLEEF's (the fixture: an earlier dbugsim, glibc's
+// libm) cannot re-simulate to the bit; verify says why, and everything else still reads it.
+TEST(Cli, RecordingsOfEarlierElementaryFunctionsSayWhyTheyDoNotVerify) {
+  const std::string rec = std::string(DBUGSIM_FIXTURES_DIR) + "/recordings/valid/recording.rec";
+  const Outcome verify = Dbugsim("replay '" + rec + "' --verify");
+  EXPECT_EQ(verify.status, 1) << verify.err;
+  EXPECT_NE(verify.out.find("header: elementary_functions differs: recorded (none: glibc's libm"),
+            std::string::npos)
+      << verify.out;
+  const Outcome info = Dbugsim("replay '" + rec + "' --info");
+  EXPECT_EQ(info.status, 0) << info.err;
+}
+
 // The commands that draw nothing load no SDL; the drawing library is opened by those that draw.
 TEST(Cli, OnlyCommandsThatDrawLoadSdl) {
   const Scratch scratch("libraries");

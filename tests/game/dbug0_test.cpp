@@ -116,7 +116,8 @@ TEST(Dbug0, BatchRolloutsEqualRolloutAndStopOnceTheirCollisionsPassTheLimit) {
 }
 
 // RolloutBatch's SIMD lanes against its one-at-a-time path on random problems: obstacles near
-// and far, either distance mode, a sensor range or none, limits that stop some candidates, and
+// and far, either distance mode, a sensor range or none, robot limits or none, collision limits
+// that stop some candidates, and
 // headings beyond 3 pi that take the wrap's rare branch. Every outcome is the same to the bit.
 TEST(Dbug0, SimdLanesGiveEveryRolloutOutcomeOfTheScalarPath) {
   game::Random random(5);
@@ -127,6 +128,12 @@ TEST(Dbug0, SimdLanesGiveEveryRolloutOutcomeOfTheScalarPath) {
     model.obstacleDistance =
         problem % 2 ? engine::DistanceMode::Surface : engine::DistanceMode::Centre;
     model.sensorRange = problem % 3 ? INFINITY : 0.5;
+    if (problem % 4 == 1) {  // limits that bind, some of them unset
+      model.limits = {random.Uniform(0.2, 1.0), random.Uniform(1.0, 5.0), random.Uniform(0.5, 3.0),
+                      problem % 8 == 1 ? INFINITY : random.Uniform(5.0, 40.0),
+                      random.Uniform(10.0, 40.0)};
+      model.velocity = {random.Uniform(-0.3, 0.6), random.Uniform(-2.0, 2.0)};
+    }
     game::ObstacleForecast forecast;
     forecast.steps = 1 + static_cast<int>(random.Below(15));
     const std::size_t count = random.Below(12);

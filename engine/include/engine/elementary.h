@@ -8,6 +8,10 @@
 
 namespace engine {
 
+/// Which functions these are, as a recording's header names them: a recording made with other
+/// functions (glibc's, before this header) cannot be re-simulated to the bit.
+inline constexpr char kElementaryFunctions[] = "SLEEF 3.5 cinz u10";
+
 inline double Cos(double x) { return Sleef_cinz_cosd1_u10purec(x); }
 inline double Atan2(double y, double x) { return Sleef_cinz_atan2d1_u10purec(y, x); }
 

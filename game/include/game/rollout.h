@@ -59,8 +59,7 @@ class RolloutBatch {
   /// Rollout(start, params, model, forecast) if its collisions stay within limit; otherwise
   /// an outcome with stopped set, collisions > limit and no meaningful final pose.
   RolloutOutcome Run(const Bug0Params& params, int limit);
-  /// Whether RunMany can use SIMD lanes here: a forecast of circles, a robot without limits and a
-  /// CPU with AVX-512F.
+  /// Whether RunMany can use SIMD lanes here: a forecast of circles and a CPU with AVX-512F.
   bool Vectorisable() const;
   /// Run for every params[i] with limits[i] (infinite: no limit), several at a time in SIMD
   /// lanes if lanes is set and Vectorisable(), one at a time otherwise: the same outcomes to the
