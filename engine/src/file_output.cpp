@@ -56,10 +56,12 @@ int NamedDescriptor(const std::string& path) {
 // that is never freed and calls nothing but unlink.
 struct TemporarySlot {
   std::atomic<int> state{0};  // 0 free, 1 being filled, 2 holds a path
-  char path[4096];
+  char path[4096] = {};
 };
 constexpr int kTemporarySlots = 64;
-TemporarySlot g_temporaries[kTemporarySlots];
+// Zeroed by the loader (constant initialisation), not by code that touches its 64 pages at
+// start-up, which every process would pay in page faults.
+constinit TemporarySlot g_temporaries[kTemporarySlots];
 
 extern "C" void RemoveTemporariesAndDie(int signal) {
   for (auto& slot : g_temporaries) {

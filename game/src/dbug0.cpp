@@ -116,7 +116,8 @@ DeResult<3> OptimiseBug0(const Dbug0Problem& problem, const Dbug0Settings& setti
         settings.lower, settings.upper, settings.de, random, selections);
   }
   RolloutBatch rollouts;
-  rollouts.Prepare(problem.pose, problem.model, problem.forecast);
+  // Every candidate lies in the box (DE's mutants are repaired into it), so g1 <= its upper end.
+  rollouts.Prepare(problem.pose, problem.model, problem.forecast, settings.upper[1]);
   std::vector<Bug0Params> params;
   std::vector<RolloutOutcome> outcomes;
   return MinimiseDeBatch<3>(

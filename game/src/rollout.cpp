@@ -141,8 +141,23 @@ RolloutOutcome Rollout(const engine::Pose2& start, const Bug0Params& params,
                  path);
 }
 
+std::vector<double> RolloutBatch::Reach(const engine::Pose2& start, const RolloutModel& model,
+                                        int steps, double maxLinearGain) {
+  // Each bound rounded up a little: the rollout's own sums round too.
+  constexpr double kSlack = 1.0 + 1e-12;
+  const double goal = engine::Distance(start.Position(), model.goal);
+  std::vector<double> reach(static_cast<std::size_t>(steps) + 1, 0.0);
+  double speed = std::abs(model.velocity.v);
+  for (int l = 1; l <= steps; ++l) {
+    const double before = reach[static_cast<std::size_t>(l) - 1];
+    speed = std::max({speed, maxLinearGain, (goal + before) / 2.0});
+    reach[static_cast<std::size_t>(l)] = (before + speed * model.dt) * kSlack;
+  }
+  return reach;
+}
+
 void RolloutBatch::Prepare(const engine::Pose2& start, const RolloutModel& model,
-                           const ObstacleForecast& forecast) {
+                           const ObstacleForecast& forecast, double maxLinearGain) {
   m_start = start;
   m_model = &model;
   m_forecast = &forecast;
@@ -152,19 +167,40 @@ void RolloutBatch::Prepare(const engine::Pose2& start, const RolloutModel& model
   }
   if (!m_allCircles) return;
   const std::size_t count = forecast.shapes.size();
-  m_circles.radius.resize(count);
+  // An obstacle matters if at some step it could be the nearest within d_min (the only case in
+  // which Bug0 reads which obstacle is nearest) or in contact (eq. 14): with the robot within
+  // reach[l] of its start, that needs its centre within reach[l] + the larger threshold.
+  const std::vector<double> reach = Reach(start, model, forecast.steps, maxLinearGain);
+  const bool centre = model.obstacleDistance == engine::DistanceMode::Centre;
+  m_kept.clear();
   for (std::size_t k = 0; k < count; ++k) {
-    m_circles.radius[k] = std::get<engine::CircleShape>(forecast.shapes[k]).radius;
+    const double radius = std::get<engine::CircleShape>(forecast.shapes[k]).radius;
+    const double sensed = centre ? model.dMin : model.dMin + radius + model.robotRadius;
+    const double threshold = std::max(sensed, model.robotRadius + radius) * (1.0 + 1e-9) + 1e-9;
+    bool matters = !std::isfinite(reach.back());
+    for (int l = 0; l <= forecast.steps && !matters; ++l) {
+      const engine::Pose2& at = forecast.poses[static_cast<std::size_t>(l) * count + k];
+      matters = engine::Distance(start.Position(), at.Position()) <=
+                reach[static_cast<std::size_t>(l)] + threshold;
+    }
+    if (matters) m_kept.push_back(k);
   }
-  m_contact.resize(count);
-  for (std::size_t k = 0; k < count; ++k) {
-    m_contact[k] = model.robotRadius + m_circles.radius[k];  // as CircleSensor::Collisions
+  const std::size_t kept = m_kept.size();
+  m_circles.radius.resize(kept);
+  m_contact.resize(kept);
+  for (std::size_t i = 0; i < kept; ++i) {
+    m_circles.radius[i] = std::get<engine::CircleShape>(forecast.shapes[m_kept[i]]).radius;
+    m_contact[i] = model.robotRadius + m_circles.radius[i];  // as CircleSensor::Collisions
   }
-  m_circles.x.resize(forecast.poses.size());
-  m_circles.y.resize(forecast.poses.size());
-  for (std::size_t i = 0; i < forecast.poses.size(); ++i) {
-    m_circles.x[i] = forecast.poses[i].x;
-    m_circles.y[i] = forecast.poses[i].y;
+  const std::size_t rows = static_cast<std::size_t>(forecast.steps) + 1;
+  m_circles.x.resize(rows * kept);
+  m_circles.y.resize(rows * kept);
+  for (std::size_t l = 0; l < rows; ++l) {
+    for (std::size_t i = 0; i < kept; ++i) {
+      const engine::Pose2& at = forecast.poses[l * count + m_kept[i]];
+      m_circles.x[l * kept + i] = at.x;
+      m_circles.y[l * kept + i] = at.y;
+    }
   }
 }
 

@@ -107,7 +107,7 @@ TEST(Dbug0, BatchRolloutsEqualRolloutAndStopOnceTheirCollisionsPassTheLimit) {
 
   // Shapes other than circles take the general sensing, to the same bits.
   game::ObstacleForecast box = forecast;
-  box.shapes = {engine::MakeBox(0.15, 0.15)};
+  box.shapes.front() = engine::MakeBox(0.15, 0.15);
   const auto boxed = game::Rollout({0.0, 0.0, 0.0}, params, model, box, scratch);
   batch.Prepare({0.0, 0.0, 0.0}, model, box);
   const auto batched = batch.Run(params, 1000);
@@ -138,7 +138,8 @@ TEST(Dbug0, SimdLanesGiveEveryRolloutOutcomeOfTheScalarPath) {
     forecast.steps = 1 + static_cast<int>(random.Below(15));
     const std::size_t count = random.Below(12);
     for (std::size_t k = 0; k < count; ++k) {
-      forecast.shapes.push_back(engine::CircleShape{random.Uniform(0.02, 0.3)});
+      forecast.shapes.emplace_back(std::in_place_type<engine::CircleShape>,
+                                   random.Uniform(0.02, 0.3));
     }
     for (int l = 0; l <= forecast.steps; ++l) {
       for (std::size_t k = 0; k < count; ++k) {
@@ -171,6 +172,82 @@ TEST(Dbug0, SimdLanesGiveEveryRolloutOutcomeOfTheScalarPath) {
   }
   EXPECT_GT(stopped, 50);
   EXPECT_GT(compared - stopped, 1000);
+}
+
+// Reach by hand: from rest 4 m from the goal, the goal law's gain d_g / 2 = 2 m/s beats g1's
+// 1 m/s, so 0.06 m in the first tick; then at most (4 + 0.06) / 2 = 2.03 m/s.
+TEST(Dbug0, ReachBoundsTheRobotsTravelStepByStep) {
+  game::RolloutModel model = PaperModel();
+  const auto reach = game::RolloutBatch::Reach({0.0, 0.0, 0.0}, model, 3, 1.0);
+  ASSERT_EQ(reach.size(), 4u);
+  EXPECT_EQ(reach[0], 0.0);
+  EXPECT_NEAR(reach[1], 0.06, 1e-12);
+  EXPECT_NEAR(reach[2], 0.06 + 2.03 * 0.03, 1e-12);
+  EXPECT_NEAR(reach[3], reach[2] + (4.0 + reach[2]) / 2.0 * 0.03, 1e-12);
+  model.velocity = {5.0, 0.0};  // faster than any command: limits slow it down only so fast
+  EXPECT_NEAR(game::RolloutBatch::Reach({0.0, 0.0, 0.0}, model, 1, 1.0)[1], 0.15, 1e-12);
+}
+
+// Obstacles beyond reach are left out, and no rollout outcome changes: on random problems with
+// obstacles up to 4 m away, every candidate's outcome (lanes and one at a time) is the whole
+// Rollout's with every obstacle, or stopped exactly when that one's collisions pass the limit.
+TEST(Dbug0, ObstaclesBeyondReachAreLeftOutWithoutChangingAnyOutcome) {
+  game::Random random(9);
+  int culled = 0, compared = 0;
+  for (int problem = 0; problem < 200; ++problem) {
+    game::RolloutModel model = PaperModel();
+    model.goal = {random.Uniform(-2, 2), random.Uniform(-2, 2)};
+    model.obstacleDistance =
+        problem % 2 ? engine::DistanceMode::Surface : engine::DistanceMode::Centre;
+    if (problem % 3 == 1) {
+      model.limits = {0.5, 3.0, 1.0, INFINITY, 25.0};
+      model.velocity = {random.Uniform(0.0, 0.5), random.Uniform(-1.0, 1.0)};
+    }
+    game::ObstacleForecast forecast;
+    forecast.steps = 10;
+    const std::size_t count = 1 + random.Below(30);
+    for (std::size_t k = 0; k < count; ++k) {
+      forecast.shapes.emplace_back(std::in_place_type<engine::CircleShape>,
+                                   random.Uniform(0.02, 0.3));
+    }
+    std::vector<engine::Vec2> at(count), velocity(count);
+    for (std::size_t k = 0; k < count; ++k) {
+      at[k] = {random.Uniform(-4, 4), random.Uniform(-4, 4)};
+      velocity[k] = {random.Uniform(-3, 3), random.Uniform(-3, 3)};
+    }
+    for (int l = 0; l <= forecast.steps; ++l) {
+      for (std::size_t k = 0; k < count; ++k) {
+        forecast.poses.push_back(
+            {at[k].x + l * 0.03 * velocity[k].x, at[k].y + l * 0.03 * velocity[k].y, 0.0});
+      }
+    }
+    const engine::Pose2 start{0.0, 0.0, random.Uniform(-3, 3)};
+    game::RolloutBatch batch;
+    batch.Prepare(start, model, forecast, 1.0);
+    culled += batch.Kept().size() < count;
+    std::vector<game::Bug0Params> params;
+    std::vector<double> limits;
+    for (int i = 0; i < 20; ++i) {
+      params.push_back(
+          {random.Uniform01() < 0.5 ? -1 : +1, random.Uniform(0, 1), random.Uniform(0, 10)});
+      limits.push_back(random.Uniform01() < 0.5 ? INFINITY : static_cast<double>(random.Below(4)));
+    }
+    for (const bool lanes : {true, false}) {
+      std::vector<game::RolloutOutcome> outcomes(params.size());
+      batch.RunMany(params, limits, outcomes, lanes);
+      std::vector<double> scratch;
+      for (std::size_t i = 0; i < params.size(); ++i) {
+        const auto whole = game::Rollout(start, params[i], model, forecast, scratch);
+        ASSERT_EQ(outcomes[i].stopped, whole.collisions > limits[i]) << "problem " << problem;
+        if (outcomes[i].stopped) continue;
+        ASSERT_EQ(outcomes[i].final, whole.final) << "problem " << problem << " candidate " << i;
+        ASSERT_EQ(outcomes[i].collisions, whole.collisions) << "problem " << problem;
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(culled, 100);
+  EXPECT_GT(compared, 2000);
 }
 
 // Every optimisation of paper runs (with and without limits, both distance modes): the batch

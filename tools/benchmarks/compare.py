@@ -8,7 +8,9 @@ same run, with their ratio (run by tools/benchmark.sh, from the repository's top
      the drawing library (and so SDL) loaded at start, as the CLI linked it before;
   5. the paper experiment's 90 runs (30 x 3 planners) on 2 cores, against --reference-paths with
      the drawing library loaded at start.
-Target 3 (a 1,000-obstacle tick at most 3x a 7-obstacle one) is not measured yet.
+  3. a D-Bug0 tick (a run's mean: sensing, optimisation, physics, contacts) in worlds of 7, 98
+     and 994 obstacles at the paper's local density (dbug0_benchmark's WorldTick), against 7;
+     no previous path, as nothing has changed there yet.
 """
 
 import json
@@ -31,8 +33,11 @@ def google_benchmark(binary, json_path):
         runs = json.load(f)["benchmarks"]
     # Medians of the repetitions, in seconds.
     scale = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
-    return {r["name"]: r["real_time"] * scale[r["time_unit"]]
-            for r in runs if r.get("aggregate_name") == "median"}
+    times = {r["name"]: r["real_time"] * scale[r["time_unit"]]
+             for r in runs if r.get("aggregate_name") == "median"}
+    ticks = {r["name"]: r["per_tick"] for r in runs
+             if r.get("aggregate_name") == "median" and "per_tick" in r}
+    return times, ticks
 
 
 def wall(command, env, repeat):
@@ -48,7 +53,7 @@ def wall(command, env, repeat):
 
 def main():
     with tempfile.TemporaryDirectory() as scratch:
-        dbug0 = google_benchmark("dbug0_benchmark", os.path.join(scratch, "dbug0.json"))
+        dbug0, world = google_benchmark("dbug0_benchmark", os.path.join(scratch, "dbug0.json"))
         current = dict(os.environ)
         previous = dict(os.environ, LD_PRELOAD=os.path.abspath(f"{BUILD}/libdbugsim_draw.so"))
         run = [f"{BUILD}/dbugsim", "run", "scenarios/paper.yaml", "--planner", "bug0+"]
@@ -85,7 +90,9 @@ def main():
     print(f"{'target':<46} {'current':>10} {'previous':>10} {'ratio':>7}  goal")
     for name, now, before, goal in rows:
         print(f"{name:<46} {shown(now):>10} {shown(before):>10} {before / now:>6.1f}x  {goal}")
-    print("3. a 1,000-obstacle tick against 7 obstacles: not measured yet")
+    tick = [world[f"WorldTick/{tiles}_median"] for tiles in (1, 14, 142)]
+    print(f"3. D-Bug0 tick at 7 / 98 / 994 obstacles: {shown(tick[0])} / {shown(tick[1])} / "
+          f"{shown(tick[2])}; 994 against 7: {tick[2] / tick[0]:.1f}x (goal: at most 3x)")
 
 
 if __name__ == "__main__":

@@ -6,6 +6,7 @@
 // evaluation; x_paper is the paper's 2.1533 s per D-Bug0 run divided by ours.
 #include <benchmark/benchmark.h>
 
+#include <sstream>
 #include <string>
 
 #include "game/dbug0.h"
@@ -92,6 +93,50 @@ void PaperRun(benchmark::State& state, const char* planner, bool reference) {
   }
   game::UseReferencePaths(false);
 }
+// A world of tiles: the paper's scene, its seven obstacles shifted by whole tiles of 5 m x
+// 1.5 m, `tiles` of them in rows of ten around the robot's, so the obstacles stay at the paper's
+// local density however many there are.
+game::Scenario TiledPaper(int tiles) {
+  std::ostringstream yaml;
+  yaml << "name: tiled\ndt: 0.03\nduration: 15.0\n"
+          "robot: {start: {x: 0.0, y: 0.0, theta: 0.0}, axle_length: 0.15, wheel_radius: 0.024,"
+          " radius: 0.075}\n"
+          "goal: {x: 4.0, y: 0.0, tolerance: 0.01}\nobstacles:\n";
+  const char* motions[7][2] = {{"1.0", "0.1*sin(t/2)"},
+                               {"2.0 + 0.2*cos(t/2)", "-0.2 + 0.2*sin(t/2)"},
+                               {"3.0", "0.1*cos(t/2)"},
+                               {"1.0 + 0.5*cos(t/2)", "0.25"},
+                               {"3.0 + 0.5*sin(t/2)", "-0.25"},
+                               {"2.0 + 2.0*sin(2*t)", "0.5"},
+                               {"2.0 + 2.0*cos(2*t)", "-0.5"}};
+  for (int tile = 0; tile < tiles; ++tile) {
+    // Tile 0 is the paper's; the others fill rows of ten, alternately above and below.
+    const int row = (tile + 9) / 10, column = tile % 10 - 5 + (tile == 0 ? 5 : 0);
+    const double dx = 5.0 * column, dy = 1.5 * (row % 2 ? (row + 1) / 2 : -(row / 2));
+    for (const auto& [x, y] : motions) {
+      yaml << "  - {shape: circle, radius: 0.075, motion: {x: \"" << x << " + " << dx
+           << "\", y: \"" << y << " + " << dy << "\"}}\n";
+    }
+  }
+  return game::ParseScenario(yaml.str(), "tiled.yaml");
+}
+
+// A D-Bug0 run's mean cost per tick (sensing, optimisation, physics, contacts) in a world of 7,
+// about 100 and about 1,000 obstacles (target: 1,000 at most 3x 7).
+void WorldTick(benchmark::State& state) {
+  const game::Scenario scenario = TiledPaper(static_cast<int>(state.range(0)));
+  std::uint64_t ticks = 0;
+  for (auto _ : state) {
+    const game::RunResult result = game::RunScenario(scenario, "dbug0", 1);
+    benchmark::DoNotOptimize(result.metrics.pathLength);
+    ticks += result.metrics.ticks;
+  }
+  state.counters["obstacles"] = static_cast<double>(scenario.obstacles.size());
+  state.counters["per_tick"] = benchmark::Counter(
+      static_cast<double>(ticks), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(WorldTick)->Arg(1)->Arg(14)->Arg(142)->Unit(benchmark::kMillisecond);
+
 BENCHMARK_CAPTURE(PaperRun, dbug0, "dbug0", false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(PaperRun, dbug0_reference, "dbug0", true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(PaperRun, bug0_plus, "bug0+", false)->Unit(benchmark::kMillisecond);

@@ -53,9 +53,20 @@ class RolloutBatch {
     std::vector<double> x, y, radius;
   };
 
-  /// Sets the problem up; model and forecast must outlive the Run calls.
+  /// Sets the problem up; model and forecast must outlive the Run calls. Given the largest
+  /// linear gain g1 of the candidates to come, a forecast of circles keeps only the obstacles
+  /// that one of them could sense within d_min or touch over the horizon (Reach), which changes
+  /// no outcome.
   void Prepare(const engine::Pose2& start, const RolloutModel& model,
-               const ObstacleForecast& forecast);
+               const ObstacleForecast& forecast, double maxLinearGain = INFINITY);
+  /// How far the robot can get from start by each step l = 0..steps of a rollout whose linear
+  /// gain is at most maxLinearGain, an upper bound: Bug0 commands v = gain |cos e| with gain g1
+  /// or d_g / 2 (spec 2), and ApplyLimits never leaves the range of the previous twist and the
+  /// command.
+  static std::vector<double> Reach(const engine::Pose2& start, const RolloutModel& model, int steps,
+                                   double maxLinearGain);
+  /// The obstacles Prepare kept, by their index in the forecast.
+  const std::vector<std::size_t>& Kept() const { return m_kept; }
   /// Rollout(start, params, model, forecast) if its collisions stay within limit; otherwise
   /// an outcome with stopped set, collisions > limit and no meaningful final pose.
   RolloutOutcome Run(const Bug0Params& params, int limit);
@@ -73,6 +84,7 @@ class RolloutBatch {
   const ObstacleForecast* m_forecast = nullptr;
   bool m_allCircles = false;
   Circles m_circles;
+  std::vector<std::size_t> m_kept;
   std::vector<double> m_contact;  // robot radius + r_k
   std::vector<double> m_scratch;
 };
