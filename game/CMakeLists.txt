@@ -42,12 +42,15 @@ add_library(game_planners STATIC
   src/mppi.cpp
   src/orca_planner.cpp
   src/rollout.cpp
+  src/rollout_lanes_avx.cpp
   src/rollout_lanes_avx512.cpp
 )
 target_link_libraries(game_planners PUBLIC game)
 target_compile_options(game_planners PRIVATE -fno-math-errno)
-# D-Bug0's SIMD lanes: AVX-512F only where rollout.cpp finds it at run time, and no fused
-# multiply-adds, which would round differently from the scalar rollout (rollout_lanes.h).
+# D-Bug0's SIMD lanes: each instruction set only where rollout.cpp finds it at run time, and no
+# fused multiply-adds, which would round differently from the scalar rollout (rollout_lanes.h).
+set_source_files_properties(src/rollout_lanes_avx.cpp PROPERTIES COMPILE_OPTIONS
+                            "-mavx;-ffp-contract=off")
 set_source_files_properties(src/rollout_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS
                             "-mavx512f;-ffp-contract=off")
 

@@ -43,6 +43,7 @@ detail::MakeCanvasBackend DrawingLibrary() {
       make = reinterpret_cast<detail::MakeCanvasBackend>(
           ::dlsym(library, detail::kMakeCanvasBackendSymbol));
       if (make != nullptr) return;
+      ::dlclose(library);
       problem += "; " + place + ": no " + detail::kMakeCanvasBackendSymbol;
     }
   });

@@ -92,14 +92,23 @@ Bug0Params ParamsFromDesign(const Dbug0Settings::Vector& p) {
   return {p[0] >= 0.0 ? +1 : -1, p[1], p[2]};  // spec 3, eq. 18
 }
 
+namespace {
+
+// spec 3, eq. 13: J = distance from the goal to the position at t + h dt; eq. 17: phi = sum |h_j|
+// over the equality constraints of eq. 14. A stopped rollout has no final position; its
+// objective is never read (Deb's rules decide on its violation).
+Evaluation EvaluationOf(const RolloutOutcome& outcome, engine::Vec2 goal) {
+  return {outcome.stopped ? INFINITY : engine::Distance(outcome.final.Position(), goal),
+          static_cast<double>(outcome.collisions)};
+}
+
+}  // namespace
+
 Evaluation EvaluateDesign(const Dbug0Problem& problem, const Dbug0Settings::Vector& p,
                           std::vector<double>& scratch) {
-  const RolloutOutcome outcome =
-      Rollout(problem.pose, ParamsFromDesign(p), problem.model, problem.forecast, scratch);
-  // spec 3, eq. 13: J = distance from the goal to the position at t + h dt;
-  // eq. 17: phi = sum |h_j| over the equality constraints of eq. 14.
-  return {engine::Distance(outcome.final.Position(), problem.model.goal),
-          static_cast<double>(outcome.collisions)};
+  return EvaluationOf(
+      Rollout(problem.pose, ParamsFromDesign(p), problem.model, problem.forecast, scratch),
+      problem.model.goal);
 }
 
 DeResult<3> OptimiseBug0(const Dbug0Problem& problem, const Dbug0Settings& settings, Random& random,
@@ -127,13 +136,9 @@ DeResult<3> OptimiseBug0(const Dbug0Problem& problem, const Dbug0Settings& setti
         for (const Vector& p : points) params.push_back(ParamsFromDesign(p));
         outcomes.resize(points.size());
         // Violations are collision counts: past the target's, a trial has lost.
-        rollouts.RunMany(params, bounds, outcomes, evaluation == Dbug0Evaluation::Vector);
+        rollouts.RunMany(params, bounds, outcomes, evaluation == Dbug0Evaluation::Vector ? 0 : 1);
         for (std::size_t i = 0; i < points.size(); ++i) {
-          // As EvaluateDesign (eqs. 13, 17); a stopped trial's objective is never read.
-          scores[i] = {outcomes[i].stopped
-                           ? INFINITY
-                           : engine::Distance(outcomes[i].final.Position(), problem.model.goal),
-                       static_cast<double>(outcomes[i].collisions)};
+          scores[i] = EvaluationOf(outcomes[i], problem.model.goal);
         }
       },
       settings.lower, settings.upper, settings.de, random, selections);

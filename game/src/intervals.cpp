@@ -26,9 +26,10 @@ Interval BootstrapMeanInterval(std::span<const double> values, std::uint64_t see
   if (values.empty() || resamples < 1) return {};
   Random random(seed);
   std::vector<double> means(static_cast<std::size_t>(resamples));
+  const Random::Bounded index(values.size());
   for (double& mean : means) {
     double sum = 0.0;
-    for (std::size_t i = 0; i < values.size(); ++i) sum += values[random.Below(values.size())];
+    for (std::size_t i = 0; i < values.size(); ++i) sum += values[random.Below(index)];
     mean = sum / static_cast<double>(values.size());
   }
   std::sort(means.begin(), means.end());

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "engine/assert.h"
 #include "rollout_lanes.h"
 
 namespace game {
@@ -141,6 +142,9 @@ RolloutOutcome Rollout(const engine::Pose2& start, const Bug0Params& params,
                  path);
 }
 
+RolloutBatch::RolloutBatch() : m_lanes(std::make_unique<lanes::Problem>()) {}
+RolloutBatch::~RolloutBatch() = default;
+
 std::vector<double> RolloutBatch::Reach(const engine::Pose2& start, const RolloutModel& model,
                                         int steps, double maxLinearGain) {
   // Each bound rounded up a little: the rollout's own sums round too.
@@ -202,6 +206,35 @@ void RolloutBatch::Prepare(const engine::Pose2& start, const RolloutModel& model
       m_circles.y[l * kept + i] = at.y;
     }
   }
+  lanes::Problem& problem = *m_lanes;
+  problem = {};
+  problem.steps = forecast.steps;
+  problem.obstacles = static_cast<int>(m_circles.radius.size());
+  problem.x = m_circles.x.data();
+  problem.y = m_circles.y.data();
+  problem.radius = m_circles.radius.data();
+  problem.contact = m_contact.data();
+  problem.robotRadius = model.robotRadius;
+  problem.sensorRange = model.sensorRange;
+  problem.dMin = model.dMin;
+  problem.dt = model.dt;
+  problem.goalX = model.goal.x;
+  problem.goalY = model.goal.y;
+  problem.centre = model.obstacleDistance == engine::DistanceMode::Centre;
+  problem.startX = start.x;
+  problem.startY = start.y;
+  problem.startTheta = start.theta;
+  problem.startV = model.velocity.v;
+  problem.startOmega = model.velocity.omega;
+  const RobotLimits& robot = model.limits;
+  problem.limits.any = robot.Any();
+  problem.limits.vMax = robot.vMax;
+  problem.limits.omegaMax = robot.omegaMax;
+  problem.limits.accelMax = robot.accelMax;
+  problem.limits.alphaMax = robot.alphaMax;
+  problem.limits.wheelSpeedMax = robot.wheelSpeedMax;
+  problem.limits.wheelRadius = model.drive.wheelRadius;
+  problem.limits.axleLength = model.drive.axleLength;
 }
 
 RolloutOutcome RolloutBatch::Run(const Bug0Params& params, int limit) {
@@ -213,63 +246,66 @@ RolloutOutcome RolloutBatch::Run(const Bug0Params& params, int limit) {
   return RollOut(m_start, params, *m_model, m_forecast->steps, sensor, limit, nullptr);
 }
 
-bool RolloutBatch::Vectorisable() const {
-  static const bool avx512 = __builtin_cpu_supports("avx512f");
-  return avx512 && m_allCircles;
+namespace {
+
+struct LaneKernel {
+  int lanes = 0;
+  void (*rollOut)(const lanes::Problem&, const lanes::Candidates&, lanes::Outcomes&) = nullptr;
+};
+
+// The kernels this CPU runs, widest first.
+const std::vector<LaneKernel>& Kernels() {
+  static const std::vector<LaneKernel> kernels = [] {
+    std::vector<LaneKernel> runnable;
+    if (__builtin_cpu_supports("avx512f")) runnable.push_back({8, lanes::RollOut8Avx512});
+    if (__builtin_cpu_supports("avx")) runnable.push_back({4, lanes::RollOut4Avx});
+    return runnable;
+  }();
+  return kernels;
 }
 
+}  // namespace
+
+std::span<const int> RolloutBatch::LaneWidths() {
+  static const std::vector<int> widths = [] {
+    std::vector<int> all;
+    for (const LaneKernel& kernel : Kernels()) all.push_back(kernel.lanes);
+    return all;
+  }();
+  return widths;
+}
+
+bool RolloutBatch::Vectorisable() const { return !Kernels().empty() && m_allCircles; }
+
 void RolloutBatch::RunMany(std::span<const Bug0Params> params, std::span<const double> limits,
-                           std::span<RolloutOutcome> outcomes, bool lanes) {
+                           std::span<RolloutOutcome> outcomes, int width) {
   const auto limitOf = [](double limit) {
     return limit < std::numeric_limits<int>::max() ? static_cast<int>(limit)
                                                    : std::numeric_limits<int>::max();
   };
-  if (!lanes || !Vectorisable()) {
+  if (width == 1 || !Vectorisable()) {
     for (std::size_t i = 0; i < params.size(); ++i)
       outcomes[i] = Run(params[i], limitOf(limits[i]));
     return;
   }
-  lanes::Problem problem;
-  problem.steps = m_forecast->steps;
-  problem.obstacles = static_cast<int>(m_circles.radius.size());
-  problem.x = m_circles.x.data();
-  problem.y = m_circles.y.data();
-  problem.radius = m_circles.radius.data();
-  problem.contact = m_contact.data();
-  problem.robotRadius = m_model->robotRadius;
-  problem.sensorRange = m_model->sensorRange;
-  problem.dMin = m_model->dMin;
-  problem.dt = m_model->dt;
-  problem.goalX = m_model->goal.x;
-  problem.goalY = m_model->goal.y;
-  problem.centre = m_model->obstacleDistance == engine::DistanceMode::Centre;
-  problem.startX = m_start.x;
-  problem.startY = m_start.y;
-  problem.startTheta = m_start.theta;
-  problem.startV = m_model->velocity.v;
-  problem.startOmega = m_model->velocity.omega;
-  const RobotLimits& robot = m_model->limits;
-  problem.limits.any = robot.Any();
-  problem.limits.vMax = robot.vMax;
-  problem.limits.omegaMax = robot.omegaMax;
-  problem.limits.accelMax = robot.accelMax;
-  problem.limits.alphaMax = robot.alphaMax;
-  problem.limits.wheelSpeedMax = robot.wheelSpeedMax;
-  problem.limits.wheelRadius = m_model->drive.wheelRadius;
-  problem.limits.axleLength = m_model->drive.axleLength;
-  for (std::size_t first = 0; first < params.size(); first += lanes::kMaxLanes) {
+  const auto chosen = std::find_if(Kernels().begin(), Kernels().end(), [&](const LaneKernel& k) {
+    return width == 0 || k.lanes == width;
+  });
+  ENGINE_ASSERT(chosen != Kernels().end());
+  const LaneKernel& kernel = *chosen;
+  const auto step = static_cast<std::size_t>(kernel.lanes);
+  for (std::size_t first = 0; first < params.size(); first += step) {
     lanes::Candidates candidates;
-    candidates.count =
-        static_cast<int>(std::min<std::size_t>(lanes::kMaxLanes, params.size() - first));
-    for (int lane = 0; lane < lanes::kMaxLanes; ++lane) {
+    candidates.count = static_cast<int>(std::min(step, params.size() - first));
+    for (int lane = 0; lane < kernel.lanes; ++lane) {
       const std::size_t i = first + static_cast<std::size_t>(std::min(lane, candidates.count - 1));
       candidates.side[lane] = params[i].side;
       candidates.g1[lane] = params[i].g1;
       candidates.g2[lane] = params[i].g2;
-      candidates.limit[lane] = limitOf(limits[i]);
+      candidates.limit[lane] = limits[i];
     }
     lanes::Outcomes lane;
-    lanes::RollOut8(problem, candidates, lane);
+    kernel.rollOut(*m_lanes, candidates, lane);
     for (int j = 0; j < candidates.count; ++j) {
       RolloutOutcome& outcome = outcomes[first + static_cast<std::size_t>(j)];
       outcome.final = {lane.x[j], lane.y[j], lane.theta[j]};

@@ -1,7 +1,8 @@
 // D-Bug0's rollouts of several candidates at once in SIMD lanes (spec 3, eqs. 13-14): the
-// interface between RolloutBatch and the kernels, each in a file of its own compiled for its
-// instruction set. Plain data only: a kernel's file includes nothing with inline functions that
-// other files share, so no code built for a wider instruction set reaches the rest.
+// interface between RolloutBatch and the kernels, one kernel (rollout_lanes_kernel.h) in a file
+// of its own for each instruction set, compiled for it. Plain data only: a kernel's file includes
+// nothing with inline functions that other files share, so no code built for a wider instruction
+// set reaches the rest.
 #pragma once
 
 namespace game::lanes {
@@ -48,7 +49,9 @@ struct Outcomes {
 /// The angle wrap of the scalar code (engine::WrapAngle), for the rare lane a kernel hands back.
 double WrapAngle(double angle);
 
-/// 8 lanes of AVX-512F; only called where the CPU has it.
-void RollOut8(const Problem& problem, const Candidates& candidates, Outcomes& outcomes);
+/// The kernels (rollout_lanes_kernel.h), each rolling out the first as many candidates as it has
+/// lanes; each only called where the CPU has its instruction set.
+void RollOut8Avx512(const Problem& problem, const Candidates& candidates, Outcomes& outcomes);
+void RollOut4Avx(const Problem& problem, const Candidates& candidates, Outcomes& outcomes);
 
 }  // namespace game::lanes

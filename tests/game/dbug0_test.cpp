@@ -53,6 +53,16 @@ game::RolloutModel PaperModel() {
   return model;
 }
 
+// PaperModel with a goal uniform in [-span, span]^2, and centre distances for even problem
+// numbers, surface distances for odd ones.
+game::RolloutModel RandomModel(game::Random& random, int problem, double span) {
+  game::RolloutModel model = PaperModel();
+  model.goal = {random.Uniform(-span, span), random.Uniform(-span, span)};
+  model.obstacleDistance =
+      problem % 2 ? engine::DistanceMode::Surface : engine::DistanceMode::Centre;
+  return model;
+}
+
 TEST(Dbug0, RolloutDrivesTheLiveBug0LawAndKinematicsAndCountsCollisionsPerStep) {
   const engine::Vec2 obstacle{0.25, 0.02};
   const game::ObstacleForecast forecast = StillObstacle(obstacle, 12);
@@ -115,18 +125,15 @@ TEST(Dbug0, BatchRolloutsEqualRolloutAndStopOnceTheirCollisionsPassTheLimit) {
   EXPECT_EQ(batched.collisions, boxed.collisions);
 }
 
-// RolloutBatch's SIMD lanes against its one-at-a-time path on random problems: obstacles near
-// and far, either distance mode, a sensor range or none, robot limits or none, collision limits
-// that stop some candidates, and
-// headings beyond 3 pi that take the wrap's rare branch. Every outcome is the same to the bit.
+// RolloutBatch's SIMD lanes, in every width this CPU runs, against its one-at-a-time path on
+// random problems: obstacles near and far, either distance mode, a sensor range or none, robot
+// limits or none, collision limits that stop some candidates, and headings beyond 3 pi that take
+// the wrap's rare branch. Every outcome is the same to the bit.
 TEST(Dbug0, SimdLanesGiveEveryRolloutOutcomeOfTheScalarPath) {
   game::Random random(5);
   int stopped = 0, compared = 0;
   for (int problem = 0; problem < 300; ++problem) {
-    game::RolloutModel model = PaperModel();
-    model.goal = {random.Uniform(-3, 3), random.Uniform(-3, 3)};
-    model.obstacleDistance =
-        problem % 2 ? engine::DistanceMode::Surface : engine::DistanceMode::Centre;
+    game::RolloutModel model = RandomModel(random, problem, 3.0);
     model.sensorRange = problem % 3 ? INFINITY : 0.5;
     if (problem % 4 == 1) {  // limits that bind, some of them unset
       model.limits = {random.Uniform(0.2, 1.0), random.Uniform(1.0, 5.0), random.Uniform(0.5, 3.0),
@@ -150,7 +157,7 @@ TEST(Dbug0, SimdLanesGiveEveryRolloutOutcomeOfTheScalarPath) {
                               problem % 10 == 0 ? random.Uniform(-30, 30) : random.Uniform(-3, 3)};
     game::RolloutBatch batch;
     batch.Prepare(start, model, forecast);
-    if (!batch.Vectorisable()) GTEST_SKIP() << "this CPU has no AVX-512F";
+    if (!batch.Vectorisable()) GTEST_SKIP() << "this CPU has no SIMD lanes (AVX or AVX-512F)";
     const std::size_t candidates = 1 + random.Below(21);
     std::vector<game::Bug0Params> params;
     std::vector<double> limits;
@@ -159,15 +166,20 @@ TEST(Dbug0, SimdLanesGiveEveryRolloutOutcomeOfTheScalarPath) {
           {random.Uniform01() < 0.5 ? -1 : +1, random.Uniform(0, 1), random.Uniform(0, 10)});
       limits.push_back(random.Uniform01() < 0.5 ? INFINITY : static_cast<double>(random.Below(4)));
     }
-    std::vector<game::RolloutOutcome> lanes(candidates), scalar(candidates);
-    batch.RunMany(params, limits, lanes, true);
-    batch.RunMany(params, limits, scalar, false);
-    for (std::size_t i = 0; i < candidates; ++i) {
-      ASSERT_EQ(lanes[i].stopped, scalar[i].stopped) << "problem " << problem << " candidate " << i;
-      ASSERT_EQ(lanes[i].collisions, scalar[i].collisions) << "problem " << problem;
-      ASSERT_EQ(lanes[i].final, scalar[i].final) << "problem " << problem << " candidate " << i;
-      stopped += lanes[i].stopped;
-      ++compared;
+    std::vector<game::RolloutOutcome> scalar(candidates);
+    batch.RunMany(params, limits, scalar, 1);
+    for (const int width : game::RolloutBatch::LaneWidths()) {
+      std::vector<game::RolloutOutcome> lanes(candidates);
+      batch.RunMany(params, limits, lanes, width);
+      for (std::size_t i = 0; i < candidates; ++i) {
+        ASSERT_EQ(lanes[i].stopped, scalar[i].stopped)
+            << "width " << width << " problem " << problem << " candidate " << i;
+        ASSERT_EQ(lanes[i].collisions, scalar[i].collisions) << "width " << width;
+        ASSERT_EQ(lanes[i].final, scalar[i].final)
+            << "width " << width << " problem " << problem << " candidate " << i;
+        stopped += lanes[i].stopped;
+        ++compared;
+      }
     }
   }
   EXPECT_GT(stopped, 50);
@@ -195,10 +207,7 @@ TEST(Dbug0, ObstaclesBeyondReachAreLeftOutWithoutChangingAnyOutcome) {
   game::Random random(9);
   int culled = 0, compared = 0;
   for (int problem = 0; problem < 200; ++problem) {
-    game::RolloutModel model = PaperModel();
-    model.goal = {random.Uniform(-2, 2), random.Uniform(-2, 2)};
-    model.obstacleDistance =
-        problem % 2 ? engine::DistanceMode::Surface : engine::DistanceMode::Centre;
+    game::RolloutModel model = RandomModel(random, problem, 2.0);
     if (problem % 3 == 1) {
       model.limits = {0.5, 3.0, 1.0, INFINITY, 25.0};
       model.velocity = {random.Uniform(0.0, 0.5), random.Uniform(-1.0, 1.0)};
@@ -232,9 +241,11 @@ TEST(Dbug0, ObstaclesBeyondReachAreLeftOutWithoutChangingAnyOutcome) {
           {random.Uniform01() < 0.5 ? -1 : +1, random.Uniform(0, 1), random.Uniform(0, 10)});
       limits.push_back(random.Uniform01() < 0.5 ? INFINITY : static_cast<double>(random.Below(4)));
     }
-    for (const bool lanes : {true, false}) {
+    std::vector<int> widths{1};
+    for (const int width : game::RolloutBatch::LaneWidths()) widths.push_back(width);
+    for (const int width : widths) {
       std::vector<game::RolloutOutcome> outcomes(params.size());
-      batch.RunMany(params, limits, outcomes, lanes);
+      batch.RunMany(params, limits, outcomes, width);
       std::vector<double> scratch;
       for (std::size_t i = 0; i < params.size(); ++i) {
         const auto whole = game::Rollout(start, params[i], model, forecast, scratch);

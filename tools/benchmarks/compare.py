@@ -15,6 +15,7 @@ same run, with their ratio (run by tools/benchmark.sh, from the repository's top
 
 import json
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -62,7 +63,7 @@ def main():
 
         def experiment(reference):
             out = os.path.join(scratch, "experiment")
-            subprocess.run(["rm", "-rf", out], check=True)
+            shutil.rmtree(out, ignore_errors=True)
             return [f"{BUILD}/dbugsim"] + (["--reference-paths"] if reference else []) + [
                 "experiment", "scenarios/paper.yaml", "--jobs", "2", "--out", out]
         experiment_now = statistics.median(wall(experiment(False), current, 1) for _ in range(3))

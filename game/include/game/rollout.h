@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <vector>
 
@@ -12,6 +13,10 @@
 #include "game/prediction.h"
 
 namespace game {
+
+namespace lanes {
+struct Problem;
+}
 
 /// What the rollout needs of the robot and its planner, fixed within a tick.
 struct RolloutModel {
@@ -48,6 +53,11 @@ RolloutOutcome Rollout(const engine::Pose2& start, const Bug0Params& params,
 /// no longer win a DE selection (Deb's rules).
 class RolloutBatch {
  public:
+  RolloutBatch();
+  ~RolloutBatch();
+  RolloutBatch(const RolloutBatch&) = delete;
+  RolloutBatch& operator=(const RolloutBatch&) = delete;
+
   /// The centres of a forecast of circles, row after row as in ObstacleForecast::poses.
   struct Circles {
     std::vector<double> x, y, radius;
@@ -70,13 +80,16 @@ class RolloutBatch {
   /// Rollout(start, params, model, forecast) if its collisions stay within limit; otherwise
   /// an outcome with stopped set, collisions > limit and no meaningful final pose.
   RolloutOutcome Run(const Bug0Params& params, int limit);
-  /// Whether RunMany can use SIMD lanes here: a forecast of circles and a CPU with AVX-512F.
+  /// The SIMD widths this CPU runs rollouts in, widest first: 8 with AVX-512F, 4 with AVX; none
+  /// without.
+  static std::span<const int> LaneWidths();
+  /// Whether RunMany can use SIMD lanes here: a forecast of circles and a CPU with a width.
   bool Vectorisable() const;
-  /// Run for every params[i] with limits[i] (infinite: no limit), several at a time in SIMD
-  /// lanes if lanes is set and Vectorisable(), one at a time otherwise: the same outcomes to the
-  /// bit either way.
+  /// Run for every params[i] with limits[i] (infinite: no limit): `width` at a time in SIMD
+  /// lanes if Vectorisable() (width one of LaneWidths(), or 0 for the widest), one at a time if
+  /// width is 1 or not Vectorisable(). The same outcomes to the bit either way.
   void RunMany(std::span<const Bug0Params> params, std::span<const double> limits,
-               std::span<RolloutOutcome> outcomes, bool lanes);
+               std::span<RolloutOutcome> outcomes, int width);
 
  private:
   engine::Pose2 m_start;
@@ -85,7 +98,8 @@ class RolloutBatch {
   bool m_allCircles = false;
   Circles m_circles;
   std::vector<std::size_t> m_kept;
-  std::vector<double> m_contact;  // robot radius + r_k
+  std::vector<double> m_contact;            // robot radius + r_k
+  std::unique_ptr<lanes::Problem> m_lanes;  // the problem as the lanes take it, into m_circles
   std::vector<double> m_scratch;
 };
 
