@@ -13,6 +13,7 @@ add_library(game STATIC
   src/planner.cpp
   src/planner_settings.cpp
   src/prediction.cpp
+  src/planning_threads.cpp
   src/reference_paths.cpp
   src/recorder.cpp
   src/scenario.cpp

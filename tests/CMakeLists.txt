@@ -12,6 +12,7 @@ add_executable(dbugsim_tests
   engine/physics_world_test.cpp
   engine/recording_test.cpp
   engine/registry_test.cpp
+  engine/workers_test.cpp
   engine/tick_loop_test.cpp
   game/agents_test.cpp
   game/benchmark_test.cpp

@@ -54,8 +54,12 @@ struct PhysicsWorld::Impl final : b2ContactListener {
     Shape shape;
     Entity owner;
     std::uint32_t generation = 0;
-    bool moving = false;  // has a velocity, so Box2D's solver would displace it
+    bool moving = false;  // has a velocity, so Box2D's solver would displace it (not static)
+    // The velocity last set, as Box2D would hold it (floats): a static body holds none.
+    b2Vec2 velocity{0.0f, 0.0f};
+    float turnRate = 0.0f;
     bool sensor = false;
+    bool fixed = false;  // BodyKind::Static
     std::uint16_t category = 0;
     double boundingRadius = 0.0;  // about the body's origin
   };
@@ -147,9 +151,12 @@ BodyId PhysicsWorld::CreateBody(const BodyDef& def) {
   }
 
   b2BodyDef bodyDef;
-  bodyDef.type = def.kind == BodyKind::Static     ? b2_staticBody
-                 : def.kind == BodyKind::Scripted ? b2_kinematicBody
-                                                  : b2_dynamicBody;
+  // A scripted body is static to Box2D too: it is posed by SetPose, never moved by Box2D. Every
+  // kinematic body would be an island of Box2D's step, each solved and timed (clock reads) every
+  // tick, and moved by its velocity only for SetPose to move it back; the contacts are the same,
+  // as robots are dynamic and Box2D finds their contacts with static bodies alike.
+  bodyDef.type = def.kind == BodyKind::Static || def.kind == BodyKind::Scripted ? b2_staticBody
+                                                                                : b2_dynamicBody;
   bodyDef.position = ToB2(def.pose.Position());
   bodyDef.angle = static_cast<float>(def.pose.theta);
   // A sleeping body's contacts are not updated, and SetTransform does not wake it.
@@ -190,6 +197,9 @@ BodyId PhysicsWorld::CreateBody(const BodyDef& def) {
   record.owner = def.owner;
   record.moving = false;
   record.sensor = def.kind == BodyKind::Sensor;
+  record.fixed = def.kind == BodyKind::Static;
+  record.velocity = {0.0f, 0.0f};
+  record.turnRate = 0.0f;
   record.category = def.category;
   record.boundingRadius = BoundingRadius(def.shape);
   ENGINE_ASSERT(!record.sensor || std::holds_alternative<CircleShape>(def.shape));
@@ -222,21 +232,23 @@ void PhysicsWorld::SetPose(BodyId id, const Pose2& pose, Vec2 velocity, double t
   auto& record = m_impl->At(id);
   record.pose = pose;
   record.body->SetTransform(ToB2(pose.Position()), static_cast<float>(pose.theta));
-  record.body->SetLinearVelocity(ToB2(velocity));
-  record.body->SetAngularVelocity(static_cast<float>(turnRate));
+  if (record.fixed) return;  // a static body holds no velocity
+  record.velocity = ToB2(velocity);
+  record.turnRate = static_cast<float>(turnRate);
+  if (record.body->GetType() == b2_staticBody) return;  // scripted: Box2D must not move it
+  record.body->SetLinearVelocity(record.velocity);
+  record.body->SetAngularVelocity(record.turnRate);
   record.moving = velocity.x != 0.0 || velocity.y != 0.0 || turnRate != 0.0;
 }
 
 Pose2 PhysicsWorld::GetPose(BodyId id) const { return m_impl->At(id).pose; }
 
 Vec2 PhysicsWorld::GetVelocity(BodyId id) const {
-  const b2Vec2 v = m_impl->At(id).body->GetLinearVelocity();
+  const b2Vec2 v = m_impl->At(id).velocity;
   return {v.x, v.y};
 }
 
-double PhysicsWorld::GetTurnRate(BodyId id) const {
-  return m_impl->At(id).body->GetAngularVelocity();
-}
+double PhysicsWorld::GetTurnRate(BodyId id) const { return m_impl->At(id).turnRate; }
 
 const Shape& PhysicsWorld::GetShape(BodyId id) const { return m_impl->At(id).shape; }
 

@@ -2,10 +2,12 @@
 #include "run_command.h"
 
 #include <iostream>
+#include <thread>
 
 #include "engine/recording.h"
 #include "game/mcap_export.h"
 #include "game/planner.h"
+#include "game/planning_threads.h"
 #include "game/recorder.h"
 #include "game/simulation.h"
 #include "progress.h"
@@ -44,7 +46,9 @@ CLI::App* AddRunCommand(CLI::App& app, RunOptions& options) {
       "Planners:\n" + PlannerHelp() + "\nSettings (--set planner.KEY=VALUE):\n" + SettingsHelp() +
       "\nMetrics: collision_ticks counts states in contact with any obstacle, collision_events "
       "counts contacts that began; min_clearance_m is the least surface-to-surface gap "
-      "(negative while overlapping).\nExit status: 0 on success, 2 for bad input.\n");
+      "(negative while overlapping).\nD-Bug0 shares each DE generation's rollouts with a "
+      "second thread where the machine has two cores (the same results).\nExit status: 0 on "
+      "success, 2 for bad input.\n");
   return command;
 }
 
@@ -65,6 +69,8 @@ int Run(const RunOptions& options) {
   if (options.recordMcap) {
     rows.header = game::MakeRecordingHeader(scenario, options.planner, seed);
   }
+  // One run alone: its planner may take a second core (game/planning_threads.h).
+  game::SetPlanningThreads(static_cast<int>(std::thread::hardware_concurrency()));
   Progress progress("run", scenario.TickLimit());
   const game::RunResult result = game::RunScenario(
       scenario, options.planner, seed, [&](game::Simulation& simulation, engine::Entity robot) {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <string>
 
+#include "game/planning_threads.h"
 #include "game/reference_paths.h"
 
 namespace game {
@@ -112,7 +113,8 @@ Evaluation EvaluateDesign(const Dbug0Problem& problem, const Dbug0Settings::Vect
 }
 
 DeResult<3> OptimiseBug0(const Dbug0Problem& problem, const Dbug0Settings& settings, Random& random,
-                         Dbug0Evaluation evaluation, DeSelections* selections) {
+                         Dbug0Evaluation evaluation, DeSelections* selections,
+                         engine::SpareThread* spare) {
   using Vector = Dbug0Settings::Vector;
   if (evaluation == Dbug0Evaluation::Reference) {
     std::vector<double> scratch;
@@ -136,7 +138,8 @@ DeResult<3> OptimiseBug0(const Dbug0Problem& problem, const Dbug0Settings& setti
         for (const Vector& p : points) params.push_back(ParamsFromDesign(p));
         outcomes.resize(points.size());
         // Violations are collision counts: past the target's, a trial has lost.
-        rollouts.RunMany(params, bounds, outcomes, evaluation == Dbug0Evaluation::Vector ? 0 : 1);
+        rollouts.RunMany(params, bounds, outcomes, evaluation == Dbug0Evaluation::Vector ? 0 : 1,
+                         spare);
         for (std::size_t i = 0; i < points.size(); ++i) {
           scores[i] = EvaluationOf(outcomes[i], problem.model.goal);
         }
@@ -168,13 +171,15 @@ Dbug0Brain::Dbug0Brain(const Dbug0Settings& settings, const Bug0Params& initial,
       m_dMin(dMin),
       m_obstacleDistance(obstacleDistance),
       m_random(seed),
-      m_evaluation(ReferencePaths() ? Dbug0Evaluation::Reference : Dbug0Evaluation::Vector) {}
+      m_evaluation(ReferencePaths() ? Dbug0Evaluation::Reference : Dbug0Evaluation::Vector),
+      m_spare(PlanningThreads() > 1 ? std::make_unique<engine::SpareThread>() : nullptr) {}
 
 BrainDecision Dbug0Brain::Decide(const BrainInput& input) {
   BrainDecision decision;
   if (input.nearest.distance < m_dMin && input.obstacles != nullptr) {  // spec 3, "When"
     BuildProblem(input, m_settings, m_dMin, m_obstacleDistance, m_problem);
-    const DeResult<3> result = OptimiseBug0(m_problem, m_settings, m_random, m_evaluation);
+    const DeResult<3> result =
+        OptimiseBug0(m_problem, m_settings, m_random, m_evaluation, nullptr, m_spare.get());
     m_params = ParamsFromDesign(result.best);
     decision.optimised = true;
     if (m_tracing) {

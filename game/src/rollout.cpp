@@ -278,7 +278,8 @@ std::span<const int> RolloutBatch::LaneWidths() {
 bool RolloutBatch::Vectorisable() const { return !Kernels().empty() && m_allCircles; }
 
 void RolloutBatch::RunMany(std::span<const Bug0Params> params, std::span<const double> limits,
-                           std::span<RolloutOutcome> outcomes, int width) {
+                           std::span<RolloutOutcome> outcomes, int width,
+                           engine::SpareThread* spare) {
   const auto limitOf = [](double limit) {
     return limit < std::numeric_limits<int>::max() ? static_cast<int>(limit)
                                                    : std::numeric_limits<int>::max();
@@ -294,25 +295,39 @@ void RolloutBatch::RunMany(std::span<const Bug0Params> params, std::span<const d
   ENGINE_ASSERT(chosen != Kernels().end());
   const LaneKernel& kernel = *chosen;
   const auto step = static_cast<std::size_t>(kernel.lanes);
-  for (std::size_t first = 0; first < params.size(); first += step) {
-    lanes::Candidates candidates;
-    candidates.count = static_cast<int>(std::min(step, params.size() - first));
-    for (int lane = 0; lane < kernel.lanes; ++lane) {
-      const std::size_t i = first + static_cast<std::size_t>(std::min(lane, candidates.count - 1));
-      candidates.side[lane] = params[i].side;
-      candidates.g1[lane] = params[i].g1;
-      candidates.g2[lane] = params[i].g2;
-      candidates.limit[lane] = limits[i];
+  // Candidates [first, last), a kernel's lanes at a time; reads only what Prepare set up and
+  // writes only their outcomes, so two threads can take disjoint ranges.
+  const auto roll = [&](std::size_t first, std::size_t last) {
+    for (; first < last; first += step) {
+      lanes::Candidates candidates;
+      candidates.count = static_cast<int>(std::min(step, last - first));
+      for (int lane = 0; lane < kernel.lanes; ++lane) {
+        const std::size_t i =
+            first + static_cast<std::size_t>(std::min(lane, candidates.count - 1));
+        candidates.side[lane] = params[i].side;
+        candidates.g1[lane] = params[i].g1;
+        candidates.g2[lane] = params[i].g2;
+        candidates.limit[lane] = limits[i];
+      }
+      lanes::Outcomes lane;
+      kernel.rollOut(*m_lanes, candidates, lane);
+      for (int j = 0; j < candidates.count; ++j) {
+        RolloutOutcome& outcome = outcomes[first + static_cast<std::size_t>(j)];
+        outcome.final = {lane.x[j], lane.y[j], lane.theta[j]};
+        outcome.collisions = static_cast<int>(lane.collisions[j]);
+        outcome.stopped = lane.stopped[j];
+      }
     }
-    lanes::Outcomes lane;
-    kernel.rollOut(*m_lanes, candidates, lane);
-    for (int j = 0; j < candidates.count; ++j) {
-      RolloutOutcome& outcome = outcomes[first + static_cast<std::size_t>(j)];
-      outcome.final = {lane.x[j], lane.y[j], lane.theta[j]};
-      outcome.collisions = static_cast<int>(lane.collisions[j]);
-      outcome.stopped = lane.stopped[j];
-    }
+  };
+  const std::size_t groups = (params.size() + step - 1) / step;
+  if (spare == nullptr || groups < 2) {
+    roll(0, params.size());
+    return;
   }
+  spare->Share(static_cast<std::uint32_t>(groups), [&](std::uint32_t group) {
+    const std::size_t first = group * step;
+    roll(first, std::min(first + step, params.size()));
+  });
 }
 
 double lanes::WrapAngle(double angle) { return engine::WrapAngle(angle); }

@@ -48,6 +48,7 @@ Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
     // The copy has its own parser: runs on other threads may share the scenario.
     ObstacleState& state = m_registry.Emplace<ObstacleState>(entity, i, spec.motion);
     state.pose = state.motion.PoseAt(0.0);
+    state.poseTime = spec.Reacts() ? NAN : 0.0;
     state.previous = state.pose;
     state.agent = spec.agent;
     if (spec.Reacts()) state.reacting = FindAgentBehaviour(spec.agent->behaviour);
@@ -137,11 +138,15 @@ void Simulation::PlaceObstacles(double t) {
   m_registry.Each<ObstacleState>([&](engine::Entity, ObstacleState& obstacle) {
     obstacle.previous = obstacle.pose;
     if (!obstacle.motion.Moves()) return;
+    const double earlier = t - dt;
+    // Most ticks' t - dt is bit for bit the last tick's t: its pose is known.
+    const bool known = !obstacle.reacting && earlier == obstacle.poseTime;
     obstacle.pose = obstacle.motion.PoseAt(t);
+    obstacle.poseTime = obstacle.reacting ? NAN : t;
     // The velocity an observer would measure over the last tick (a backward difference). At
     // t = 0 a script need not be defined before 0 (loading checks it from 0 on): then the
     // forward difference, and no velocity if that is not defined either.
-    const engine::Pose2 before = obstacle.motion.PoseAt(t - dt);
+    const engine::Pose2 before = known ? obstacle.previous : obstacle.motion.PoseAt(earlier);
     engine::Vec2 velocity = (1.0 / dt) * (obstacle.pose.Position() - before.Position());
     double turnRate = (obstacle.pose.theta - before.theta) / dt;
     if (!Representable(velocity) || !Representable({turnRate, 0.0})) {
@@ -487,7 +492,7 @@ engine::Pose2 Simulation::Obstacles::ScriptedPose(std::size_t i, double t) const
   // asking): where it is.
   const ObstacleState* obstacle = State(i);
   if (obstacle == nullptr) return Robot(i).pose;
-  if (obstacle->reacting) return obstacle->pose;
+  if (obstacle->reacting || t == obstacle->poseTime) return obstacle->pose;
   return obstacle->motion.PoseAt(t);
 }
 

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "game/planning_threads.h"
 #include "game/scenario.h"
 #include "game/simulation.h"
 
@@ -263,8 +264,10 @@ TEST(Dbug0, ObstaclesBeyondReachAreLeftOutWithoutChangingAnyOutcome) {
 
 // Every optimisation of paper runs (with and without limits, both distance modes): the batch
 // evaluation, which stops losing trials early, decides every DE selection as the reference
-// evaluation of whole rollouts does, and so chooses the same parameters.
+// evaluation of whole rollouts does, and so chooses the same parameters; so does the batch
+// evaluation sharing its generations with a spare thread.
 TEST(Dbug0, BatchAndReferenceEvaluationDecideEverySelectionOfAPaperRunAlike) {
+  engine::SpareThread spare;
   for (const char* file : {"/scenarios/paper.yaml", "/scenarios/paper_limited.yaml"}) {
     for (const char* distance : {"centre", "surface"}) {
       game::Scenario scenario = game::LoadScenario(std::string(DBUGSIM_SOURCE_DIR) + file);
@@ -284,13 +287,18 @@ TEST(Dbug0, BatchAndReferenceEvaluationDecideEverySelectionOfAPaperRunAlike) {
         if (!simulation.Robot(robot).decision.optimised) continue;
         game::Dbug0Problem problem;
         game::BuildProblem(input, settings, bug0.dMin, bug0.obstacleDistance, problem);
-        game::Random a(input.tick), b(input.tick);
-        game::DeSelections batchSelections, referenceSelections;
+        game::Random a(input.tick), b(input.tick), c(input.tick);
+        game::DeSelections batchSelections, referenceSelections, sharedSelections;
         const auto batch = game::OptimiseBug0(problem, settings, a, game::Dbug0Evaluation::Vector,
                                               &batchSelections);
         const auto reference = game::OptimiseBug0(
             problem, settings, b, game::Dbug0Evaluation::Reference, &referenceSelections);
         ASSERT_EQ(batchSelections, referenceSelections)
+            << file << " " << distance << " tick " << input.tick;
+        // A generation's rollouts shared with a second thread decide the same.
+        game::OptimiseBug0(problem, settings, c, game::Dbug0Evaluation::Vector, &sharedSelections,
+                           &spare);
+        ASSERT_EQ(sharedSelections, referenceSelections)
             << file << " " << distance << " tick " << input.tick;
         ASSERT_EQ(batch.best, reference.best);
         ASSERT_EQ(batch.evaluation.objective, reference.evaluation.objective);
@@ -423,13 +431,17 @@ TEST(Dbug0, TheLiveRobotMovesExactlyAsTheFirstStepOfItsChosenRollout) {
   }
 }
 
+// Also with the planner on two threads (game/planning_threads.h): the same run to the bit.
 TEST(Dbug0, PaperRunsAreReproduciblePerSeedAndDifferBetweenSeeds) {
   const game::Scenario scenario = game::LoadScenario(kPaper);
   const auto first = game::RunScenario(scenario, "dbug0", 3).metrics;
+  game::SetPlanningThreads(2);
   const auto again = game::RunScenario(scenario, "dbug0", 3).metrics;
+  game::SetPlanningThreads(1);
   const auto other = game::RunScenario(scenario, "dbug0", 4).metrics;
   EXPECT_EQ(first.pathLength, again.pathLength);
   EXPECT_EQ(first.minClearance, again.minClearance);
+  EXPECT_EQ(first.arrivalTime, again.arrivalTime);
   EXPECT_EQ(first.optimisations, again.optimisations);
   EXPECT_NE(first.pathLength, other.pathLength);
   EXPECT_TRUE(first.reached);

@@ -3,14 +3,15 @@ same run, with their ratio (run by tools/benchmark.sh, from the repository's top
 
   1. a whole D-Bug0 paper run, and one optimisation at its busiest tick: dbug0_benchmark's
      PaperRun/dbug0 against PaperRun/dbug0_reference, and the busiest tick's vector (SIMD lanes)
-     against reference (--reference-paths: one whole scalar rollout per candidate);
+     against reference (--reference-paths: one whole scalar rollout per candidate); each also
+     with a second thread taking part of every generation, as `dbugsim run` does;
   4. `dbugsim run` of the Bug0+ paper scenario as a whole process, against the same binary with
      the drawing library (and so SDL) loaded at start, as the CLI linked it before;
   5. the paper experiment's 90 runs (30 x 3 planners) on 2 cores, against --reference-paths with
      the drawing library loaded at start.
   3. a D-Bug0 tick (a run's mean: sensing, optimisation, physics, contacts) in worlds of 7, 98
      and 994 obstacles at the paper's local density (dbug0_benchmark's WorldTick), against 7;
-     no previous path, as nothing has changed there yet.
+     no previous path is kept selectable (the README gives the figures before each change).
 """
 
 import json
@@ -73,8 +74,14 @@ def main():
     rows = [
         ("1. D-Bug0 paper run (planning + simulation)", dbug0["PaperRun/dbug0_median"],
          dbug0["PaperRun/dbug0_reference_median"], "< 10 ms"),
+        ("   the same on two threads (as dbugsim run)",
+         dbug0["PaperRun/dbug0_two_threads/real_time_median"],
+         dbug0["PaperRun/dbug0_reference_median"], "< 10 ms"),
         ("1. one optimisation at the busiest tick",
          dbug0["Dbug0OptimisationAtBusiestTick/vector_median"],
+         dbug0["Dbug0OptimisationAtBusiestTick/reference_median"], "< 250 us"),
+        ("   the same on two threads",
+         dbug0["Dbug0OptimisationAtBusiestTick/vector_two_threads/real_time_median"],
          dbug0["Dbug0OptimisationAtBusiestTick/reference_median"], "< 250 us"),
         ("4. dbugsim run, Bug0+ paper scene, process", start_now, start_before, "< 10 ms"),
         ("5. paper experiment, 90 runs, 2 cores", experiment_now, experiment_before, "< 1 s"),

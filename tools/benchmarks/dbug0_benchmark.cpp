@@ -1,15 +1,18 @@
 // D-Bug0's cost on the paper scenario: one optimisation at its busiest tick and whole runs of
 // D-Bug0, each by the current path (a generation at a time through RolloutBatch, in SIMD lanes)
 // and by the previous one (--reference-paths: one whole rollout per candidate), and the busiest
-// tick by RolloutBatch one candidate at a time too, and whole runs of Bug0 (the
-// baseline measured in the same process). Counters: per_eval is the time per DE candidate
+// tick by RolloutBatch one candidate at a time too, the current path with a second thread
+// (game/planning_threads.h; real time), and whole runs of Bug0 (the baseline measured in the
+// same process). Counters: per_eval is the time per DE candidate
 // evaluation; x_paper is the paper's 2.1533 s per D-Bug0 run divided by ours.
 #include <benchmark/benchmark.h>
 
+#include <optional>
 #include <sstream>
 #include <string>
 
 #include "game/dbug0.h"
+#include "game/planning_threads.h"
 #include "game/reference_paths.h"
 #include "game/scenario.h"
 #include "game/simulation.h"
@@ -48,30 +51,39 @@ game::Dbug0Problem BusiestProblem(const game::Scenario& scenario) {
   return busiest;
 }
 
-void Dbug0OptimisationAtBusiestTick(benchmark::State& state, game::Dbug0Evaluation evaluation) {
+void Dbug0OptimisationAtBusiestTick(benchmark::State& state, game::Dbug0Evaluation evaluation,
+                                    bool spareThread) {
   const game::Scenario scenario = game::LoadScenario(kPaper);
   const game::Dbug0Problem problem = BusiestProblem(scenario);
   game::Random random(1);
   std::uint64_t evaluations = 0;
+  std::optional<engine::SpareThread> spare;
+  if (spareThread) spare.emplace();
   for (auto _ : state) {
-    const auto result =
-        game::OptimiseBug0(problem, game::Dbug0SettingsFrom(scenario.planner), random, evaluation);
+    const auto result = game::OptimiseBug0(problem, game::Dbug0SettingsFrom(scenario.planner),
+                                           random, evaluation, nullptr, spare ? &*spare : nullptr);
     benchmark::DoNotOptimize(result.best);
     evaluations += result.evaluations;
   }
   state.counters["per_eval"] = benchmark::Counter(
       static_cast<double>(evaluations), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
-BENCHMARK_CAPTURE(Dbug0OptimisationAtBusiestTick, vector, game::Dbug0Evaluation::Vector)
+BENCHMARK_CAPTURE(Dbug0OptimisationAtBusiestTick, vector, game::Dbug0Evaluation::Vector, false)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(Dbug0OptimisationAtBusiestTick, scalar, game::Dbug0Evaluation::Scalar)
+BENCHMARK_CAPTURE(Dbug0OptimisationAtBusiestTick, vector_two_threads, game::Dbug0Evaluation::Vector,
+                  true)
+    ->Unit(benchmark::kMicrosecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(Dbug0OptimisationAtBusiestTick, scalar, game::Dbug0Evaluation::Scalar, false)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(Dbug0OptimisationAtBusiestTick, reference, game::Dbug0Evaluation::Reference)
+BENCHMARK_CAPTURE(Dbug0OptimisationAtBusiestTick, reference, game::Dbug0Evaluation::Reference,
+                  false)
     ->Unit(benchmark::kMicrosecond);
 
-void PaperRun(benchmark::State& state, const char* planner, bool reference) {
+void PaperRun(benchmark::State& state, const char* planner, bool reference, int threads) {
   const game::Scenario scenario = game::LoadScenario(kPaper);
   game::UseReferencePaths(reference);
+  game::SetPlanningThreads(threads);
   std::uint64_t optimisations = 0;
   std::uint64_t evaluations = 0;
   const auto de = game::Dbug0SettingsFrom(scenario.planner).de;
@@ -92,6 +104,7 @@ void PaperRun(benchmark::State& state, const char* planner, bool reference) {
         benchmark::Counter(kPaperRunSeconds * state.iterations(), benchmark::Counter::kIsRate);
   }
   game::UseReferencePaths(false);
+  game::SetPlanningThreads(1);
 }
 // A world of tiles: the paper's scene, its seven obstacles shifted by whole tiles of 5 m x
 // 1.5 m, `tiles` of them in rows of ten around the robot's, so the obstacles stay at the paper's
@@ -102,20 +115,18 @@ game::Scenario TiledPaper(int tiles) {
           "robot: {start: {x: 0.0, y: 0.0, theta: 0.0}, axle_length: 0.15, wheel_radius: 0.024,"
           " radius: 0.075}\n"
           "goal: {x: 4.0, y: 0.0, tolerance: 0.01}\nobstacles:\n";
-  const char* motions[7][2] = {{"1.0", "0.1*sin(t/2)"},
-                               {"2.0 + 0.2*cos(t/2)", "-0.2 + 0.2*sin(t/2)"},
-                               {"3.0", "0.1*cos(t/2)"},
-                               {"1.0 + 0.5*cos(t/2)", "0.25"},
-                               {"3.0 + 0.5*sin(t/2)", "-0.25"},
-                               {"2.0 + 2.0*sin(2*t)", "0.5"},
-                               {"2.0 + 2.0*cos(2*t)", "-0.5"}};
+  const char* motions[7][2] = {
+      {"1.0", "0.1*sin(t/2)"},         {"2.0 + 0.2*cos(t/2)", "-0.2 + 0.2*sin(t/2)"},
+      {"3.0", "0.1*cos(t/2)"},         {"1.0 + 0.5*cos(t/2)", "0.25"},
+      {"3.0 + 0.5*sin(t/2)", "-0.25"}, {"2.0 + 2.0*sin(2*t)", "0.5"},
+      {"2.0 + 2.0*cos(2*t)", "-0.5"}};
   for (int tile = 0; tile < tiles; ++tile) {
     // Tile 0 is the paper's; the others fill rows of ten, alternately above and below.
     const int row = (tile + 9) / 10, column = tile % 10 - 5 + (tile == 0 ? 5 : 0);
     const double dx = 5.0 * column, dy = 1.5 * (row % 2 ? (row + 1) / 2 : -(row / 2));
     for (const auto& [x, y] : motions) {
-      yaml << "  - {shape: circle, radius: 0.075, motion: {x: \"" << x << " + " << dx
-           << "\", y: \"" << y << " + " << dy << "\"}}\n";
+      yaml << "  - {shape: circle, radius: 0.075, motion: {x: \"" << x << " + " << dx << "\", y: \""
+           << y << " + " << dy << "\"}}\n";
     }
   }
   return game::ParseScenario(yaml.str(), "tiled.yaml");
@@ -137,9 +148,12 @@ void WorldTick(benchmark::State& state) {
 }
 BENCHMARK(WorldTick)->Arg(1)->Arg(14)->Arg(142)->Unit(benchmark::kMillisecond);
 
-BENCHMARK_CAPTURE(PaperRun, dbug0, "dbug0", false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(PaperRun, dbug0_reference, "dbug0", true)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(PaperRun, bug0_plus, "bug0+", false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(PaperRun, dbug0, "dbug0", false, 1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(PaperRun, dbug0_two_threads, "dbug0", false, 2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(PaperRun, dbug0_reference, "dbug0", true, 1)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(PaperRun, bug0_plus, "bug0+", false, 1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

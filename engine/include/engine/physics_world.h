@@ -19,7 +19,7 @@ namespace engine {
 /// How a body moves and what it reports.
 enum class BodyKind {
   Static,    ///< Box2D static body: it never moves (a wall, a map)
-  Scripted,  ///< Box2D kinematic body, posed each tick from a script (an obstacle)
+  Scripted,  ///< posed each tick from a script (an obstacle); static to Box2D, which never moves it
   Sensor,    ///< Box2D dynamic body with a sensor fixture, posed by its owner (a robot)
 };
 
@@ -105,17 +105,18 @@ class PhysicsWorld {
   /// True if the id names a live body.
   bool Valid(BodyId body) const;
 
-  /// Poses a body. velocity and turnRate are what an observer of the body would measure; Box2D
-  /// stores them (GetVelocity) but never moves the body: the next pose comes from the caller.
+  /// Poses a body. velocity and turnRate are what an observer of the body would measure; they
+  /// are stored (GetVelocity; not for a Static body), but nothing moves the body by them: the
+  /// next pose comes from the caller.
   void SetPose(BodyId body, const Pose2& pose, Vec2 velocity = {}, double turnRate = 0.0);
 
   /// The double-precision pose last given to SetPose (or CreateBody).
   Pose2 GetPose(BodyId body) const;
 
-  /// The body's linear velocity as held by Box2D (float precision).
+  /// The body's linear velocity as SetPose stored it, in float precision (as Box2D holds one).
   Vec2 GetVelocity(BodyId body) const;
 
-  /// The body's turn rate as held by Box2D (float precision), rad/s.
+  /// The body's turn rate as SetPose stored it, in float precision, rad/s.
   double GetTurnRate(BodyId body) const;
 
   /// The body's shape.

@@ -8,8 +8,7 @@
 #include <functional>
 #include <memory>
 #include <type_traits>
-#include <typeindex>
-#include <unordered_map>
+#include <typeinfo>
 #include <utility>
 #include <vector>
 
@@ -109,8 +108,8 @@ class Registry {
   void Destroy(Entity entity) {
     ENGINE_ASSERT(m_iterating == 0);
     ENGINE_ASSERT(Valid(entity));
-    for (auto& [type, pool] : m_pools) {
-      if (pool->Contains(entity.index)) pool->Erase(entity.index);
+    for (auto& entry : m_pools) {
+      if (entry.pool->Contains(entity.index)) entry.pool->Erase(entity.index);
     }
     m_alive[entity.index] = false;
     ++m_generations[entity.index];
@@ -174,14 +173,17 @@ class Registry {
   template <typename... Ts, typename Fn>
   void Each(Fn&& fn) {
     static_assert(sizeof...(Ts) > 0);
-    const std::size_t bound = std::min({PoolFor<Ts>().SparseSize()...});
-    ++m_iterating;
-    for (std::uint32_t index = 0; index < bound; ++index) {
-      if ((PoolFor<Ts>().Contains(index) && ...)) {
-        fn(Entity{index, m_generations[index]}, PoolFor<Ts>().Get(index)...);
+    // The pools are looked up once, not per entity.
+    [&](detail::Pool<Ts>&... pools) {
+      const std::size_t bound = std::min({pools.SparseSize()...});
+      ++m_iterating;
+      for (std::uint32_t index = 0; index < bound; ++index) {
+        if ((pools.Contains(index) && ...)) {
+          fn(Entity{index, m_generations[index]}, pools.Get(index)...);
+        }
       }
-    }
-    --m_iterating;
+      --m_iterating;
+    }(PoolFor<Ts>()...);
   }
 
   /// Number of entities that have a component of type T.
@@ -194,22 +196,38 @@ class Registry {
  private:
   template <typename T>
   detail::Pool<T>& PoolFor() {
-    auto& slot = m_pools[std::type_index(typeid(T))];
-    if (!slot) slot = std::make_unique<detail::Pool<T>>();
-    return static_cast<detail::Pool<T>&>(*slot);
+    if (detail::PoolBase* pool = Lookup(typeid(T))) return static_cast<detail::Pool<T>&>(*pool);
+    m_pools.push_back({&typeid(T), std::make_unique<detail::Pool<T>>()});
+    return static_cast<detail::Pool<T>&>(*m_pools.back().pool);
   }
 
   template <typename T>
   const detail::Pool<T>* FindPool() const {
-    const auto it = m_pools.find(std::type_index(typeid(T)));
-    return it == m_pools.end() ? nullptr : static_cast<const detail::Pool<T>*>(it->second.get());
+    return static_cast<const detail::Pool<T>*>(Lookup(typeid(T)));
   }
+
+  // A scan of a handful of component types. Within one binary typeid(T) is one object, so
+  // addresses compare first; only a type named from another shared library needs its name
+  // compared (what std::type_index hashes on every lookup).
+  detail::PoolBase* Lookup(const std::type_info& type) const {
+    for (const PoolEntry& entry : m_pools) {
+      if (entry.type == &type) return entry.pool.get();
+    }
+    for (const PoolEntry& entry : m_pools) {
+      if (*entry.type == type) return entry.pool.get();
+    }
+    return nullptr;
+  }
+
+  struct PoolEntry {
+    const std::type_info* type;
+    std::unique_ptr<detail::PoolBase> pool;
+  };
 
   std::vector<std::uint32_t> m_generations;
   std::vector<bool> m_alive;
   std::vector<std::uint32_t> m_free;  // min-heap of free indices
-  // Keyed by type; never iterated where order matters (Destroy erases from every pool).
-  std::unordered_map<std::type_index, std::unique_ptr<detail::PoolBase>> m_pools;
+  std::vector<PoolEntry> m_pools;     // in the order their types were first used
   int m_iterating = 0;
 };
 

@@ -1,11 +1,14 @@
 // Independent jobs over a few threads: each thread takes the next index not yet taken, so that
-// long and short jobs even out without a plan.
+// long and short jobs even out without a plan. And a spare thread that takes one half of many
+// short fork-join jobs.
 #pragma once
 
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <exception>
+#include <functional>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -50,5 +53,100 @@ template <typename Task>
 void ForEachIndex(std::size_t count, int jobs, const Task& task) {
   ForEachIndex(count, jobs, task, [] { return false; });
 }
+
+/// A second thread for jobs too short to wake a sleeping thread for (a D-Bug0 generation takes
+/// microseconds, a wake-up from sleep about as long): between jobs it spins for a while, then
+/// sleeps until the next. Share is called from one thread at a time; tasks must not throw.
+class SpareThread {
+ public:
+  SpareThread() : m_thread([this] { Serve(); }) {}
+  ~SpareThread() {
+    m_posted.store(kStop);
+    m_posted.notify_one();
+  }
+  SpareThread(const SpareThread&) = delete;
+  SpareThread& operator=(const SpareThread&) = delete;
+
+  /// Runs task(i) for every i in [0, count), on the calling thread and the spare one, each
+  /// taking the next index not yet taken; returns once all have run. The caller takes every
+  /// index the spare thread has not, so a spare thread that is slow to wake (or not scheduled)
+  /// delays a job by at most the task it took.
+  void Share(std::uint32_t count, const std::function<void(std::uint32_t)>& task) {
+    // No claim of the last job can succeed once claims are closed, so it is safe to set the
+    // next one up; every access here is sequentially consistent, which makes that so (Work).
+    m_claims.store(kClosed);
+    m_task.store(&task);
+    m_count.store(count);
+    m_finished.store(0);
+    const std::uint32_t job = m_job = m_job == kStop - 1 ? 1 : m_job + 1;
+    m_claims.store(std::uint64_t{job} << 32);
+    m_posted.store(job);
+    m_posted.notify_one();
+    Work(job);
+    for (int spins = 0; m_finished.load() != count; ++spins) {
+      if (spins < kSpins) {
+        Pause();
+      } else {
+        std::this_thread::yield();  // the spare thread may be waiting for this core
+      }
+    }
+  }
+
+ private:
+  static constexpr std::uint32_t kStop = UINT32_MAX;  // jobs are numbered 1 to kStop - 1
+  static constexpr std::uint64_t kClosed = 0;         // job 0: none
+  static constexpr int kSpins = 20000;                // about a millisecond of pauses
+
+  static void Pause() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();  // spins gently: yields the core's pipeline to its sibling
+#endif
+  }
+
+  // Takes and runs indices of job until none is left. A claim is the job and the index in one
+  // word, taken by compare-exchange. The task and count read before a claim that succeeds are
+  // its job's: the job cannot have ended (its index has not run), so Share has not yet closed
+  // the claims, let alone set up the next job, and all of it is in one sequentially consistent
+  // order.
+  void Work(std::uint32_t job) {
+    std::uint64_t claim = m_claims.load();
+    for (;;) {
+      if (static_cast<std::uint32_t>(claim >> 32) != job) return;
+      const auto index = static_cast<std::uint32_t>(claim);
+      const std::function<void(std::uint32_t)>* task = m_task.load();
+      if (index >= m_count.load()) return;
+      if (!m_claims.compare_exchange_weak(claim, claim + 1)) continue;
+      (*task)(index);
+      m_finished.fetch_add(1);
+      claim = m_claims.load();
+    }
+  }
+
+  void Serve() {
+    std::uint32_t seen = 0;  // the last job looked at; 0 is what m_posted starts at
+    for (;;) {
+      std::uint32_t job;
+      for (int spins = 0; (job = m_posted.load()) == seen; ++spins) {
+        if (spins < kSpins) {
+          Pause();
+        } else {
+          m_posted.wait(seen);
+        }
+      }
+      if (job == kStop) return;
+      seen = job;
+      Work(job);
+    }
+  }
+
+  // Set by Share before it posts a job, read by both threads while the job runs.
+  std::atomic<const std::function<void(std::uint32_t)>*> m_task{nullptr};
+  std::atomic<std::uint32_t> m_count{0};
+  std::uint32_t m_job = 0;                       // Share's side: the last job posted
+  std::atomic<std::uint64_t> m_claims{kClosed};  // job << 32 | the next index to take
+  std::atomic<std::uint32_t> m_finished{0};
+  std::atomic<std::uint32_t> m_posted{0};
+  std::jthread m_thread;  // last: it starts once the members it reads exist
+};
 
 }  // namespace engine

@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -60,9 +61,10 @@ enum class Dbug0Evaluation {
 };
 
 /// Runs DE on one problem (spec 3, Algorithm 2); selections as MinimiseDeBatch's.
+/// With a spare thread, a generation's rollouts take both threads (the same result).
 DeResult<3> OptimiseBug0(const Dbug0Problem& problem, const Dbug0Settings& settings, Random& random,
                          Dbug0Evaluation evaluation = Dbug0Evaluation::Vector,
-                         DeSelections* selections = nullptr);
+                         DeSelections* selections = nullptr, engine::SpareThread* spare = nullptr);
 
 /// What the last optimisation looked at, for display: the rollout of every member of DE's
 /// initial (random) and final populations, and of the one chosen.
@@ -97,6 +99,7 @@ class Dbug0Brain final : public Brain {
   Random m_random;
   Dbug0Evaluation m_evaluation;
   Dbug0Problem m_problem;  // reused every tick so its buffers are allocated once
+  std::unique_ptr<engine::SpareThread> m_spare;  // if PlanningThreads() is 2
   bool m_tracing = false;
   std::optional<Dbug0Trace> m_trace;
 };

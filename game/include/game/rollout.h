@@ -9,6 +9,7 @@
 
 #include "engine/geometry.h"
 #include "engine/math.h"
+#include "engine/workers.h"
 #include "game/bug0.h"
 #include "game/prediction.h"
 
@@ -87,9 +88,10 @@ class RolloutBatch {
   bool Vectorisable() const;
   /// Run for every params[i] with limits[i] (infinite: no limit): `width` at a time in SIMD
   /// lanes if Vectorisable() (width one of LaneWidths(), or 0 for the widest), one at a time if
-  /// width is 1 or not Vectorisable(). The same outcomes to the bit either way.
+  /// width is 1 or not Vectorisable(). In lanes, a spare thread given takes about half of the
+  /// candidates. The same outcomes to the bit either way.
   void RunMany(std::span<const Bug0Params> params, std::span<const double> limits,
-               std::span<RolloutOutcome> outcomes, int width);
+               std::span<RolloutOutcome> outcomes, int width, engine::SpareThread* spare = nullptr);
 
  private:
   engine::Pose2 m_start;

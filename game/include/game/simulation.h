@@ -39,6 +39,9 @@ struct RobotState {
   bool finished = false;   ///< reached the goal (or ended by a contact); no longer driven
   engine::BodyId body;
   engine::Pose2 previous;  ///< the pose at the start of the last tick
+  /// The time whose scripted pose `pose` is (motion.PoseAt(poseTime)), so that asking for it
+  /// again reads it instead of evaluating the script; NaN if none.
+  double poseTime = NAN;
   /// Per obstacle (scenario order, the map last), then per robot (itself never): touching at the
   /// current state, and in contact at some moment of the last tick interval (the swept check).
   std::vector<std::uint8_t> touching, sweptTouching;
@@ -53,6 +56,9 @@ struct ObstacleState {
   Trajectory motion;
   engine::Pose2 pose;
   engine::Pose2 previous;  ///< the pose at the start of the last tick
+  /// The time whose scripted pose `pose` is (motion.PoseAt(poseTime)), so that asking for it
+  /// again reads it instead of evaluating the script; NaN if none.
+  double poseTime = NAN;
   engine::BodyId body;
   bool map = false;  ///< the scenario's map (after its obstacles, index obstacles.size())
   /// An agent: what it is; if it reacts, its behaviour (nullptr otherwise), the goal it walks
