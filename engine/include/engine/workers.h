@@ -1,6 +1,6 @@
 // Independent jobs over a few threads: each thread takes the next index not yet taken, so that
-// long and short jobs even out without a plan. And a spare thread that takes one half of many
-// short fork-join jobs.
+// long and short jobs even out without a plan. And a spare thread that takes part of many short
+// jobs in the same way.
 #pragma once
 
 #include <algorithm>
