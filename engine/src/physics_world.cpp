@@ -58,8 +58,8 @@ struct PhysicsWorld::Impl final : b2ContactListener {
     // The velocity last set, as Box2D would hold it (floats): a static body holds none.
     b2Vec2 velocity{0.0f, 0.0f};
     float turnRate = 0.0f;
-    bool sensor = false;
-    bool fixed = false;  // BodyKind::Static
+    BodyKind kind = BodyKind::Scripted;
+    bool stale = false;  // Box2D's transform is behind pose (scripted bodies only, SyncNear)
     std::uint16_t category = 0;
     double boundingRadius = 0.0;  // about the body's origin
   };
@@ -77,6 +77,32 @@ struct PhysicsWorld::Impl final : b2ContactListener {
   Impl() { world.SetContactListener(this); }
 
   BodyId IdOf(std::uint32_t index) const { return {index, records[index].generation}; }
+
+  static void Sync(Record& record) {
+    record.body->SetTransform(ToB2(record.pose.Position()), static_cast<float>(record.pose.theta));
+    record.stale = false;
+  }
+
+  // Box2D's copy of a scripted body's pose is brought up to date only where Box2D's answer can
+  // matter: moving a body costs its proxy's reinsertion into the broad phase and the pair
+  // queries that follow, for each of a thousand obstacles each tick. Contacts exist only with
+  // a sensor's disc and are confirmed against the exact poses (ConfirmContacts), so a body whose
+  // shape cannot reach a sensor's may keep a stale copy; rays sync what their reach can meet.
+  void SyncNear(Vec2 centre, double radius) {
+    for (Record& record : records) {
+      if (record.stale &&
+          Distance(centre, record.pose.Position()) - record.boundingRadius <= radius) {
+        Sync(record);
+      }
+    }
+  }
+  void SyncNearSensors() {
+    for (const Record& sensor : records) {
+      if (sensor.body == nullptr || sensor.kind != BodyKind::Sensor) continue;
+      // Overlap needs the centres within the radii's sum; a millimetre more for Box2D's floats.
+      SyncNear(sensor.pose.Position(), std::get<CircleShape>(sensor.shape).radius + 1e-3);
+    }
+  }
 
   static std::uint32_t IndexOf(b2Fixture* fixture) {
     return static_cast<std::uint32_t>(fixture->GetBody()->GetUserData().pointer);
@@ -117,7 +143,7 @@ struct PhysicsWorld::Impl final : b2ContactListener {
 
   // Contacts only exist between a robot's disc (a sensor) and another body.
   static bool Overlap(const Record& a, const Record& b) {
-    if (!b.sensor) return Overlap(b, a);
+    if (b.kind != BodyKind::Sensor) return Overlap(b, a);
     return ShapesOverlap(std::get<CircleShape>(b.shape), b.pose.Position(), a.shape, a.pose);
   }
 
@@ -196,13 +222,13 @@ BodyId PhysicsWorld::CreateBody(const BodyDef& def) {
   record.shape = def.shape;
   record.owner = def.owner;
   record.moving = false;
-  record.sensor = def.kind == BodyKind::Sensor;
-  record.fixed = def.kind == BodyKind::Static;
+  record.kind = def.kind;
+  record.stale = false;
   record.velocity = {0.0f, 0.0f};
   record.turnRate = 0.0f;
   record.category = def.category;
   record.boundingRadius = BoundingRadius(def.shape);
-  ENGINE_ASSERT(!record.sensor || std::holds_alternative<CircleShape>(def.shape));
+  ENGINE_ASSERT(record.kind != BodyKind::Sensor || std::holds_alternative<CircleShape>(def.shape));
   return impl.IdOf(index);
 }
 
@@ -218,6 +244,7 @@ void PhysicsWorld::DestroyBody(BodyId id) {
   });
   impl.world.DestroyBody(record.body);
   record.body = nullptr;
+  record.stale = false;
   ++record.generation;
   impl.freeSlots.push_back(id.index);
 }
@@ -231,11 +258,17 @@ bool PhysicsWorld::Valid(BodyId id) const {
 void PhysicsWorld::SetPose(BodyId id, const Pose2& pose, Vec2 velocity, double turnRate) {
   auto& record = m_impl->At(id);
   record.pose = pose;
+  if (record.kind == BodyKind::Scripted) {
+    // Static to Box2D, which must not move it; its copy of the pose is synced where it matters.
+    record.stale = true;
+    record.velocity = ToB2(velocity);
+    record.turnRate = static_cast<float>(turnRate);
+    return;
+  }
   record.body->SetTransform(ToB2(pose.Position()), static_cast<float>(pose.theta));
-  if (record.fixed) return;  // a static body holds no velocity
+  if (record.kind == BodyKind::Static) return;  // it holds no velocity
   record.velocity = ToB2(velocity);
   record.turnRate = static_cast<float>(turnRate);
-  if (record.body->GetType() == b2_staticBody) return;  // scripted: Box2D must not move it
   record.body->SetLinearVelocity(record.velocity);
   record.body->SetAngularVelocity(record.turnRate);
   record.moving = velocity.x != 0.0 || velocity.y != 0.0 || turnRate != 0.0;
@@ -257,6 +290,7 @@ Entity PhysicsWorld::Owner(BodyId id) const { return m_impl->At(id).owner; }
 void PhysicsWorld::Step(double dt) {
   auto& impl = *m_impl;
   impl.events.clear();
+  impl.SyncNearSensors();
   // No joints and no solver response (robots are sensors): one iteration each is enough.
   impl.world.Step(static_cast<float>(dt), 1, 1);
   // Contacts were found at the poses we set; the solver then moved bodies by their velocity.
@@ -335,6 +369,7 @@ std::optional<RayHit> PhysicsWorld::CastRay(const RayQuery& query) const {
   // Box2D in float: a little past the range, so that no candidate is lost to its rounding.
   const double reach = std::min(query.range, 1e7) + 1e-3;
   const Vec2 end = query.origin + reach * query.direction;
+  m_impl->SyncNear(query.origin, reach);  // Box2D's copies are a cache: const to the caller
   if (reach > 0.0) m_impl->world.RayCast(&collector, ToB2(query.origin), ToB2(end));
   // A ray that starts inside a shape meets it at once, which Box2D does not report.
   struct Inside final : b2QueryCallback {

@@ -160,8 +160,17 @@ void BuildProblem(const BrainInput& input, const Dbug0Settings& settings, double
   model.robotRadius = input.robotRadius;
   model.sensorRange = input.sensorRange;
   model.obstacleDistance = obstacleDistance;
+  // What RolloutBatch::Prepare would leave out need not be forecast: a circle no candidate in
+  // the box can reach (the other shapes are measured whole).
+  const double reach =
+      RolloutBatch::Reach(problem.pose, model, settings.horizonSteps, settings.upper[1]).back();
+  const ForecastRegion region{
+      problem.pose.Position(), [&](const engine::Shape& shape) {
+        const auto* circle = std::get_if<engine::CircleShape>(&shape);
+        return circle ? reach + RolloutBatch::MattersWithin(model, circle->radius) : INFINITY;
+      }};
   Forecast(*input.obstacles, input.time, input.dt, settings.prediction, settings.horizonSteps,
-           problem.forecast);
+           problem.forecast, &region);
 }
 
 Dbug0Brain::Dbug0Brain(const Dbug0Settings& settings, const Bug0Params& initial, double dMin,

@@ -160,6 +160,12 @@ std::vector<double> RolloutBatch::Reach(const engine::Pose2& start, const Rollou
   return reach;
 }
 
+double RolloutBatch::MattersWithin(const RolloutModel& model, double radius) {
+  const bool centre = model.obstacleDistance == engine::DistanceMode::Centre;
+  const double sensed = centre ? model.dMin : model.dMin + radius + model.robotRadius;
+  return std::max(sensed, model.robotRadius + radius) * (1.0 + 1e-9) + 1e-9;
+}
+
 void RolloutBatch::Prepare(const engine::Pose2& start, const RolloutModel& model,
                            const ObstacleForecast& forecast, double maxLinearGain) {
   m_start = start;
@@ -175,12 +181,10 @@ void RolloutBatch::Prepare(const engine::Pose2& start, const RolloutModel& model
   // which Bug0 reads which obstacle is nearest) or in contact (eq. 14): with the robot within
   // reach[l] of its start, that needs its centre within reach[l] + the larger threshold.
   const std::vector<double> reach = Reach(start, model, forecast.steps, maxLinearGain);
-  const bool centre = model.obstacleDistance == engine::DistanceMode::Centre;
   m_kept.clear();
   for (std::size_t k = 0; k < count; ++k) {
-    const double radius = std::get<engine::CircleShape>(forecast.shapes[k]).radius;
-    const double sensed = centre ? model.dMin : model.dMin + radius + model.robotRadius;
-    const double threshold = std::max(sensed, model.robotRadius + radius) * (1.0 + 1e-9) + 1e-9;
+    const double threshold =
+        MattersWithin(model, std::get<engine::CircleShape>(forecast.shapes[k]).radius);
     bool matters = !std::isfinite(reach.back());
     for (int l = 0; l <= forecast.steps && !matters; ++l) {
       const engine::Pose2& at = forecast.poses[static_cast<std::size_t>(l) * count + k];
@@ -248,17 +252,25 @@ RolloutOutcome RolloutBatch::Run(const Bug0Params& params, int limit) {
 
 namespace {
 
-struct LaneKernel {
-  int lanes = 0;
-  void (*rollOut)(const lanes::Problem&, const lanes::Candidates&, lanes::Outcomes&) = nullptr;
+using LaneKernel = void (*)(const lanes::Problem&, const lanes::Candidates&, lanes::Outcomes&);
+
+// The kernels this CPU runs and their widths, widest first.
+struct LaneKernels {
+  std::vector<int> widths;
+  std::vector<LaneKernel> rollOut;
 };
 
-// The kernels this CPU runs, widest first.
-const std::vector<LaneKernel>& Kernels() {
-  static const std::vector<LaneKernel> kernels = [] {
-    std::vector<LaneKernel> runnable;
-    if (__builtin_cpu_supports("avx512f")) runnable.push_back({8, lanes::RollOut8Avx512});
-    if (__builtin_cpu_supports("avx")) runnable.push_back({4, lanes::RollOut4Avx});
+const LaneKernels& Kernels() {
+  static const LaneKernels kernels = [] {
+    LaneKernels runnable;
+    if (__builtin_cpu_supports("avx512f")) {
+      runnable.widths.push_back(8);
+      runnable.rollOut.push_back(lanes::RollOut8Avx512);
+    }
+    if (__builtin_cpu_supports("avx")) {
+      runnable.widths.push_back(4);
+      runnable.rollOut.push_back(lanes::RollOut4Avx);
+    }
     return runnable;
   }();
   return kernels;
@@ -266,16 +278,9 @@ const std::vector<LaneKernel>& Kernels() {
 
 }  // namespace
 
-std::span<const int> RolloutBatch::LaneWidths() {
-  static const std::vector<int> widths = [] {
-    std::vector<int> all;
-    for (const LaneKernel& kernel : Kernels()) all.push_back(kernel.lanes);
-    return all;
-  }();
-  return widths;
-}
+std::span<const int> RolloutBatch::LaneWidths() { return Kernels().widths; }
 
-bool RolloutBatch::Vectorisable() const { return !Kernels().empty() && m_allCircles; }
+bool RolloutBatch::Vectorisable() const { return !Kernels().widths.empty() && m_allCircles; }
 
 void RolloutBatch::RunMany(std::span<const Bug0Params> params, std::span<const double> limits,
                            std::span<RolloutOutcome> outcomes, int width,
@@ -289,19 +294,19 @@ void RolloutBatch::RunMany(std::span<const Bug0Params> params, std::span<const d
       outcomes[i] = Run(params[i], limitOf(limits[i]));
     return;
   }
-  const auto chosen = std::find_if(Kernels().begin(), Kernels().end(), [&](const LaneKernel& k) {
-    return width == 0 || k.lanes == width;
-  });
-  ENGINE_ASSERT(chosen != Kernels().end());
-  const LaneKernel& kernel = *chosen;
-  const auto step = static_cast<std::size_t>(kernel.lanes);
+  const std::vector<int>& widths = Kernels().widths;
+  const auto chosen = width == 0 ? widths.begin() : std::find(widths.begin(), widths.end(), width);
+  ENGINE_ASSERT(chosen != widths.end());
+  const int laneCount = *chosen;
+  const LaneKernel rollOut = Kernels().rollOut[static_cast<std::size_t>(chosen - widths.begin())];
+  const auto step = static_cast<std::size_t>(laneCount);
   // Candidates [first, last), a kernel's lanes at a time; reads only what Prepare set up and
   // writes only their outcomes, so two threads can take disjoint ranges.
   const auto roll = [&](std::size_t first, std::size_t last) {
     for (; first < last; first += step) {
       lanes::Candidates candidates;
       candidates.count = static_cast<int>(std::min(step, last - first));
-      for (int lane = 0; lane < kernel.lanes; ++lane) {
+      for (int lane = 0; lane < laneCount; ++lane) {
         const std::size_t i =
             first + static_cast<std::size_t>(std::min(lane, candidates.count - 1));
         candidates.side[lane] = params[i].side;
@@ -310,7 +315,7 @@ void RolloutBatch::RunMany(std::span<const Bug0Params> params, std::span<const d
         candidates.limit[lane] = limits[i];
       }
       lanes::Outcomes lane;
-      kernel.rollOut(*m_lanes, candidates, lane);
+      rollOut(*m_lanes, candidates, lane);
       for (int j = 0; j < candidates.count; ++j) {
         RolloutOutcome& outcome = outcomes[first + static_cast<std::size_t>(j)];
         outcome.final = {lane.x[j], lane.y[j], lane.theta[j]};

@@ -104,6 +104,17 @@ std::optional<std::string> SpeedWarning(const std::vector<double>& xs,
   return std::nullopt;
 }
 
+// How fast the positions xs, ys sampled at ticks of dt from 0 move (planners' forecasts leave
+// out what cannot come near by that speed).
+SampledSpeed SampledSpeedOf(const std::vector<double>& xs, const std::vector<double>& ys,
+                            double dt) {
+  double longest = 0.0;
+  for (std::size_t tick = 1; tick < xs.size(); ++tick) {
+    longest = std::max(longest, std::hypot(xs[tick] - xs[tick - 1], ys[tick] - ys[tick - 1]));
+  }
+  return {dt, static_cast<double>(xs.size() - 1) * dt, longest / dt};
+}
+
 // A waypoint path's speed, m/s: faster is a jump, not a walk.
 constexpr double kMaxWaypointSpeed = 1000.0;
 // A polygon (or a waypoint path) has at most this many points: more is a map, not an obstacle.
@@ -447,10 +458,9 @@ void ReadObstacles(const YAML::Node& list, const MapReader& top, const LoadOptio
     if (auto warning = SpeedWarning(xs, ys, scenario.dt, what, top.File(), PlaceOf(motionNode))) {
       scenario.warnings.push_back(std::move(*warning));
     }
-    scenario.obstacles.push_back({description,
-                                  std::move(shape),
-                                  Trajectory(std::move(x), std::move(y), std::move(theta)),
-                                  {}});
+    Trajectory trajectory(std::move(x), std::move(y), std::move(theta));
+    trajectory.SetSampledSpeed(SampledSpeedOf(xs, ys, scenario.dt));
+    scenario.obstacles.push_back({description, std::move(shape), std::move(trajectory), {}});
   }
 }
 

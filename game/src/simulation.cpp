@@ -51,7 +51,10 @@ Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
     state.poseTime = spec.Reacts() ? NAN : 0.0;
     state.previous = state.pose;
     state.agent = spec.agent;
-    if (spec.Reacts()) state.reacting = FindAgentBehaviour(spec.agent->behaviour);
+    if (spec.Reacts()) {
+      state.reacting = FindAgentBehaviour(spec.agent->behaviour);
+      m_agentsReact = true;
+    }
     def.pose = state.pose;
     // What never moves is a static body: Box2D never revisits it.
     if (!state.motion.Moves() && !state.agent) def.kind = engine::BodyKind::Static;
@@ -137,12 +140,13 @@ void Simulation::PlaceObstacles(double t) {
   const double dt = m_loop.Dt();
   m_registry.Each<ObstacleState>([&](engine::Entity, ObstacleState& obstacle) {
     obstacle.previous = obstacle.pose;
+    // Agents that react stand still to their script (MoveAgents moves them).
     if (!obstacle.motion.Moves()) return;
     const double earlier = t - dt;
     // Most ticks' t - dt is bit for bit the last tick's t: its pose is known.
-    const bool known = !obstacle.reacting && earlier == obstacle.poseTime;
+    const bool known = earlier == obstacle.poseTime;
     obstacle.pose = obstacle.motion.PoseAt(t);
-    obstacle.poseTime = obstacle.reacting ? NAN : t;
+    obstacle.poseTime = t;
     // The velocity an observer would measure over the last tick (a backward difference). At
     // t = 0 a script need not be defined before 0 (loading checks it from 0 on): then the
     // forward difference, and no velocity if that is not defined either.
@@ -271,6 +275,7 @@ void Simulation::Drive(const engine::TickInfo& tick) {
 // Every agent that reacts decides on the state at t, as the robots do: what it sees of the
 // others is where they are now and the velocity they moved with over the last tick.
 void Simulation::DecideAgents(const engine::TickInfo& tick) {
+  if (!m_agentsReact) return;
   std::vector<AgentNeighbour> agents;    // every agent, in scenario order
   std::vector<AgentObstacle> obstacles;  // everything else but the robots
   std::vector<ObstacleState*> deciding;
@@ -288,7 +293,6 @@ void Simulation::DecideAgents(const engine::TickInfo& tick) {
           {&m_world.GetShape(obstacle.body), obstacle.pose, m_world.GetVelocity(obstacle.body)});
     }
   }
-  if (std::none_of(deciding.begin(), deciding.end(), [](auto* agent) { return agent; })) return;
   std::vector<AgentNeighbour> robots;
   for (const engine::Entity entity : m_robots) {
     const RobotState& robot = m_registry.Get<RobotState>(entity);
@@ -494,6 +498,13 @@ engine::Pose2 Simulation::Obstacles::ScriptedPose(std::size_t i, double t) const
   if (obstacle == nullptr) return Robot(i).pose;
   if (obstacle->reacting || t == obstacle->poseTime) return obstacle->pose;
   return obstacle->motion.PoseAt(t);
+}
+
+double Simulation::Obstacles::ScriptedTravel(std::size_t i, double from, double to) const {
+  // ScriptedPose holds what has no script where it is.
+  const ObstacleState* obstacle = State(i);
+  if (obstacle == nullptr || obstacle->reacting) return 0.0;
+  return obstacle->motion.TravelBound(from, to, m_simulation.m_loop.Dt());
 }
 
 engine::Pose2 Simulation::Obstacles::ObservedPose(std::size_t i) const {

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
+#include <optional>
 #include <string>
 
 namespace game {
@@ -37,34 +39,53 @@ std::string WithoutPosition(const std::string& message) {
 }  // namespace
 
 struct Expression::Impl {
+  struct Compiled {
+    double t = 0.0;  // the parser reads t through a pointer to this
+    mu::Parser parser;
+  };
   std::string text;
-  mutable double t = 0.0;  // the parser reads t through a pointer to this
-  mu::Parser parser;
+  std::optional<double> constant;      // the value of an expression that does not read t
+  std::unique_ptr<Compiled> compiled;  // the parser of one that does
 
   explicit Impl(std::string source) : text(std::move(source)) {
     if (const int at = FindAssignment(text); at >= 0) {
       throw ExpressionError(at, "assignment is not allowed in a motion expression");
     }
     try {
-      parser.DefineVar("t", &t);
-      parser.DefineConst("pi", std::numbers::pi);
-      parser.SetExpr(text);
-      parser.Eval();  // muparser compiles lazily: force it so errors surface here
-      if (parser.GetNumResults() != 1) {
-        throw ExpressionError(
-            0, "expected one expression, found " + std::to_string(parser.GetNumResults()));
+      compiled = Compile(text);
+      // Evaluated once, as it is the same each time (no muparser function has a state); its
+      // copies need no parser then.
+      if (compiled->parser.GetUsedVar().empty()) {
+        constant = compiled->parser.Eval();
+        compiled.reset();
       }
     } catch (const mu::Parser::exception_type& error) {
       throw ExpressionError(std::max(0, error.GetPos()), WithoutPosition(error.GetMsg()));
     }
   }
+  // A copy compiles what compiled already.
+  Impl(const Impl& other)
+      : text(other.text), constant(other.constant), compiled(constant ? nullptr : Compile(text)) {}
+
+  static std::unique_ptr<Compiled> Compile(const std::string& text) {
+    auto compiled = std::make_unique<Compiled>();
+    mu::Parser& parser = compiled->parser;
+    parser.DefineVar("t", &compiled->t);
+    parser.DefineConst("pi", std::numbers::pi);
+    parser.SetExpr(text);
+    parser.Eval();  // muparser compiles lazily: force it so errors surface here
+    if (parser.GetNumResults() != 1) {
+      throw ExpressionError(
+          0, "expected one expression, found " + std::to_string(parser.GetNumResults()));
+    }
+    return compiled;
+  }
 };
 
 Expression::Expression(const std::string& text) : m_impl(std::make_unique<Impl>(text)) {}
-Expression::Expression(const Expression& other)
-    : m_impl(std::make_unique<Impl>(other.m_impl->text)) {}
+Expression::Expression(const Expression& other) : m_impl(std::make_unique<Impl>(*other.m_impl)) {}
 Expression& Expression::operator=(const Expression& other) {
-  if (this != &other) m_impl = std::make_unique<Impl>(other.m_impl->text);
+  if (this != &other) m_impl = std::make_unique<Impl>(*other.m_impl);
   return *this;
 }
 Expression::Expression(Expression&&) noexcept = default;
@@ -72,8 +93,9 @@ Expression& Expression::operator=(Expression&&) noexcept = default;
 Expression::~Expression() = default;
 
 double Expression::Evaluate(double t) const {
-  m_impl->t = t;
-  return m_impl->parser.Eval();
+  if (m_impl->constant) return *m_impl->constant;
+  m_impl->compiled->t = t;
+  return m_impl->compiled->parser.Eval();
 }
 
 const std::string& Expression::Text() const { return m_impl->text; }
@@ -105,6 +127,15 @@ engine::Vec2 WaypointPath::At(double t) const {
     t -= wait;
   }
   return point(last);  // rounding at the very end of a cycle
+}
+
+double Trajectory::TravelBound(double from, double to, double dt) const {
+  // Rounded up a little: the times, the steps and the positions all round.
+  const auto bound = [&](double speed) { return speed * (to - from) * (1.0 + 1e-6) + 1e-9; };
+  if (m_path) return bound(m_path->speed);
+  if (!m_x) return 0.0;
+  if (!m_sampled || m_sampled->dt != dt || !(to <= m_sampled->until)) return INFINITY;
+  return bound(m_sampled->speed);
 }
 
 std::string WaypointProblem(const WaypointPath& path) {

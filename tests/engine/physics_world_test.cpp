@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <vector>
 
 namespace {
 
@@ -272,4 +273,51 @@ TEST(PhysicsWorld, NearestPolygonIsMeasuredToItsOutlineWithTheBearingOfItsCloses
   EXPECT_DOUBLE_EQ(hit->bearing, std::atan2(0.5, 1.5));
   query.mode = engine::DistanceMode::Centre;
   EXPECT_DOUBLE_EQ(world.QueryNearest(query)->distance, std::hypot(1.5, 0.5));
+}
+
+// A scripted body far from every robot moves in Box2D only once it can matter: it still
+// begins and ends its contacts on the steps it touches and leaves, wherever it was in between,
+// and a ray meets it where it is, not where Box2D last had it.
+TEST(PhysicsWorld, ScriptedBodiesFarFromRobotsAreFoundWhereverTheyWentMeanwhile) {
+  engine::PhysicsWorld world;
+  const engine::BodyId obstacle = AddObstacle(world, {10.0, 0.0});
+  const engine::BodyId robot = AddRobot(world, {0.0, 0.0});
+  for (const double x : {10.0, 3.0, 50.0, -20.0, -7.0}) {
+    world.SetPose(obstacle, {x, 1.0, 0.0});
+    world.Step(0.03);
+    EXPECT_TRUE(world.Touching(robot).empty()) << x;
+  }
+  world.SetPose(obstacle, {-0.149, 0.0, 0.0});
+  world.Step(0.03);
+  EXPECT_EQ(world.Touching(robot), std::vector<engine::BodyId>{obstacle});
+  ASSERT_EQ(world.StepEvents().size(), 1u);
+  EXPECT_TRUE(world.StepEvents()[0].begin);
+  world.SetPose(obstacle, {0.0, 0.149, 0.0});
+  world.Step(0.03);
+  EXPECT_EQ(world.Touching(robot), std::vector<engine::BodyId>{obstacle});
+  EXPECT_TRUE(world.StepEvents().empty());
+  world.SetPose(obstacle, {4.0, 1.0, 0.0});
+  world.Step(0.03);
+  EXPECT_TRUE(world.Touching(robot).empty());
+  ASSERT_EQ(world.StepEvents().size(), 1u);
+  EXPECT_FALSE(world.StepEvents()[0].begin);
+  // Box2D last has it by the robot 5 m up; back at the origin, a ray along x meets it where
+  // it is now.
+  world.SetPose(robot, {0.0, 5.0, 0.0});
+  world.SetPose(obstacle, {0.1, 5.0, 0.0});
+  world.Step(0.03);
+  ASSERT_EQ(world.Touching(robot), std::vector<engine::BodyId>{obstacle});
+  world.SetPose(robot, {0.0, 0.0, 0.0});
+  world.SetPose(obstacle, {6.0, 0.0, 0.0});
+  engine::RayQuery ray;
+  ray.origin = {0.0, 0.0};
+  ray.direction = {1.0, 0.0};
+  ray.range = 10.0;
+  ray.exclude = robot;
+  const auto hit = world.CastRay(ray);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->body, obstacle);
+  EXPECT_NEAR(hit->distance, 6.0 - kRadius, 1e-12);
+  ray.range = 5.0;
+  EXPECT_FALSE(world.CastRay(ray));
 }

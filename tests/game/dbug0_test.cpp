@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <numbers>
+#include <sstream>
 
 #include "game/planning_threads.h"
 #include "game/scenario.h"
@@ -262,6 +264,25 @@ TEST(Dbug0, ObstaclesBeyondReachAreLeftOutWithoutChangingAnyOutcome) {
   EXPECT_GT(compared, 2000);
 }
 
+// Calls check(input) with what the brain saw on each tick a seed-2 D-Bug0 run of scenario
+// optimised, until a check fails; returns how many there were.
+int ForEachOptimisation(const game::Scenario& scenario,
+                        const std::function<void(const game::BrainInput&)>& check) {
+  std::vector<game::RobotSetup> robots;
+  robots.push_back({scenario.robot, scenario.goal, game::MakeBrain("dbug0", scenario.planner, 2)});
+  game::Simulation simulation(scenario, std::move(robots));
+  const engine::Entity robot = simulation.Robots().front();
+  int optimisations = 0;
+  while (!simulation.Done() && !::testing::Test::HasFatalFailure()) {
+    const game::BrainInput input = simulation.NextBrainInput(robot);
+    simulation.Tick();
+    if (!simulation.Robot(robot).decision.optimised) continue;
+    check(input);
+    ++optimisations;
+  }
+  return optimisations;
+}
+
 // Every optimisation of paper runs (with and without limits, both distance modes): the batch
 // evaluation, which stops losing trials early, decides every DE selection as the reference
 // evaluation of whole rollouts does, and so chooses the same parameters; so does the batch
@@ -272,19 +293,10 @@ TEST(Dbug0, BatchAndReferenceEvaluationDecideEverySelectionOfAPaperRunAlike) {
     for (const char* distance : {"centre", "surface"}) {
       game::Scenario scenario = game::LoadScenario(std::string(DBUGSIM_SOURCE_DIR) + file);
       ASSERT_FALSE(scenario.planner.Set("planner.obstacle_distance", std::string(distance)));
-      std::vector<game::RobotSetup> robots;
-      robots.push_back(
-          {scenario.robot, scenario.goal, game::MakeBrain("dbug0", scenario.planner, 2)});
-      game::Simulation simulation(scenario, std::move(robots));
-      const engine::Entity robot = simulation.Robots().front();
       const game::Dbug0Settings settings = game::Dbug0SettingsFrom(scenario.planner);
       const game::Bug0Config bug0 = game::Bug0ConfigFrom(scenario.planner);
-      int optimisations = 0;
       std::size_t replaced = 0, kept = 0;
-      while (!simulation.Done()) {
-        const game::BrainInput input = simulation.NextBrainInput(robot);
-        simulation.Tick();
-        if (!simulation.Robot(robot).decision.optimised) continue;
+      const int optimisations = ForEachOptimisation(scenario, [&](const game::BrainInput& input) {
         game::Dbug0Problem problem;
         game::BuildProblem(input, settings, bug0.dMin, bug0.obstacleDistance, problem);
         game::Random a(input.tick), b(input.tick), c(input.tick);
@@ -305,13 +317,78 @@ TEST(Dbug0, BatchAndReferenceEvaluationDecideEverySelectionOfAPaperRunAlike) {
         ASSERT_EQ(batch.evaluation.violation, reference.evaluation.violation);
         ASSERT_EQ(batch.population, reference.population);
         for (const auto selection : batchSelections) ++(selection ? replaced : kept);
-        ++optimisations;
-      }
+      });
       EXPECT_GT(optimisations, 10) << file << " " << distance;
       EXPECT_EQ(replaced + kept, static_cast<std::size_t>(optimisations) * 20 * 100);
       EXPECT_GT(replaced, 0u);
       EXPECT_GT(kept, 0u);
     }
+  }
+}
+
+// The paper's scene with copies of its obstacles 5 m to either side and 1.5 m above and below.
+game::Scenario TiledPaperScene() {
+  game::Scenario paper =
+      game::LoadScenario(std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/paper.yaml");
+  std::ostringstream yaml;
+  yaml << "name: tiled\ndt: 0.03\nduration: 15.0\n"
+          "robot: {start: {x: 0.0, y: 0.0, theta: 0.0}, axle_length: 0.15, wheel_radius: 0.024,"
+          " radius: 0.075}\ngoal: {x: 4.0, y: 0.0, tolerance: 0.01}\nobstacles:\n";
+  for (const double dx : {0.0, -5.0, 5.0}) {
+    for (const double dy : {0.0, -1.5, 1.5}) {
+      for (const game::ObstacleSpec& obstacle : paper.obstacles) {
+        yaml << "  - {shape: circle, radius: 0.075, motion: {x: \"" << obstacle.motion.X().Text()
+             << " + " << dx << "\", y: \"" << obstacle.motion.Y().Text() << " + " << dy << "\"}}\n";
+      }
+    }
+  }
+  return game::ParseScenario(yaml.str(), "tiled.yaml");
+}
+
+// Among many obstacles, D-Bug0 forecasts only those that a candidate could sense within d_min
+// or touch over the horizon, given how fast each script moves (or, extrapolated, each
+// observed velocity): every one that Prepare keeps of the whole forecast is in it, and
+// every selection of every optimisation is decided as with the whole forecast.
+TEST(Dbug0, ForecastsOnlyWhatCanComeNearAndDecidesAsWithEveryObstacle) {
+  for (const char* prediction : {"oracle", "constant_velocity"}) {
+    game::Scenario scenario = TiledPaperScene();
+    ASSERT_EQ(scenario.obstacles.size(), 63u);
+    ASSERT_FALSE(scenario.planner.Set("planner.dbug0.prediction", std::string(prediction)));
+    const game::Dbug0Settings settings = game::Dbug0SettingsFrom(scenario.planner);
+    const game::Bug0Config bug0 = game::Bug0ConfigFrom(scenario.planner);
+    std::size_t forecast = 0, whole = 0;
+    const int optimisations = ForEachOptimisation(scenario, [&](const game::BrainInput& input) {
+      game::Dbug0Problem near;
+      game::BuildProblem(input, settings, bug0.dMin, bug0.obstacleDistance, near);
+      game::Dbug0Problem every = near;
+      game::Forecast(*input.obstacles, input.time, input.dt, settings.prediction,
+                     settings.horizonSteps, every.forecast);
+      forecast += near.forecast.shapes.size();
+      whole += every.forecast.shapes.size();
+      game::RolloutBatch nearBatch, everyBatch;
+      nearBatch.Prepare(near.pose, near.model, near.forecast, settings.upper[1]);
+      everyBatch.Prepare(every.pose, every.model, every.forecast, settings.upper[1]);
+      ASSERT_EQ(nearBatch.Kept().size(), everyBatch.Kept().size()) << "tick " << input.tick;
+      const std::size_t n = near.forecast.shapes.size(), e = every.forecast.shapes.size();
+      for (std::size_t i = 0; i < nearBatch.Kept().size(); ++i) {
+        for (int l = 0; l <= settings.horizonSteps; ++l) {
+          ASSERT_EQ(near.forecast.poses[l * n + nearBatch.Kept()[i]],
+                    every.forecast.poses[l * e + everyBatch.Kept()[i]])
+              << prediction << " tick " << input.tick;
+        }
+      }
+      game::Random a(input.tick), b(input.tick);
+      game::DeSelections nearSelections, everySelections;
+      const auto fromNear =
+          game::OptimiseBug0(near, settings, a, game::Dbug0Evaluation::Vector, &nearSelections);
+      const auto fromEvery = game::OptimiseBug0(every, settings, b,
+                                                game::Dbug0Evaluation::Reference, &everySelections);
+      ASSERT_EQ(nearSelections, everySelections) << prediction << " tick " << input.tick;
+      ASSERT_EQ(fromNear.best, fromEvery.best);
+    });
+    EXPECT_GT(optimisations, 10) << prediction;
+    // Most of the 63 are left out: only the paper's own tile is within reach.
+    EXPECT_LT(forecast * 4, whole) << prediction;
   }
 }
 

@@ -138,6 +138,65 @@ TEST(Scenario, ExpressionsMayUsePiAndUsualFunctions) {
   EXPECT_NEAR(s.robot.start.theta, 7 - 2 * std::numbers::pi, 1e-12);  // wrapped on load
 }
 
+// An expression that does not read t is evaluated once, and so are its copies; one that does
+// is evaluated at each t, its copies apart.
+TEST(Scenario, ExpressionsOfNoTimeAreTheirValueAndTheOthersFollowT) {
+  const game::Expression constant("2 * 1.5 + sin(pi / 2)");
+  const game::Expression copy = constant;
+  for (const double t : {0.0, 1.0, -3.5}) {
+    EXPECT_EQ(constant.Evaluate(t), 4.0);
+    EXPECT_EQ(copy.Evaluate(t), 4.0);
+  }
+  const game::Expression timed("0 * t + 2");
+  game::Expression timedCopy("1");
+  timedCopy = timed;
+  EXPECT_EQ(timedCopy.Text(), "0 * t + 2");
+  EXPECT_EQ(timedCopy.Evaluate(5.0), 2.0);
+  const game::Expression linear("0.5 * t");
+  const game::Expression linearCopy = linear;
+  EXPECT_EQ(linear.Evaluate(3.0), 1.5);
+  EXPECT_EQ(linearCopy.Evaluate(-1.0), -0.5);
+  EXPECT_EQ(linear.Evaluate(3.0), 1.5);  // the copy's t is its own
+}
+
+// The bound on how far a script moves comes from its samples on load: x = 0.5 t moves 0.015 m a
+// tick, 0.15 m in 0.3 s; a script at another dt, or past the duration, has none; a waypoint
+// path moves at its speed, a fixed pose not at all.
+TEST(Scenario, ScriptsAreBoundedByHowFastTheirSamplesMove) {
+  const game::Scenario s = game::ParseScenario(
+      "name: b\ndt: 0.03\nduration: 6\nrobot: {start: {x: 0, y: 0, theta: 0}}\n"
+      "goal: {x: 1, y: 0}\nobstacles:\n"
+      "  - {shape: circle, radius: 0.1, motion: {x: 0.5*t, y: 1}}\n"
+      "  - {shape: circle, radius: 0.1, motion: {x: 2*sin(2*t), y: 0.3*t}}\n"
+      "  - {shape: circle, radius: 0.1, motion: {waypoints: [[0, 0], [3, 0]], speed: 2}}\n"
+      "  - {shape: circle, radius: 0.1, pose: {x: 1, y: 1}}\n",
+      "b.yaml");
+  const game::Trajectory& linear = s.obstacles[0].motion;
+  const double travel = linear.TravelBound(1.2, 1.5, 0.03);
+  EXPECT_GE(travel, 0.15);
+  EXPECT_LE(travel, 0.15 * (1 + 2e-6) + 2e-9);
+  EXPECT_EQ(linear.TravelBound(1.2, 1.5, 0.01), INFINITY);
+  EXPECT_EQ(linear.TravelBound(5.8, 6.1, 0.03), INFINITY);
+  EXPECT_LE(s.obstacles[2].motion.TravelBound(1.0, 1.3, 0.03), 0.6 * (1 + 2e-6) + 2e-9);
+  EXPECT_GE(s.obstacles[2].motion.TravelBound(1.0, 1.3, 0.03), 0.6);
+  EXPECT_EQ(s.obstacles[3].motion.TravelBound(1.0, 1.3, 0.03), 0.0);
+  // At every tick and every horizon up to 10 ticks, where the scripts are is within the bound.
+  for (const game::ObstacleSpec& obstacle : {s.obstacles[0], s.obstacles[1]}) {
+    for (int tick = 0; tick + 10 <= 200; ++tick) {
+      const double t = tick * 0.03;
+      for (int l = 1; l <= 10; ++l) {
+        const double bound = obstacle.motion.TravelBound(t, t + l * 0.03, 0.03);
+        EXPECT_LE(engine::Distance(obstacle.motion.At(t), obstacle.motion.At(t + l * 0.03)), bound)
+            << "tick " << tick << " l " << l;
+      }
+    }
+  }
+  // 2 sin(2t) and 0.3 t: at most sqrt(4^2 + 0.3^2) m/s, and about that where it is fastest.
+  const double fastest = std::hypot(4.0, 0.3);
+  EXPECT_LE(s.obstacles[1].motion.TravelBound(0.0, 0.03, 0.03), fastest * 0.03 * (1 + 2e-6));
+  EXPECT_GE(s.obstacles[1].motion.TravelBound(0.0, 0.03, 0.03), 0.999 * fastest * 0.03);
+}
+
 std::string ReadFile(const fs::path& path) {
   std::ifstream in(path);
   std::ostringstream text;

@@ -7,6 +7,7 @@
 // evaluation; x_paper is the paper's 2.1533 s per D-Bug0 run divided by ours.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -133,18 +134,27 @@ game::Scenario TiledPaper(int tiles) {
 }
 
 // A D-Bug0 run's mean cost per tick (sensing, optimisation, physics, contacts) in a world of 7,
-// about 100 and about 1,000 obstacles (target: 1,000 at most 3x 7).
+// about 100 and about 1,000 obstacles (target: 1,000 at most 3x 7); building the run's world
+// (its bodies, its copies of the scripts) is not a tick and is shown apart (set_up_ms).
 void WorldTick(benchmark::State& state) {
   const game::Scenario scenario = TiledPaper(static_cast<int>(state.range(0)));
   std::uint64_t ticks = 0;
+  double setUp = 0.0;  // s, building each run's world (not timed as ticks)
+  std::optional<game::Simulation> simulation;
   for (auto _ : state) {
-    const game::RunResult result = game::RunScenario(scenario, "dbug0", 1);
-    benchmark::DoNotOptimize(result.metrics.pathLength);
-    ticks += result.metrics.ticks;
+    state.PauseTiming();
+    simulation.reset();
+    const auto start = std::chrono::steady_clock::now();
+    simulation.emplace(scenario, game::RobotsOf(scenario, "dbug0", 1));
+    setUp += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    state.ResumeTiming();
+    simulation->Run();
+    ticks += simulation->Metrics(simulation->Robots().front()).ticks;
   }
   state.counters["obstacles"] = static_cast<double>(scenario.obstacles.size());
   state.counters["per_tick"] = benchmark::Counter(
       static_cast<double>(ticks), benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["set_up_ms"] = 1e3 * setUp / static_cast<double>(state.iterations());
 }
 BENCHMARK(WorldTick)->Arg(1)->Arg(14)->Arg(142)->Unit(benchmark::kMillisecond);
 

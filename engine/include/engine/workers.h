@@ -83,13 +83,8 @@ class SpareThread {
     m_posted.store(job);
     m_posted.notify_one();
     Work(job);
-    for (int spins = 0; m_finished.load() != count; ++spins) {
-      if (spins < kSpins) {
-        Pause();
-      } else {
-        std::this_thread::yield();  // the spare thread may be waiting for this core
-      }
-    }
+    // Once spinning is over, yield: the spare thread may be waiting for this core.
+    SpinThen([&] { return m_finished.load() == count; }, [] { std::this_thread::yield(); });
   }
 
  private:
@@ -97,10 +92,18 @@ class SpareThread {
   static constexpr std::uint64_t kClosed = 0;         // job 0: none
   static constexpr int kSpins = 20000;                // about a millisecond of pauses
 
-  static void Pause() {
+  // Until done(): kSpins pauses, then block() each time round.
+  template <class Done, class Block>
+  static void SpinThen(const Done& done, const Block& block) {
+    for (int spins = 0; !done(); ++spins) {
+      if (spins < kSpins) {
 #if defined(__x86_64__) || defined(__i386__)
-    __builtin_ia32_pause();  // spins gently: yields the core's pipeline to its sibling
+        __builtin_ia32_pause();  // spins gently: yields the core's pipeline to its sibling
 #endif
+      } else {
+        block();
+      }
+    }
   }
 
   // Takes and runs indices of job until none is left. A claim is the job and the index in one
@@ -125,14 +128,8 @@ class SpareThread {
   void Serve() {
     std::uint32_t seen = 0;  // the last job looked at; 0 is what m_posted starts at
     for (;;) {
-      std::uint32_t job;
-      for (int spins = 0; (job = m_posted.load()) == seen; ++spins) {
-        if (spins < kSpins) {
-          Pause();
-        } else {
-          m_posted.wait(seen);
-        }
-      }
+      std::uint32_t job = seen;
+      SpinThen([&] { return (job = m_posted.load()) != seen; }, [&] { m_posted.wait(seen); });
       if (job == kStop) return;
       seen = job;
       Work(job);

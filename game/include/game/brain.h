@@ -30,6 +30,9 @@ class ObstacleView {
   virtual const engine::Shape& ShapeOf(std::size_t i) const = 0;
   /// Obstacle i's pose from its script at time t.
   virtual engine::Pose2 ScriptedPose(std::size_t i, double t) const = 0;
+  /// At most how far ScriptedPose(i, t) is from ScriptedPose(i, from) for ticks t from `from`
+  /// to `to`; infinite where nothing bounds it.
+  virtual double ScriptedTravel(std::size_t, double, double) const { return INFINITY; }
   /// Obstacle i's pose, velocity and turn rate as observed on its physics body now.
   virtual engine::Pose2 ObservedPose(std::size_t i) const = 0;
   virtual engine::Vec2 ObservedVelocity(std::size_t i) const = 0;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -39,8 +40,18 @@ struct ObstacleForecast {
   }
 };
 
-/// Fills the forecast of the obstacles in view over `steps` ticks from time.
+/// Where a forecast's reader can be affected by an obstacle: an obstacle of shape s matters only
+/// if at some step it comes within within(s) of centre (infinite: it always may).
+struct ForecastRegion {
+  engine::Vec2 centre;
+  std::function<double(const engine::Shape&)> within;
+};
+
+/// Fills the forecast of the obstacles in view over `steps` ticks from time. Given a region, it
+/// leaves out every obstacle that cannot come within it over those steps, however it moves
+/// within its bound (ObstacleView::ScriptedTravel, or its observed velocity), so that only what
+/// can come near is evaluated; their order is kept.
 void Forecast(const ObstacleView& obstacles, double time, double dt, Prediction prediction,
-              int steps, ObstacleForecast& forecast);
+              int steps, ObstacleForecast& forecast, const ForecastRegion* region = nullptr);
 
 }  // namespace game

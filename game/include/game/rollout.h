@@ -76,6 +76,9 @@ class RolloutBatch {
   /// command.
   static std::vector<double> Reach(const engine::Pose2& start, const RolloutModel& model, int steps,
                                    double maxLinearGain);
+  /// How near the robot's position at a step the centre of a circle of radius must come for it
+  /// to be sensed within d_min (spec 2) or touched (eq. 14), rounded up a little.
+  static double MattersWithin(const RolloutModel& model, double radius);
   /// The obstacles Prepare kept, by their index in the forecast.
   const std::vector<std::size_t>& Kept() const { return m_kept; }
   /// Rollout(start, params, model, forecast) if its collisions stay within limit; otherwise

@@ -152,6 +152,7 @@ class Simulation {
     std::size_t Count() const override;
     const engine::Shape& ShapeOf(std::size_t i) const override;
     engine::Pose2 ScriptedPose(std::size_t i, double t) const override;
+    double ScriptedTravel(std::size_t i, double from, double to) const override;
     engine::Pose2 ObservedPose(std::size_t i) const override;
     engine::Vec2 ObservedVelocity(std::size_t i) const override;
     double ObservedTurnRate(std::size_t i) const override;
@@ -169,6 +170,7 @@ class Simulation {
   std::uint64_t m_tickLimit;
   bool m_endOnCollision = false;
   bool m_hasMap = false;
+  bool m_agentsReact = false;  // some agent decides its own velocity: DecideAgents has work
   std::vector<engine::Entity> m_robots;
   std::vector<engine::Entity> m_obstacles;          // scenario order, then the map
   std::vector<std::unique_ptr<Obstacles>> m_views;  // per robot, in order

@@ -24,7 +24,8 @@ class ExpressionError : public std::runtime_error {
 };
 
 /// A compiled expression of one variable `t` (muparser syntax, plus the constant `pi`).
-/// Each instance owns its own parser, so instances on different threads never share state.
+/// Each instance of one that reads t owns its own parser, so instances on different threads
+/// never share state; one that does not is its value.
 class Expression {
  public:
   /// Compiles text; throws ExpressionError if it does not parse, uses a name other than `t`
@@ -72,6 +73,14 @@ const char* ModeName(WaypointPath::Mode mode);
 std::vector<std::string> ModeNames();
 std::optional<WaypointPath::Mode> ModeNamed(const std::string& name);
 
+/// How fast a script was seen to move where it was sampled on load: at every tick of dt from 0
+/// to until, speed the longest step between two consecutive ticks over dt.
+struct SampledSpeed {
+  double dt = 0.0;
+  double until = 0.0;
+  double speed = INFINITY;
+};
+
 /// Where an obstacle is over time: scripted by x(t), y(t) and optionally a heading theta(t)
 /// (spec 4, Table I), following waypoints, or standing still at a fixed pose.
 class Trajectory {
@@ -104,6 +113,13 @@ class Trajectory {
     return {p.x, p.y, Heading(t)};
   }
 
+  /// Records how fast a scripted path was sampled moving (Scripted() must be true).
+  void SetSampledSpeed(const SampledSpeed& sampled) { m_sampled = sampled; }
+  /// At most how far At(t) is from At(from) for t in [from, to] on ticks of dt (times within a
+  /// few rounding errors of multiples of dt: a script's steps between two ticks are what the
+  /// sampling saw); infinite if that is not known.
+  double TravelBound(double from, double to, double dt) const;
+
   /// The expressions of a scripted path (Scripted() must be true).
   const Expression& X() const { return *m_x; }
   const Expression& Y() const { return *m_y; }
@@ -117,6 +133,7 @@ class Trajectory {
   std::optional<Expression> m_x, m_y, m_theta;
   std::optional<WaypointPath> m_path;
   engine::Pose2 m_fixed;
+  std::optional<SampledSpeed> m_sampled;
 };
 
 }  // namespace game
