@@ -39,7 +39,8 @@ add_executable(dbugsim_tests
   game/waypoints_test.cpp
   planners/straight_planner.cpp
 )
-target_link_libraries(dbugsim_tests PRIVATE game_all GTest::gtest_main PkgConfig::STB ZLIB::ZLIB)
+target_link_libraries(dbugsim_tests PRIVATE game_all GTest::gtest_main PkgConfig::STB ZLIB::ZLIB
+                      muparser::muparser)
 target_compile_definitions(dbugsim_tests PRIVATE
   DBUGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DBUGSIM_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")

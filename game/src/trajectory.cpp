@@ -4,11 +4,13 @@
 #include <muParser.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <numbers>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace game {
 
@@ -36,49 +38,192 @@ std::string WithoutPosition(const std::string& message) {
   return message.substr(0, cut);
 }
 
+// What Run takes of muparser's bytecode (muparser 2.3, ParserBase::ParseCmdCodeBulk): every
+// token but string functions, bulk functions, user operators and assignments (which motion
+// expressions do not have), with functions of up to three arguments or of any number.
+constexpr std::size_t kMaxStack = 16, kMaxProgram = 24;
+bool Runnable(const mu::ParserByteCode& code) {
+  if (code.GetMaxStackSize() + 1 > kMaxStack || code.GetSize() > kMaxProgram) return false;
+  const mu::SToken* token = code.GetBase();
+  for (std::size_t i = 0; i < code.GetSize(); ++i) {
+    const mu::ECmdCode cmd = token[i].Cmd;
+    const bool operation = cmd <= mu::cmLOR || (cmd >= mu::cmIF && cmd <= mu::cmENDIF) ||
+                           (cmd >= mu::cmVAR && cmd <= mu::cmVARMUL) || cmd == mu::cmEND;
+    if (!operation && !(cmd == mu::cmFUNC && token[i].Fun.argc <= 3)) return false;
+  }
+  return true;
+}
+
+// muparser's own evaluation of its bytecode, operation for operation (the same IEEE operations
+// in the same order, its own callbacks), so the same bits; without the parser's object around
+// it, a thousand obstacles' expressions are a thousand short arrays, not a thousand parsers to
+// bring into the cache each tick.
+double Run(const mu::SToken* token, double* stack) {
+  int top = 0;
+  for (; token->Cmd != mu::cmEND; ++token) {
+    switch (token->Cmd) {
+      case mu::cmLE:
+        --top;
+        stack[top] = stack[top] <= stack[top + 1];
+        continue;
+      case mu::cmGE:
+        --top;
+        stack[top] = stack[top] >= stack[top + 1];
+        continue;
+      case mu::cmNEQ:
+        --top;
+        stack[top] = stack[top] != stack[top + 1];
+        continue;
+      case mu::cmEQ:
+        --top;
+        stack[top] = stack[top] == stack[top + 1];
+        continue;
+      case mu::cmLT:
+        --top;
+        stack[top] = stack[top] < stack[top + 1];
+        continue;
+      case mu::cmGT:
+        --top;
+        stack[top] = stack[top] > stack[top + 1];
+        continue;
+      case mu::cmADD:
+        --top;
+        stack[top] += stack[top + 1];
+        continue;
+      case mu::cmSUB:
+        --top;
+        stack[top] -= stack[top + 1];
+        continue;
+      case mu::cmMUL:
+        --top;
+        stack[top] *= stack[top + 1];
+        continue;
+      case mu::cmDIV:
+        --top;
+        stack[top] /= stack[top + 1];
+        continue;
+      case mu::cmPOW:
+        --top;
+        stack[top] = mu::MathImpl<double>::Pow(stack[top], stack[top + 1]);
+        continue;
+      case mu::cmLAND:
+        --top;
+        stack[top] = stack[top] && stack[top + 1];
+        continue;
+      case mu::cmLOR:
+        --top;
+        stack[top] = stack[top] || stack[top + 1];
+        continue;
+      case mu::cmIF:
+        if (stack[top--] == 0) token += token->Oprt.offset;
+        continue;
+      case mu::cmELSE:
+        token += token->Oprt.offset;
+        continue;
+      case mu::cmENDIF:
+        continue;
+      case mu::cmVAR:
+        stack[++top] = *token->Val.ptr;
+        continue;
+      case mu::cmVAL:
+        stack[++top] = token->Val.data2;
+        continue;
+      case mu::cmVARPOW2: {
+        const double x = *token->Val.ptr;
+        stack[++top] = x * x;
+        continue;
+      }
+      case mu::cmVARPOW3: {
+        const double x = *token->Val.ptr;
+        stack[++top] = x * x * x;
+        continue;
+      }
+      case mu::cmVARPOW4: {
+        const double x = *token->Val.ptr;
+        stack[++top] = x * x * x * x;
+        continue;
+      }
+      case mu::cmVARMUL:
+        stack[++top] = *token->Val.ptr * token->Val.data + token->Val.data2;
+        continue;
+      case mu::cmFUNC:
+        switch (token->Fun.argc) {
+          case 0:
+            stack[++top] = token->Fun.cb.call_fun<0>();
+            continue;
+          case 1:
+            stack[top] = token->Fun.cb.call_fun<1>(stack[top]);
+            continue;
+          case 2:
+            top -= 1;
+            stack[top] = token->Fun.cb.call_fun<2>(stack[top], stack[top + 1]);
+            continue;
+          case 3:
+            top -= 2;
+            stack[top] = token->Fun.cb.call_fun<3>(stack[top], stack[top + 1], stack[top + 2]);
+            continue;
+          default:  // any number of arguments, given as minus their count
+            top -= -token->Fun.argc - 1;
+            stack[top] = token->Fun.cb.call_multfun(&stack[top], -token->Fun.argc);
+            continue;
+        }
+      default:
+        continue;  // Runnable admits no other
+    }
+  }
+  return stack[1];  // the one result (muparser's final result index)
+}
+
 }  // namespace
 
+// What Evaluate reads comes first and together: a thousand obstacles' expressions a tick are a
+// few cache lines each, the parser (large, and only for what Run does not take) apart.
 struct Expression::Impl {
-  struct Compiled {
-    double t = 0.0;  // the parser reads t through a pointer to this
-    mu::Parser parser;
-  };
+  mutable double t = 0.0;          // the parser and the program read t through a pointer to this
+  std::optional<double> constant;  // the value of an expression that does not read t
+  mutable std::array<double, kMaxStack> stack;
+  std::size_t size = 0;                         // tokens in program; 0: the parser evaluates it
+  std::array<mu::SToken, kMaxProgram> program;  // the parser's bytecode, for Run
   std::string text;
-  std::optional<double> constant;      // the value of an expression that does not read t
-  std::unique_ptr<Compiled> compiled;  // the parser of one that does
+  std::unique_ptr<mu::Parser> parser;  // of one that reads t
 
   explicit Impl(std::string source) : text(std::move(source)) {
     if (const int at = FindAssignment(text); at >= 0) {
       throw ExpressionError(at, "assignment is not allowed in a motion expression");
     }
     try {
-      compiled = Compile(text);
+      Compile();
       // Evaluated once, as it is the same each time (no muparser function has a state); its
       // copies need no parser then.
-      if (compiled->parser.GetUsedVar().empty()) {
-        constant = compiled->parser.Eval();
-        compiled.reset();
+      if (parser->GetUsedVar().empty()) {
+        constant = parser->Eval();
+        parser.reset();
+        size = 0;
       }
     } catch (const mu::Parser::exception_type& error) {
       throw ExpressionError(std::max(0, error.GetPos()), WithoutPosition(error.GetMsg()));
     }
   }
-  // A copy compiles what compiled already.
-  Impl(const Impl& other)
-      : text(other.text), constant(other.constant), compiled(constant ? nullptr : Compile(text)) {}
+  // A copy compiles what compiled already, reading its own t.
+  Impl(const Impl& other) : constant(other.constant), text(other.text) {
+    if (!constant) Compile();
+  }
+  Impl& operator=(const Impl&) = delete;
 
-  static std::unique_ptr<Compiled> Compile(const std::string& text) {
-    auto compiled = std::make_unique<Compiled>();
-    mu::Parser& parser = compiled->parser;
-    parser.DefineVar("t", &compiled->t);
-    parser.DefineConst("pi", std::numbers::pi);
-    parser.SetExpr(text);
-    parser.Eval();  // muparser compiles lazily: force it so errors surface here
-    if (parser.GetNumResults() != 1) {
+  void Compile() {
+    parser = std::make_unique<mu::Parser>();
+    parser->DefineVar("t", &t);
+    parser->DefineConst("pi", std::numbers::pi);
+    parser->SetExpr(text);
+    parser->Eval();  // muparser compiles lazily: force it so errors surface here
+    if (parser->GetNumResults() != 1) {
       throw ExpressionError(
-          0, "expected one expression, found " + std::to_string(parser.GetNumResults()));
+          0, "expected one expression, found " + std::to_string(parser->GetNumResults()));
     }
-    return compiled;
+    if (const mu::ParserByteCode& code = parser->GetByteCode(); Runnable(code)) {
+      std::copy(code.GetBase(), code.GetBase() + code.GetSize(), program.begin());
+      size = code.GetSize();
+    }
   }
 };
 
@@ -93,9 +238,10 @@ Expression& Expression::operator=(Expression&&) noexcept = default;
 Expression::~Expression() = default;
 
 double Expression::Evaluate(double t) const {
-  if (m_impl->constant) return *m_impl->constant;
-  m_impl->compiled->t = t;
-  return m_impl->compiled->parser.Eval();
+  const Impl& impl = *m_impl;
+  if (impl.constant) return *impl.constant;
+  impl.t = t;
+  return impl.size == 0 ? impl.parser->Eval() : Run(impl.program.data(), impl.stack.data());
 }
 
 const std::string& Expression::Text() const { return m_impl->text; }

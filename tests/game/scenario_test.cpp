@@ -3,7 +3,9 @@
 #include "game/scenario.h"
 
 #include <gtest/gtest.h>
+#include <muParser.h>
 
+#include <bit>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -157,6 +159,72 @@ TEST(Scenario, ExpressionsOfNoTimeAreTheirValueAndTheOthersFollowT) {
   EXPECT_EQ(linear.Evaluate(3.0), 1.5);
   EXPECT_EQ(linearCopy.Evaluate(-1.0), -0.5);
   EXPECT_EQ(linear.Evaluate(3.0), 1.5);  // the copy's t is its own
+}
+
+// Expressions are evaluated from muparser's bytecode by our own loop: to the bit what muparser's
+// evaluation gives, for every expression of the scenarios and one of each kind of operation
+// (and one too deep for the loop, which muparser evaluates), at ticks and between them.
+TEST(Scenario, ExpressionsEvaluateAsMuparserDoesToTheBit) {
+  std::vector<std::string> texts = {
+      "t",
+      "3*t + 1",
+      "t^2",
+      "t^3 - t",
+      "t^4",
+      "t^0.5",
+      "2^t",
+      "-t",
+      "-(t - 1)*2",
+      "t/3",
+      "t < 1 ? 5 : 2*t",
+      "t <= 1",
+      "t >= 2",
+      "t != 3",
+      "t == 0",
+      "t > 1 && t < 3",
+      "t < 1 || t > 4",
+      "t < 1 ? 0 : t < 2 ? sin(t) : t < 3 ? cos(t) : -1",
+      "sqrt(abs(t)) + exp(-t) + ln(1 + abs(t)) + log10(2 + t^2) + log2(3 + abs(t))",
+      "tan(t / 7) + asin(sin(t)) + acos(cos(t)) + atan(t) + sinh(t / 5) + cosh(t / 5)",
+      "tanh(t) + asinh(t) + acosh(1 + t^2) + atanh(t / 30) + sign(t - 1) + rint(t)",
+      "min(t, 2, 3*t) + max(1, t) + sum(t, 1, 2) + avg(t, 4)",
+      "pi * t + _e",
+      "0.1*sin(t/2) + 1.5",
+      "2.0 + 2.0*sin(2*t) + -35",
+      "1 + 2 * (3 - t) / (4 + t*t)"};
+  std::string deep = "t";
+  for (int i = 0; i < 40; ++i) deep = "(1 + t * " + deep + ")";
+  texts.push_back(deep);
+  for (const auto& entry : fs::directory_iterator(std::string(DBUGSIM_SOURCE_DIR) + "/scenarios")) {
+    if (entry.path().extension() != ".yaml") continue;
+    for (const game::ObstacleSpec& obstacle : game::LoadScenario(entry.path().string()).obstacles) {
+      if (!obstacle.motion.Scripted()) continue;
+      texts.push_back(obstacle.motion.X().Text());
+      texts.push_back(obstacle.motion.Y().Text());
+      if (obstacle.motion.Theta()) texts.push_back(obstacle.motion.Theta()->Text());
+    }
+  }
+  ASSERT_GT(texts.size(), 40u);
+  for (const std::string& text : texts) {
+    const game::Expression expression(text);
+    const game::Expression copy = expression;
+    double t = 0.0;
+    mu::Parser parser;
+    parser.DefineVar("t", &t);
+    parser.DefineConst("pi", std::numbers::pi);
+    parser.SetExpr(text);
+    for (int i = -200; i <= 700; ++i) {
+      for (const double at : {i * 0.03, i * 0.03 + 0.0123}) {
+        t = at;
+        const double expected = parser.Eval();
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(expression.Evaluate(at)),
+                  std::bit_cast<std::uint64_t>(expected))
+            << text << " at t = " << at;
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(copy.Evaluate(at)),
+                  std::bit_cast<std::uint64_t>(expected));
+      }
+    }
+  }
 }
 
 // The bound on how far a script moves comes from its samples on load: x = 0.5 t moves 0.015 m a
