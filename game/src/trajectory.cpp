@@ -40,18 +40,24 @@ std::string WithoutPosition(const std::string& message) {
 
 // What Run takes of muparser's bytecode (muparser 2.3, ParserBase::ParseCmdCodeBulk): every
 // token but string functions, bulk functions, user operators and assignments (which motion
-// expressions do not have), with functions of up to three arguments or of any number.
+// expressions do not have), with functions of up to three arguments or of any number, but not
+// both a function of any number and a branch (muparser checks at each evaluation that its
+// arguments are there, which only a branch can upset).
 constexpr std::size_t kMaxStack = 16, kMaxProgram = 24;
 bool Runnable(const mu::ParserByteCode& code) {
-  if (code.GetMaxStackSize() + 1 > kMaxStack || code.GetSize() > kMaxProgram) return false;
+  // Twice the depth muparser counts, as its own buffer has room to spare too.
+  if (2 * code.GetMaxStackSize() + 1 > kMaxStack || code.GetSize() > kMaxProgram) return false;
   const mu::SToken* token = code.GetBase();
+  bool branches = false, anyCount = false;
   for (std::size_t i = 0; i < code.GetSize(); ++i) {
     const mu::ECmdCode cmd = token[i].Cmd;
+    branches = branches || cmd == mu::cmIF;
+    anyCount = anyCount || (cmd == mu::cmFUNC && token[i].Fun.argc < 0);
     const bool operation = cmd <= mu::cmLOR || (cmd >= mu::cmIF && cmd <= mu::cmENDIF) ||
                            (cmd >= mu::cmVAR && cmd <= mu::cmVARMUL) || cmd == mu::cmEND;
     if (!operation && !(cmd == mu::cmFUNC && token[i].Fun.argc <= 3)) return false;
   }
-  return true;
+  return !(branches && anyCount);
 }
 
 // muparser's own evaluation of its bytecode, operation for operation (the same IEEE operations

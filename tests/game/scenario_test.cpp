@@ -191,7 +191,9 @@ TEST(Scenario, ExpressionsEvaluateAsMuparserDoesToTheBit) {
       "pi * t + _e",
       "0.1*sin(t/2) + 1.5",
       "2.0 + 2.0*sin(2*t) + -35",
-      "1 + 2 * (3 - t) / (4 + t*t)"};
+      "1 + 2 * (3 - t) / (4 + t*t)",
+      "t < 2 ? sum(t, 1, 2) : min(t, 3)",
+      "sum(t < 1 ? 1 : 2, t, 3)"};
   std::string deep = "t";
   for (int i = 0; i < 40; ++i) deep = "(1 + t * " + deep + ")";
   texts.push_back(deep);
