@@ -42,9 +42,11 @@ std::string WithoutPosition(const std::string& message) {
 // token but string functions, bulk functions, user operators and assignments (which motion
 // expressions do not have), with functions of up to three arguments or of any number, but not
 // both a function of any number and a branch (muparser checks at each evaluation that its
-// arguments are there, which only a branch can upset).
+// arguments are there, which only a branch can upset). Its variables must all be t and its
+// functions hold no data of the parser's, so that the program alone is the expression.
 constexpr std::size_t kMaxStack = 16, kMaxProgram = 24;
-bool Runnable(const mu::ParserByteCode& code) {
+bool ReadsVariable(mu::ECmdCode cmd) { return cmd >= mu::cmVARPOW2 && cmd <= mu::cmVARMUL; }
+bool Runnable(const mu::ParserByteCode& code, const double* t) {
   // Twice the depth muparser counts, as its own buffer has room to spare too.
   if (2 * code.GetMaxStackSize() + 1 > kMaxStack || code.GetSize() > kMaxProgram) return false;
   const mu::SToken* token = code.GetBase();
@@ -52,10 +54,13 @@ bool Runnable(const mu::ParserByteCode& code) {
   for (std::size_t i = 0; i < code.GetSize(); ++i) {
     const mu::ECmdCode cmd = token[i].Cmd;
     branches = branches || cmd == mu::cmIF;
-    anyCount = anyCount || (cmd == mu::cmFUNC && token[i].Fun.argc < 0);
+    const bool function =
+        cmd == mu::cmFUNC && token[i].Fun.argc <= 3 && token[i].Fun.cb._pUserData == nullptr;
+    anyCount = anyCount || (function && token[i].Fun.argc < 0);
+    if ((cmd == mu::cmVAR || ReadsVariable(cmd)) && token[i].Val.ptr != t) return false;
     const bool operation = cmd <= mu::cmLOR || (cmd >= mu::cmIF && cmd <= mu::cmENDIF) ||
                            (cmd >= mu::cmVAR && cmd <= mu::cmVARMUL) || cmd == mu::cmEND;
-    if (!operation && !(cmd == mu::cmFUNC && token[i].Fun.argc <= 3)) return false;
+    if (!operation && !function) return false;
   }
   return !(branches && anyCount);
 }
@@ -184,6 +189,8 @@ double Run(const mu::SToken* token, double* stack) {
 
 // What Evaluate reads comes first and together: a thousand obstacles' expressions a tick are a
 // few cache lines each, the parser (large, and only for what Run does not take) apart.
+// What Evaluate reads comes first and together: a thousand obstacles' expressions a tick are a
+// few cache lines each. Only an expression that Run does not take keeps its parser.
 struct Expression::Impl {
   mutable double t = 0.0;          // the parser and the program read t through a pointer to this
   std::optional<double> constant;  // the value of an expression that does not read t
@@ -191,7 +198,7 @@ struct Expression::Impl {
   std::size_t size = 0;                         // tokens in program; 0: the parser evaluates it
   std::array<mu::SToken, kMaxProgram> program;  // the parser's bytecode, for Run
   std::string text;
-  std::unique_ptr<mu::Parser> parser;  // of one that reads t
+  std::unique_ptr<mu::Parser> parser;  // of one that reads t and Run does not take
 
   explicit Impl(std::string source) : text(std::move(source)) {
     if (const int at = FindAssignment(text); at >= 0) {
@@ -199,20 +206,27 @@ struct Expression::Impl {
     }
     try {
       Compile();
-      // Evaluated once, as it is the same each time (no muparser function has a state); its
-      // copies need no parser then.
+      // Evaluated once, as it is the same each time (no muparser function has a state).
       if (parser->GetUsedVar().empty()) {
         constant = parser->Eval();
-        parser.reset();
         size = 0;
       }
+      if (constant || size > 0) parser.reset();
     } catch (const mu::Parser::exception_type& error) {
       throw ExpressionError(std::max(0, error.GetPos()), WithoutPosition(error.GetMsg()));
     }
   }
-  // A copy compiles what compiled already, reading its own t.
-  Impl(const Impl& other) : constant(other.constant), text(other.text) {
-    if (!constant) Compile();
+  // A copy reads its own t: the program, pointed at it, or a parser compiled again.
+  Impl(const Impl& other) : constant(other.constant), size(other.size), text(other.text) {
+    if (constant) return;
+    if (size == 0) {
+      Compile();
+      return;
+    }
+    std::copy(other.program.begin(), other.program.begin() + size, program.begin());
+    for (std::size_t i = 0; i < size; ++i) {
+      if (program[i].Cmd == mu::cmVAR || ReadsVariable(program[i].Cmd)) program[i].Val.ptr = &t;
+    }
   }
   Impl& operator=(const Impl&) = delete;
 
@@ -226,7 +240,7 @@ struct Expression::Impl {
       throw ExpressionError(
           0, "expected one expression, found " + std::to_string(parser->GetNumResults()));
     }
-    if (const mu::ParserByteCode& code = parser->GetByteCode(); Runnable(code)) {
+    if (const mu::ParserByteCode& code = parser->GetByteCode(); Runnable(code, &t)) {
       std::copy(code.GetBase(), code.GetBase() + code.GetSize(), program.begin());
       size = code.GetSize();
     }
