@@ -86,33 +86,37 @@ Expression ReadExpression(const MapReader& reader, const YAML::Node& value, cons
   }
 }
 
+// How far positions xs, ys sampled at consecutive ticks move from each tick to the next.
+std::vector<double> StepsOf(const std::vector<double>& xs, const std::vector<double>& ys) {
+  std::vector<double> steps;
+  for (std::size_t tick = 1; tick < xs.size(); ++tick) {
+    steps.push_back(std::hypot(xs[tick] - xs[tick - 1], ys[tick] - ys[tick - 1]));
+  }
+  return steps;
+}
+
 // A warning for the first tick on which an obstacle moves faster than kSuspiciousSpeed.
-std::optional<std::string> SpeedWarning(const std::vector<double>& xs,
-                                        const std::vector<double>& ys, double dt,
+std::optional<std::string> SpeedWarning(const std::vector<double>& steps, double dt,
                                         const std::string& what, const std::string& file,
                                         Place place) {
-  for (std::size_t tick = 1; tick < xs.size(); ++tick) {
-    const double step = std::hypot(xs[tick] - xs[tick - 1], ys[tick] - ys[tick - 1]);
+  for (std::size_t i = 0; i < steps.size(); ++i) {
+    const double step = steps[i];
     if (step / dt <= kSuspiciousSpeed) continue;
     std::ostringstream problem;
     problem << "warning: " << what << " moves " << step
-            << " m between t = " << static_cast<double>(tick - 1) * dt
-            << " s and t = " << static_cast<double>(tick) * dt << " s (" << step / dt
+            << " m between t = " << static_cast<double>(i) * dt
+            << " s and t = " << static_cast<double>(i + 1) * dt << " s (" << step / dt
             << " m/s, faster than " << kSuspiciousSpeed << " m/s: a jump in its motion?)";
     return InputError(file, place.line, place.column, problem.str()).what();
   }
   return std::nullopt;
 }
 
-// How fast the positions xs, ys sampled at ticks of dt from 0 move (planners' forecasts leave
-// out what cannot come near by that speed).
-SampledSpeed SampledSpeedOf(const std::vector<double>& xs, const std::vector<double>& ys,
-                            double dt) {
-  double longest = 0.0;
-  for (std::size_t tick = 1; tick < xs.size(); ++tick) {
-    longest = std::max(longest, std::hypot(xs[tick] - xs[tick - 1], ys[tick] - ys[tick - 1]));
-  }
-  return {dt, static_cast<double>(xs.size() - 1) * dt, longest / dt};
+// How fast a script sampled at ticks of dt from 0 moves, given its steps (planners' forecasts
+// leave out what cannot come near by that speed).
+SampledSpeed SampledSpeedOf(const std::vector<double>& steps, double dt) {
+  const double longest = steps.empty() ? 0.0 : *std::max_element(steps.begin(), steps.end());
+  return {dt, static_cast<double>(steps.size()) * dt, longest / dt};
 }
 
 // A waypoint path's speed, m/s: faster is a jump, not a walk.
@@ -455,11 +459,12 @@ void ReadObstacles(const YAML::Node& list, const MapReader& top, const LoadOptio
     if (const YAML::Node value = motion.Optional("theta"); value.IsDefined()) {
       theta = ReadExpression(motion, value, "theta", scenario, ticks, thetas);
     }
-    if (auto warning = SpeedWarning(xs, ys, scenario.dt, what, top.File(), PlaceOf(motionNode))) {
+    const std::vector<double> steps = StepsOf(xs, ys);
+    if (auto warning = SpeedWarning(steps, scenario.dt, what, top.File(), PlaceOf(motionNode))) {
       scenario.warnings.push_back(std::move(*warning));
     }
     Trajectory trajectory(std::move(x), std::move(y), std::move(theta));
-    trajectory.SetSampledSpeed(SampledSpeedOf(xs, ys, scenario.dt));
+    trajectory.SetSampledSpeed(SampledSpeedOf(steps, scenario.dt));
     scenario.obstacles.push_back({description, std::move(shape), std::move(trajectory), {}});
   }
 }
