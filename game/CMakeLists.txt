@@ -1,29 +1,30 @@
 # The robot side: kinematics, sensing, brains, scenarios, metrics, the CLI and the editor.
 add_library(game STATIC
-  src/agents.cpp
-  src/benchmark.cpp
-  src/experiment.cpp
-  src/generator.cpp
-  src/intervals.cpp
-  src/kinematics.cpp
-  src/map_file.cpp
-  src/mcap_export.cpp
-  src/metrics.cpp
-  src/orca.cpp
-  src/planner.cpp
-  src/planner_settings.cpp
-  src/prediction.cpp
-  src/planning_threads.cpp
-  src/reference_paths.cpp
-  src/recorder.cpp
-  src/scenario.cpp
-  src/scenario_writer.cpp
-  src/scene_view.cpp
-  src/settings.cpp
-  src/simulation.cpp
-  src/suite.cpp
-  src/trajectory.cpp
-  src/work_budget.cpp
+  src/agents/agents.cpp
+  src/core/planning_threads.cpp
+  src/core/previous_implementation.cpp
+  src/core/settings.cpp
+  src/eval/benchmark.cpp
+  src/eval/confidence_intervals.cpp
+  src/eval/experiment.cpp
+  src/eval/suite.cpp
+  src/generators/generator.cpp
+  src/io/mcap_export.cpp
+  src/io/recorder.cpp
+  src/planners/planner.cpp
+  src/planners/planner_settings.cpp
+  src/render/scene_figures.cpp
+  src/robot/kinematics.cpp
+  src/robot/orca_solver.cpp
+  src/robot/prediction.cpp
+  src/scenario/map_file.cpp
+  src/scenario/scenario.cpp
+  src/scenario/scenario_writer.cpp
+  src/world/expression.cpp
+  src/world/metrics.cpp
+  src/world/simulation.cpp
+  src/world/trajectory.cpp
+  src/world/work_budget.cpp
 )
 target_include_directories(game PUBLIC include PRIVATE src)
 target_link_libraries(game PUBLIC engine Eigen3::Eigen Threads::Threads
@@ -34,28 +35,29 @@ target_compile_definitions(game PRIVATE DBUGSIM_VERSION="${PROJECT_VERSION}")
 # IEEE results are unchanged.
 target_compile_options(game PRIVATE -fno-math-errno)
 
-# The planners. Each registers itself (game/planner.h): adding one is its own .h/.cpp pair and
+# The planners. Each registers itself (game/planners/planner.h): adding one is its own .h/.cpp pair and
 # one line here.
 add_library(game_planners STATIC
-  src/bug0.cpp
-  src/dbug0.cpp
-  src/dwa.cpp
-  src/mppi.cpp
-  src/orca_planner.cpp
-  src/rollout.cpp
-  src/rollout_lanes_avx.cpp
-  src/rollout_lanes_avx512.cpp
+  src/planners/bug0.cpp
+  src/planners/dbug0/dbug0.cpp
+  src/planners/dwa.cpp
+  src/planners/mppi.cpp
+  src/planners/orca.cpp
+  src/planners/dbug0/rollout.cpp
+  src/planners/dbug0/rollout_lanes_avx.cpp
+  src/planners/dbug0/rollout_lanes_avx512.cpp
 )
 target_link_libraries(game_planners PUBLIC game)
+target_include_directories(game_planners PRIVATE src)
 target_compile_options(game_planners PRIVATE -fno-math-errno)
 # D-Bug0's SIMD lanes: each instruction set only where rollout.cpp finds it at run time, and no
 # fused multiply-adds, which would round differently from the scalar rollout (rollout_lanes.h).
-set_source_files_properties(src/rollout_lanes_avx.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(src/planners/dbug0/rollout_lanes_avx.cpp PROPERTIES COMPILE_OPTIONS
                             "-mavx;-ffp-contract=off")
-set_source_files_properties(src/rollout_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(src/planners/dbug0/rollout_lanes_avx512.cpp PROPERTIES COMPILE_OPTIONS
                             "-mavx512f;-ffp-contract=off")
 
-# The scene generators (`dbugsim generate`). Each registers itself (game/generator.h): adding
+# The scene generators (`dbugsim generate`). Each registers itself (game/generators/generator.h): adding
 # one is its own file and one line here.
 add_library(game_generators STATIC
   src/generators/corridor.cpp
@@ -64,7 +66,7 @@ add_library(game_generators STATIC
   src/generators/random_field.cpp
 )
 target_link_libraries(game_generators PUBLIC game)
-# The agents' behaviours (game/agents.h). Each registers itself: adding one is its own file and
+# The agents' behaviours (game/agents/agents.h). Each registers itself: adding one is its own file and
 # one line here.
 add_library(game_agents STATIC
   src/agents/linear.cpp

@@ -1,4 +1,4 @@
-# The paper's test scenario (spec 4): the robot crosses from (0, 0) to (4, 0) among seven
+# The paper's test scenario (method §4): the robot crosses from (0, 0) to (4, 0) among seven
 # moving obstacles of its own size, with the motions of Table I written as printed.
 name: paper
 dt: 0.03
@@ -22,10 +22,10 @@ obstacles:
   - {shape: circle, radius: 0.075, motion: {x: "2.0 + 2.0*cos(2*t)", y: "-0.5"}}
 
 planner:
-  d_min: 0.2                  # spec 2
-  obstacle_distance: centre   # d_obs centre to centre (spec 2, our reading)
-  bug0: {g1: 0.5, g2: 5.0}    # middle of the D-Bug0 box (spec 2, our reading)
-  dbug0:                      # spec 3
+  d_min: 0.2                  # method §2
+  obstacle_distance: centre   # d_obs centre to centre (method §2, our reading)
+  bug0: {g1: 0.5, g2: 5.0}    # middle of the D-Bug0 box (method §2, our reading)
+  dbug0:                      # method §3
     population: 20            # NP
     generations: 100          # G_max
     F: 0.5

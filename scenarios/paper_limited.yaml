@@ -1,4 +1,4 @@
-# The paper's test scenario (spec 4) with a robot that has limits, as a real one does: the
+# The paper's test scenario (method §4) with a robot that has limits, as a real one does: the
 # paper's robot accelerates without bound and, 4 m from the goal, starts at 2 m/s with wheels at
 # 83 rad/s. Here it is held to 0.5 m/s, 3 rad/s, 1 m/s^2 and wheels at 25 rad/s (0.6 m/s).
 name: paper_limited
@@ -24,10 +24,10 @@ obstacles:
   - {shape: circle, radius: 0.075, motion: {x: "2.0 + 2.0*cos(2*t)", y: "-0.5"}}
 
 planner:
-  d_min: 0.2                  # spec 2
-  obstacle_distance: centre   # d_obs centre to centre (spec 2, our reading)
-  bug0: {g1: 0.5, g2: 5.0}    # middle of the D-Bug0 box (spec 2, our reading)
-  dbug0:                      # spec 3
+  d_min: 0.2                  # method §2
+  obstacle_distance: centre   # d_obs centre to centre (method §2, our reading)
+  bug0: {g1: 0.5, g2: 5.0}    # middle of the D-Bug0 box (method §2, our reading)
+  dbug0:                      # method §3
     population: 20            # NP
     generations: 100          # G_max
     F: 0.5

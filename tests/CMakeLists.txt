@@ -14,29 +14,29 @@ add_executable(dbugsim_tests
   engine/registry_test.cpp
   engine/workers_test.cpp
   engine/tick_loop_test.cpp
-  game/agents_test.cpp
-  game/benchmark_test.cpp
-  game/bug0_test.cpp
-  game/dbug0_test.cpp
-  game/differential_evolution_test.cpp
-  game/dwa_test.cpp
-  game/experiment_test.cpp
-  game/generator_test.cpp
-  game/intervals_test.cpp
-  game/kinematics_test.cpp
-  game/lidar_test.cpp
-  game/limits_test.cpp
-  game/map_file_test.cpp
-  game/mppi_test.cpp
-  game/orca_test.cpp
-  game/recorder_test.cpp
-  game/robots_test.cpp
-  game/scenario_test.cpp
-  game/scenario_writer_test.cpp
-  game/scene_view_test.cpp
-  game/simulation_test.cpp
-  game/test_planner_test.cpp
-  game/waypoints_test.cpp
+  game/agents/agents_test.cpp
+  game/eval/benchmark_test.cpp
+  game/eval/confidence_intervals_test.cpp
+  game/eval/experiment_test.cpp
+  game/generators/generator_test.cpp
+  game/io/recorder_test.cpp
+  game/planners/bug0_test.cpp
+  game/planners/dbug0_test.cpp
+  game/planners/differential_evolution_test.cpp
+  game/planners/dwa_test.cpp
+  game/planners/mppi_test.cpp
+  game/planners/test_planner_test.cpp
+  game/render/scene_figures_test.cpp
+  game/robot/kinematics_test.cpp
+  game/robot/limits_test.cpp
+  game/robot/orca_solver_test.cpp
+  game/scenario/map_file_test.cpp
+  game/scenario/scenario_test.cpp
+  game/scenario/scenario_writer_test.cpp
+  game/world/lidar_test.cpp
+  game/world/robots_test.cpp
+  game/world/simulation_test.cpp
+  game/world/waypoints_test.cpp
   planners/straight_planner.cpp
 )
 target_link_libraries(dbugsim_tests PRIVATE game_all GTest::gtest_main PkgConfig::STB ZLIB::ZLIB
@@ -44,6 +44,7 @@ target_link_libraries(dbugsim_tests PRIVATE game_all GTest::gtest_main PkgConfig
 target_compile_definitions(dbugsim_tests PRIVATE
   DBUGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DBUGSIM_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
+target_include_directories(dbugsim_tests PRIVATE game)
 gtest_discover_tests(dbugsim_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # dbugsim with a planner of the test tree's own, to show a planner is one file and a line here.

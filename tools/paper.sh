@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The main job: set up, build, and run the paper's experiment headless (spec 5): 30 seeded
+# The main job: set up, build, and run the paper's experiment headless (method §5): 30 seeded
 # runs each of D-Bug0, Bug0+ and Bug0- on the paper's scenario. Tables go to stdout;
 # runs.csv and summary.json to out/paper/.
 set -euo pipefail

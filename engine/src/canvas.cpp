@@ -239,12 +239,4 @@ void GifWriter::Finish() {
   impl.file.Commit();
 }
 
-void WriteGif(const std::filesystem::path& path, std::span<const Image> frames,
-              double frameSeconds) {
-  if (frames.empty()) throw OutputError(path.string() + ": no frames to write");
-  GifWriter writer(path, frames[0].width, frames[0].height, frameSeconds);
-  for (const Image& frame : frames) writer.Add(frame);
-  writer.Finish();
-}
-
 }  // namespace engine

@@ -19,7 +19,7 @@
 #include "engine/file_output.h"
 #include "engine/input_error.h"
 #include "engine/workers.h"
-#include "game/planner.h"
+#include "game/planners/planner.h"
 #include "progress.h"
 #include "usage_error.h"
 

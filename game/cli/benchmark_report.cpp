@@ -14,8 +14,8 @@
 #include "engine/file_output.h"
 #include "engine/input_error.h"
 #include "engine/workers.h"
-#include "game/intervals.h"
-#include "game/scene_view.h"
+#include "game/eval/confidence_intervals.h"
+#include "game/render/scene_figures.h"
 
 namespace cli {
 

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "game/benchmark.h"
+#include "game/eval/benchmark.h"
 #include "overrides.h"
 
 namespace cli {

@@ -7,9 +7,9 @@
 
 #include "engine/file_output.h"
 #include "engine/input_error.h"
-#include "game/benchmark.h"
-#include "game/experiment.h"
-#include "game/planner.h"
+#include "game/eval/benchmark.h"
+#include "game/eval/experiment.h"
+#include "game/planners/planner.h"
 #include "progress.h"
 #include "report.h"
 #include "usage_error.h"

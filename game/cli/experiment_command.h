@@ -1,5 +1,5 @@
 // `dbugsim experiment`: every planner many times on one scenario, or on each of many, in
-// parallel (spec 5).
+// parallel (method §5).
 #pragma once
 
 #include <CLI/CLI.hpp>

@@ -8,8 +8,8 @@
 
 #include "engine/decimal.h"
 #include "engine/file_output.h"
-#include "game/generator.h"
-#include "game/scenario.h"
+#include "game/generators/generator.h"
+#include "game/scenario/scenario.h"
 #include "overrides.h"
 #include "usage_error.h"
 

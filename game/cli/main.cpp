@@ -16,7 +16,7 @@
 #include "engine/input_error.h"
 #include "engine/printable.h"
 #include "experiment_command.h"
-#include "game/reference_paths.h"
+#include "game/core/previous_implementation.h"
 #include "generate_command.h"
 #include "replay_command.h"
 #include "run_command.h"
@@ -83,11 +83,11 @@ int main(int argc, char** argv) {
                "reference implementation of the D-Bug0 planner."};
   app.require_subcommand(1);
   app.add_flag_callback(
-      "--reference-paths", [] { game::UseReferencePaths(true); },
+      "--previous-implementation", [] { game::UsePreviousImplementation(true); },
       "Run the hot paths as they were before they were made fast (D-Bug0: one whole scalar "
       "rollout per candidate, no SIMD lanes): the same results, slower; for measuring against "
       "(before the command: "
-      "dbugsim --reference-paths run ...)");
+      "dbugsim --previous-implementation run ...)");
   app.footer("Exit status: 0 on success, 2 for bad input or usage.\n");
 
   cli::RunOptions run;

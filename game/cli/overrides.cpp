@@ -8,8 +8,8 @@
 #include <variant>
 
 #include "engine/input_error.h"
-#include "game/planner.h"
-#include "game/work_budget.h"
+#include "game/planners/planner.h"
+#include "game/world/work_budget.h"
 #include "usage_error.h"
 
 namespace cli {
@@ -90,7 +90,7 @@ namespace {
 game::Scenario WithOverrides(game::Scenario scenario, const SettingOverrides& overrides) {
   ApplyOverrides(overrides, scenario.planner);
   if (const auto problem = game::OracleProblem(scenario, scenario.planner)) {
-    throw UsageError("--set", *problem);
+    throw UsageError("--set", problem->message);
   }
   for (const auto& warning : scenario.warnings) std::cerr << warning << "\n";
   return scenario;

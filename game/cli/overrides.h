@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "game/scenario.h"
-#include "game/settings.h"
+#include "game/core/settings.h"
+#include "game/scenario/scenario.h"
 
 namespace cli {
 

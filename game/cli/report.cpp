@@ -12,8 +12,8 @@
 #include "engine/csv.h"
 #include "engine/decimal.h"
 #include "engine/printable.h"
-#include "game/intervals.h"
-#include "game/planner.h"
+#include "game/eval/confidence_intervals.h"
+#include "game/planners/planner.h"
 
 namespace cli {
 

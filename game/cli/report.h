@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "game/experiment.h"
-#include "game/simulation.h"
+#include "game/eval/experiment.h"
+#include "game/world/simulation.h"
 
 namespace cli {
 

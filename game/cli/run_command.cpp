@@ -5,11 +5,11 @@
 #include <thread>
 
 #include "engine/recording.h"
-#include "game/mcap_export.h"
-#include "game/planner.h"
-#include "game/planning_threads.h"
-#include "game/recorder.h"
-#include "game/simulation.h"
+#include "game/core/planning_threads.h"
+#include "game/io/mcap_export.h"
+#include "game/io/recorder.h"
+#include "game/planners/planner.h"
+#include "game/world/simulation.h"
 #include "progress.h"
 #include "report.h"
 
@@ -69,7 +69,7 @@ int Run(const RunOptions& options) {
   if (options.recordMcap) {
     rows.header = game::MakeRecordingHeader(scenario, options.planner, seed);
   }
-  // One run alone: its planner may take a second core (game/planning_threads.h).
+  // One run alone: its planner may take a second core (game/core/planning_threads.h).
   game::SetPlanningThreads(static_cast<int>(std::thread::hardware_concurrency()));
   Progress progress("run", scenario.TickLimit());
   const game::RunResult result = game::RunScenario(

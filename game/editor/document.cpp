@@ -1,7 +1,7 @@
 // The editor's document and its history.
 #include "document.h"
 
-#include "game/planner.h"
+#include "game/planners/planner.h"
 
 namespace editor {
 

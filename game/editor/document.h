@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "game/scenario.h"
+#include "game/scenario/scenario.h"
 
 namespace editor {
 

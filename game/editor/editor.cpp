@@ -11,9 +11,9 @@
 
 #include "engine/file_output.h"
 #include "engine/input_error.h"
-#include "game/recorder.h"
-#include "game/scenario_writer.h"
-#include "game/scene_view.h"
+#include "game/io/recorder.h"
+#include "game/render/scene_figures.h"
+#include "game/scenario/scenario_writer.h"
 #include "imgui_helpers.h"
 
 namespace editor {

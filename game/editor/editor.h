@@ -13,7 +13,7 @@
 
 #include "document.h"
 #include "engine/window.h"
-#include "game/scenario.h"
+#include "game/scenario/scenario.h"
 #include "playback.h"
 
 namespace editor {

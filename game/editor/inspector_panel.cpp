@@ -8,7 +8,7 @@
 #include <numbers>
 
 #include "editor.h"
-#include "game/planner.h"
+#include "game/planners/planner.h"
 #include "imgui_helpers.h"
 
 namespace editor {
@@ -471,7 +471,7 @@ void Editor::DrawInspector() {
   // gains one extrapolates instead, as loading it would.
   if (const auto problem = game::OracleProblem(next.scenario, next.scenario.planner)) {
     if (game::HasUnscriptedMotion(m_document.Scenario())) {
-      m_settingProblem = *problem;
+      m_settingProblem = problem->message;
       return;
     }
     game::ObservedPredictionWhereUnscripted(next.scenario);

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "engine/recording.h"
-#include "game/planner.h"
-#include "game/scene_view.h"
-#include "game/simulation.h"
+#include "game/planners/planner.h"
+#include "game/render/scene_figures.h"
+#include "game/world/simulation.h"
 
 namespace editor {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "editor.h"
-#include "game/planner.h"
+#include "game/planners/planner.h"
 #include "imgui_helpers.h"
 
 namespace editor {

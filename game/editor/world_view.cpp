@@ -7,8 +7,8 @@
 #include <cstdio>
 
 #include "editor.h"
-#include "game/brain.h"
-#include "game/scene_view.h"
+#include "game/render/scene_figures.h"
+#include "game/robot/brain.h"
 #include "imgui_helpers.h"
 
 namespace editor {

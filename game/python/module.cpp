@@ -11,12 +11,12 @@
 #include <optional>
 
 #include "engine/input_error.h"
-#include "game/experiment.h"
-#include "game/planner.h"
-#include "game/recorder.h"
-#include "game/scenario.h"
-#include "game/scenario_writer.h"
-#include "game/simulation.h"
+#include "game/eval/experiment.h"
+#include "game/io/recorder.h"
+#include "game/planners/planner.h"
+#include "game/scenario/scenario.h"
+#include "game/scenario/scenario_writer.h"
+#include "game/world/simulation.h"
 #include "overrides.h"
 #include "report.h"
 #include "usage_error.h"
@@ -66,7 +66,7 @@ cli::SettingOverrides Overrides(const py::dict& settings) {
 game::Scenario WithSettings(game::Scenario scenario, const py::dict& settings) {
   cli::ApplyOverrides(Overrides(settings), scenario.planner);
   if (const auto problem = game::OracleProblem(scenario, scenario.planner)) {
-    throw cli::UsageError("settings", *problem);
+    throw cli::UsageError("settings", problem->message);
   }
   return scenario;
 }

@@ -35,7 +35,7 @@ TEST(Cli, RunJsonIsOneObjectWithTheDocumentedKeys) {
                    json["path_length_m"].get<double>() / json["arrival_time_s"].get<double>());
 }
 
-// spec 5: the two Bug0 rows of the paper. Bug0+ (left) lands near the 4.2359 m row and
+// method §5: the two Bug0 rows of the paper. Bug0+ (left) lands near the 4.2359 m row and
 // Bug0- (right) near the 4.6004 m row; the paper's captions disagree on which is which.
 TEST(Cli, PaperBug0RunsReachTheGoalCollideAndMatchThePaperWithinThreePercent) {
   for (const auto& [planner, paperLength] : {std::pair{"bug0+", 4.2359}, {"bug0-", 4.6004}}) {
@@ -365,9 +365,9 @@ TEST(Cli, ExperimentsRunEverySceneOfAFolderAsRunDoes) {
   const std::string scenes = scratch / "scenes";
   ASSERT_EQ(Dbugsim("generate circle_crossing --count 3 --seed 4 --out '" + scenes + "'").status,
             0);
-  const Outcome experiment = Dbugsim("experiment '" + scenes +
-                                     "' --runs 2 --planners orca,dbug0 --jobs 2 --out '" +
-                                     (scratch / "out") + "'");
+  const Outcome experiment =
+      Dbugsim("experiment '" + scenes + "' --runs 2 --planners orca,dbug0 --jobs 2 --out '" +
+              (scratch / "out") + "'");
   ASSERT_EQ(experiment.status, 0) << experiment.err;
   EXPECT_NE(experiment.out.find("### Comparison (mean ± std. over runs, 3 scenes)"),
             std::string::npos)
@@ -437,7 +437,7 @@ TEST(Cli, TwoRobotsRunRecordVerifyAndDraw) {
   EXPECT_TRUE(fs::exists(fs::path(scratch / "two.png")));
 }
 
-// spec 6: the claims a faithful implementation reproduces, on the paper's 30 runs.
+// method §6: the claims a faithful implementation reproduces, on the paper's 30 runs.
 TEST(Cli, PaperExperimentReproducesTheClaimsOfTheAuthors) {
   const fs::path out = fs::temp_directory_path() / ("dbugsim_paper_" + std::to_string(::getpid()));
   const Outcome run =
@@ -446,7 +446,7 @@ TEST(Cli, PaperExperimentReproducesTheClaimsOfTheAuthors) {
   const auto planners = nlohmann::json::parse(Slurp(out / "summary.json"))["planners"];
   const auto& dbug0 = planners["dbug0"];
   EXPECT_EQ(dbug0["reached"], 30);
-  EXPECT_EQ(dbug0["collision_free_at_ticks"], 30);  // claim 1, counted at the ticks (spec 4)
+  EXPECT_EQ(dbug0["collision_free_at_ticks"], 30);  // claim 1, counted at the ticks (method §4)
   for (const char* bug0 : {"bug0+", "bug0-"}) {
     EXPECT_EQ(planners[bug0]["collision_free_at_ticks"], 0) << bug0;  // claim 2
     EXPECT_EQ(planners[bug0]["collision_free"], 0) << bug0;

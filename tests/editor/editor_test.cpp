@@ -10,9 +10,9 @@
 #include <numbers>
 
 #include "engine/recording.h"
-#include "game/recorder.h"
-#include "game/scenario_writer.h"
-#include "game/simulation.h"
+#include "game/io/recorder.h"
+#include "game/scenario/scenario_writer.h"
+#include "game/world/simulation.h"
 #include "script.h"
 
 namespace {

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "engine/input_error.h"
-#include "game/benchmark.h"
+#include "game/eval/benchmark.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

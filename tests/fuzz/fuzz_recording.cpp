@@ -8,7 +8,7 @@
 
 #include "engine/input_error.h"
 #include "engine/recording.h"
-#include "game/recorder.h"
+#include "game/io/recorder.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const engine::RecordingRead read = engine::ParseRecording(std::span(data, size), "fuzz.rec");

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "engine/input_error.h"
-#include "game/scenario.h"
+#include "game/scenario/scenario.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {

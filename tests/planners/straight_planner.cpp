@@ -7,14 +7,19 @@
 #include <memory>
 
 #include "engine/math.h"
-#include "game/planner.h"
-#include "game/settings.h"
+#include "game/core/settings_table.h"
+#include "game/planners/planner.h"
 
 namespace {
 
-[[maybe_unused]] const bool kSettingsRegistered = game::RegisterSettingsBlock(
-    {"planner.straight",
-     {game::RealSetting("speed", 0.3, 0.0, 10.0, "forward speed, m/s", "straight-speed")}});
+struct StraightSettings {
+  double speed = 0.3;  ///< m/s
+};
+
+const game::SettingsTable<StraightSettings> kSettings(
+    "planner.straight",
+    {game::bind::Real<StraightSettings>("speed", &StraightSettings::speed, 0.0, 10.0,
+                                        "forward speed, m/s", "straight-speed")});
 
 // omega = 2 e_theta, v = speed |cos e_theta|: a heading controller and nothing else.
 class StraightBrain final : public game::Brain {
@@ -40,7 +45,7 @@ class StraightBrain final : public game::Brain {
     .settingsBlocks = {"planner.straight"},
     .values = {{"heading_error_rad", engine::FieldType::F64, "goal bearing minus heading", {}}},
     .make = [](const game::PlannerContext& context) -> std::unique_ptr<game::Brain> {
-      return std::make_unique<StraightBrain>(context.settings.Real("planner.straight.speed"));
+      return std::make_unique<StraightBrain>(kSettings.Read(context.settings).speed);
     },
 });
 

@@ -90,7 +90,7 @@ def test_a_damaged_recording_is_refused(tmp_path):
 
 def test_a_python_driven_robot_moves_as_worked_out_by_hand():
     # The paper's robot starts at (0, 0) facing x with no limits; dt = 0.03 s, explicit Euler
-    # (spec 1): (0.5, 0) for a tick moves it 0.015 m along x; then (0, 1) turns it 0.03 rad.
+    # (method §1): (0.5, 0) for a tick moves it 0.015 m along x; then (0, 1) turns it 0.03 rad.
     env = dbugsim.Env(dbugsim.load_scenario(PAPER))
     obs, info = env.reset()
     assert obs["pose"] == (0.0, 0.0, 0.0) and obs["time"] == 0.0 and info["tick"] == 0

@@ -7,9 +7,9 @@
 #include <memory>
 #include <string>
 
-#include "game/planner.h"
-#include "game/scenario.h"
-#include "game/simulation.h"
+#include "game/planners/planner.h"
+#include "game/scenario/scenario.h"
+#include "game/world/simulation.h"
 
 namespace {
 

@@ -3,11 +3,11 @@ same run, with their ratio (run by tools/benchmark.sh, from the repository's top
 
   1. a whole D-Bug0 paper run, and one optimisation at its busiest tick: dbug0_benchmark's
      PaperRun/dbug0 against PaperRun/dbug0_reference, and the busiest tick's vector (SIMD lanes)
-     against reference (--reference-paths: one whole scalar rollout per candidate); each also
+     against reference (--previous-implementation: one whole scalar rollout per candidate); each also
      with a second thread taking part of every generation, as `dbugsim run` does;
   4. `dbugsim run` of the Bug0+ paper scenario as a whole process, against the same binary with
      the drawing library (and so SDL) loaded at start, as the CLI linked it before;
-  5. the paper experiment's 90 runs (30 x 3 planners) on 2 cores, against --reference-paths with
+  5. the paper experiment's 90 runs (30 x 3 planners) on 2 cores, against --previous-implementation with
      the drawing library loaded at start.
   3. a D-Bug0 tick (a run's mean: sensing, optimisation, physics, contacts) in worlds of 7, 98
      and 994 obstacles at the paper's local density (dbug0_benchmark's WorldTick), against 7;
@@ -65,7 +65,7 @@ def main():
         def experiment(reference):
             out = os.path.join(scratch, "experiment")
             shutil.rmtree(out, ignore_errors=True)
-            return [f"{BUILD}/dbugsim"] + (["--reference-paths"] if reference else []) + [
+            return [f"{BUILD}/dbugsim"] + (["--previous-implementation"] if reference else []) + [
                 "experiment", "scenarios/paper.yaml", "--jobs", "2", "--out", out]
         experiment_now = statistics.median(wall(experiment(False), current, 1) for _ in range(3))
         experiment_before = statistics.median(

@@ -1,8 +1,8 @@
 // D-Bug0's cost on the paper scenario: one optimisation at its busiest tick and whole runs of
 // D-Bug0, each by the current path (a generation at a time through RolloutBatch, in SIMD lanes)
-// and by the previous one (--reference-paths: one whole rollout per candidate), and the busiest
-// tick by RolloutBatch one candidate at a time too, the current path with a second thread
-// (game/planning_threads.h; real time), and whole runs of Bug0 (the baseline measured in the
+// and by the previous one (--previous-implementation: one whole rollout per candidate), and the
+// busiest tick by RolloutBatch one candidate at a time too, the current path with a second thread
+// (game/core/planning_threads.h; real time), and whole runs of Bug0 (the baseline measured in the
 // same process). Counters: per_eval is the time per DE candidate
 // evaluation; x_paper is the paper's 2.1533 s per D-Bug0 run divided by ours.
 #include <benchmark/benchmark.h>
@@ -12,16 +12,16 @@
 #include <sstream>
 #include <string>
 
-#include "game/dbug0.h"
-#include "game/planning_threads.h"
-#include "game/reference_paths.h"
-#include "game/scenario.h"
-#include "game/simulation.h"
+#include "game/core/planning_threads.h"
+#include "game/core/previous_implementation.h"
+#include "game/planners/dbug0.h"
+#include "game/scenario/scenario.h"
+#include "game/world/simulation.h"
 
 namespace {
 
 const std::string kPaper = std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/paper.yaml";
-constexpr double kPaperRunSeconds = 2.1533;  // spec 5, Table II mean execution time
+constexpr double kPaperRunSeconds = 2.1533;  // method §5, Table II mean execution time
 
 // The optimisation problem of the tick, in a seed-1 D-Bug0 run, whose robot has the most
 // obstacles within 0.5 m while D-Bug0 optimises (ties: the earliest).
@@ -83,7 +83,7 @@ BENCHMARK_CAPTURE(Dbug0OptimisationAtBusiestTick, reference, game::Dbug0Evaluati
 
 void PaperRun(benchmark::State& state, const char* planner, bool reference, int threads) {
   const game::Scenario scenario = game::LoadScenario(kPaper);
-  game::UseReferencePaths(reference);
+  game::UsePreviousImplementation(reference);
   game::SetPlanningThreads(threads);
   std::uint64_t optimisations = 0;
   std::uint64_t evaluations = 0;
@@ -104,7 +104,7 @@ void PaperRun(benchmark::State& state, const char* planner, bool reference, int 
     state.counters["x_paper"] =
         benchmark::Counter(kPaperRunSeconds * state.iterations(), benchmark::Counter::kIsRate);
   }
-  game::UseReferencePaths(false);
+  game::UsePreviousImplementation(false);
   game::SetPlanningThreads(1);
 }
 // A world of tiles: the paper's scene, its seven obstacles shifted by whole tiles of 5 m x

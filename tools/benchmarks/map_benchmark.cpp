@@ -14,7 +14,7 @@
 #include <string>
 
 #include "engine/geometry.h"
-#include "game/map_file.h"
+#include "game/scenario/map_file.h"
 
 namespace {
 

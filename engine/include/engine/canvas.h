@@ -111,8 +111,4 @@ class GifWriter {
   std::unique_ptr<Impl> m_impl;
 };
 
-/// Writes frames of equal size as a looping GIF animation, frameSeconds apart, atomically.
-void WriteGif(const std::filesystem::path& path, std::span<const Image> frames,
-              double frameSeconds);
-
 }  // namespace engine

@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <vector>
 
-#include "game/agents.h"
-#include "game/orca.h"
+#include "game/agents/agents.h"
+#include "game/robot/orca_solver.h"
 
 namespace game {
 namespace {

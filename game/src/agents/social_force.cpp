@@ -6,7 +6,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "game/agents.h"
+#include "game/agents/agents.h"
 
 namespace game {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "engine/decimal.h"
 #include "engine/math.h"
-#include "game/generator.h"
+#include "game/generators/generator.h"
 
 namespace game {
 namespace {

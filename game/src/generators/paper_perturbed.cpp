@@ -1,11 +1,11 @@
-// `paper_perturbed`: the paper's scenario (spec 4, Table I) with each obstacle's amplitude and
+// `paper_perturbed`: the paper's scenario (method §4, Table I) with each obstacle's amplitude and
 // phase drawn anew: amplitude a (1 + u f) and phase u' f 2 pi, u and u' uniform in [-1, 1],
 // one pair per obstacle, so a circling obstacle still circles. f = 0 is the paper's scene.
 #include <numbers>
 #include <sstream>
 
 #include "engine/decimal.h"
-#include "game/generator.h"
+#include "game/generators/generator.h"
 
 namespace game {
 namespace {

@@ -10,8 +10,8 @@
 
 #include "engine/decimal.h"
 #include "engine/geometry.h"
-#include "game/generator.h"
-#include "game/scenario.h"
+#include "game/generators/generator.h"
+#include "game/scenario/scenario.h"
 
 namespace game {
 namespace {

@@ -1,0 +1,94 @@
+// Pedestrians (`agents:`): discs that walk from their start to each of their goals in turn at a
+// preferred speed and decide their own velocity every tick by a behaviour (ORCA, social force,
+// or none). To the robots they are moving obstacles like any other. A behaviour registers
+// itself next to its code (RegisterAgentBehaviour) with its parameters as a settings table.
+#pragma once
+
+#include <functional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/geometry.h"
+#include "engine/math.h"
+#include "game/core/settings.h"
+
+namespace game {
+
+/// One agent as the scenario describes it.
+struct AgentSpec {
+  engine::Vec2 start;
+  std::vector<engine::Vec2> goals;  ///< at least one, visited in turn
+  bool loop = false;                ///< after the last goal, back to the start and round again
+  double radius = 0.3;              ///< m
+  double preferredSpeed = 1.0;      ///< m/s
+  std::string behaviour;            ///< a registered behaviour's name
+  bool seesRobot = true;       ///< false: robots are not there for it (CrowdNav's invisible robot)
+  ParameterValues parameters;  ///< the behaviour's table
+
+  friend bool operator==(const AgentSpec&, const AgentSpec&) = default;
+};
+
+/// A disc an agent reacts to: another agent, or a robot if the agent sees robots.
+struct AgentNeighbour {
+  engine::Vec2 position;
+  engine::Vec2 velocity;
+  double radius = 0.0;
+  bool reacts = true;  ///< it avoids the agent in turn (another reactive agent, a robot)
+};
+
+/// Something the agent keeps off that is not a disc that walks: a scripted obstacle or the map.
+struct AgentObstacle {
+  const engine::Shape* shape = nullptr;
+  engine::Pose2 pose;
+  engine::Vec2 velocity;  ///< of its origin over the last tick
+};
+
+/// What an agent knows when it decides its velocity for the coming tick.
+struct AgentInput {
+  const AgentSpec* spec = nullptr;
+  engine::Vec2 position;
+  engine::Vec2 velocity;  ///< its velocity over the last tick (zero at the start)
+  engine::Vec2 goal;      ///< the goal it walks to now
+  double dt = 0.0;
+  std::span<const AgentNeighbour> neighbours;
+  std::span<const AgentObstacle> obstacles;
+};
+
+/// The velocity an agent wants: toward the goal at the preferred speed, or at the speed that
+/// would reach it in a second when that is less (so it settles on the goal instead of
+/// overshooting it), as CrowdNav's ORCA humans do.
+engine::Vec2 PreferredVelocity(const AgentInput& input);
+
+/// One behaviour.
+struct AgentBehaviourDescriptor {
+  std::string name;
+  std::string summary;  ///< one line for the README and the editor
+  std::vector<SettingSpec> parameters;
+  /// The velocity over the coming tick; empty for a behaviour that does not react: it walks
+  /// the straight lines between its goals at its preferred speed, a script that `prediction:
+  /// oracle` can foresee.
+  std::function<engine::Vec2(const AgentInput&)> velocity = {};
+};
+
+/// Adds a behaviour (at static initialisation, in its own file). Returns true so it can
+/// initialise a static. Two behaviours with one name are a programming error.
+bool RegisterAgentBehaviour(AgentBehaviourDescriptor descriptor);
+
+/// The registered behaviours' names, sorted.
+std::vector<std::string> AgentBehaviourNames();
+
+/// The behaviour of that name, or nullptr.
+const AgentBehaviourDescriptor* FindAgentBehaviour(std::string_view name);
+
+/// True if the agent decides its own velocity (its behaviour has one).
+bool AgentReacts(const AgentSpec& agent);
+
+/// An agent counts as at a goal once its centre is within its radius of it (CrowdNav's test);
+/// it then walks on to the next goal, if it has one.
+inline bool AtGoal(engine::Vec2 position, engine::Vec2 goal, double radius) {
+  return engine::Distance(position, goal) < radius;
+}
+
+}  // namespace game

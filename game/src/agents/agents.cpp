@@ -1,0 +1,43 @@
+// The registry of agent behaviours and what they share.
+#include "game/agents/agents.h"
+
+#include <algorithm>
+
+#include "game/core/named_registry.h"
+
+namespace game {
+
+namespace {
+
+NamedRegistry<AgentBehaviourDescriptor>& Registry() {
+  static NamedRegistry<AgentBehaviourDescriptor> registry("agent behaviour");
+  return registry;
+}
+
+}  // namespace
+
+engine::Vec2 PreferredVelocity(const AgentInput& input) {
+  const engine::Vec2 toGoal = input.goal - input.position;
+  const double distance = engine::Length(toGoal);
+  if (distance == 0.0) return {};
+  const double speed = std::min(input.spec->preferredSpeed, distance);
+  return (speed / distance) * toGoal;
+}
+
+bool RegisterAgentBehaviour(AgentBehaviourDescriptor descriptor) {
+  Registry().Add(std::move(descriptor));
+  return true;
+}
+
+std::vector<std::string> AgentBehaviourNames() { return Registry().Names(); }
+
+const AgentBehaviourDescriptor* FindAgentBehaviour(std::string_view name) {
+  return Registry().Find(name);
+}
+
+bool AgentReacts(const AgentSpec& agent) {
+  const AgentBehaviourDescriptor* behaviour = FindAgentBehaviour(agent.behaviour);
+  return behaviour != nullptr && static_cast<bool>(behaviour->velocity);
+}
+
+}  // namespace game

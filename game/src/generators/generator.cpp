@@ -1,0 +1,90 @@
+// The registry of scene generators and what they share.
+#include "game/generators/generator.h"
+
+#include <stdexcept>
+
+#include "engine/decimal.h"
+#include "engine/geometry.h"
+#include "game/core/named_registry.h"
+#include "game/scenario/scenario.h"
+
+namespace game {
+
+namespace {
+
+NamedRegistry<GeneratorDescriptor>& Registry() {
+  static NamedRegistry<GeneratorDescriptor> registry("generator");
+  return registry;
+}
+
+}  // namespace
+
+bool RegisterGenerator(GeneratorDescriptor descriptor) {
+  Registry().Add(std::move(descriptor));
+  return true;
+}
+
+std::vector<std::string> GeneratorNames() { return Registry().Names(); }
+
+const GeneratorDescriptor& GeneratorOf(std::string_view name) {
+  if (const GeneratorDescriptor* descriptor = Registry().Find(name)) return *descriptor;
+  throw std::invalid_argument("unknown generator '" + std::string(name) + "'");
+}
+
+std::uint64_t SceneSeed(std::uint64_t seed, int index) {
+  // SplitMix64 (Steele, Lea and Flood 2014) of the seed stepped index + 1 times.
+  std::uint64_t z = seed + (static_cast<std::uint64_t>(index) + 1) * 0x9E3779B97F4A7C15ULL;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  return z ^ (z >> 31);
+}
+
+namespace {
+
+// The scene must load and its robot must start clear of every obstacle: what every family
+// promises. A scene that breaks it is a bug in the family, reported as such.
+void CheckScene(const std::string& text, const std::string& path, const std::string& family) {
+  Scenario scenario;
+  try {
+    scenario = ParseScenario(text, path);
+  } catch (const std::exception& error) {
+    throw std::logic_error("generator " + family +
+                           " made a scene that does not load (a bug): " + error.what());
+  }
+  for (std::size_t k = 0; k < scenario.obstacles.size(); ++k) {
+    const auto& obstacle = scenario.obstacles[k];
+    if (engine::ShapeDistance(scenario.robot.start.Position(), scenario.robot.radius,
+                              obstacle.shape, obstacle.motion.PoseAt(0.0),
+                              engine::DistanceMode::Surface) < 0.0) {
+      throw std::logic_error("generator " + family + " made " + path +
+                             " with the robot's start inside obstacle " + std::to_string(k + 1) +
+                             " (a bug)");
+    }
+  }
+}
+
+}  // namespace
+
+std::string GenerateScene(const GeneratorDescriptor& family, const ParameterValues& parameters,
+                          std::uint64_t seed, int index, int count, const std::string& path) {
+  Random random(SceneSeed(seed, index));
+  const std::string text = "# dbugsim generate " + family.name + " --seed " + std::to_string(seed) +
+                           ": scene " + std::to_string(index + 1) + " of " + std::to_string(count) +
+                           ", " + parameters.Describe() + "\n" +
+                           family.make(parameters, random, index);
+  CheckScene(text, path, family.name);
+  return text;
+}
+
+std::string LimitedRobotScene(const std::string& name, double duration, engine::Vec2 start,
+                              engine::Vec2 goal) {
+  using engine::ShortestDecimal;
+  return "name: " + name + "\ndt: 0.03\nduration: " + ShortestDecimal(duration) +
+         "\nrobot:\n  start: {x: " + ShortestDecimal(start.x) + ", y: " + ShortestDecimal(start.y) +
+         ", theta: 0.0}\n  limits: {v_max: 0.8, omega_max: 3.0, accel_max: 1.5, alpha_max: 10.0}\n"
+         "goal: {x: " +
+         ShortestDecimal(goal.x) + ", y: " + ShortestDecimal(goal.y) +
+         ", tolerance: 0.05}\nobstacles:\n";
+}
+
+}  // namespace game

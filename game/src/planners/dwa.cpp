@@ -1,0 +1,280 @@
+// The Dynamic Window Approach (Fox, Burgard and Thrun 1997).
+#include "game/planners/dwa.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "game/planners/planner.h"
+#include "game/planners/shared_settings.h"
+
+namespace game {
+
+namespace {
+
+using D = DwaSettings;
+const SettingsTable<D> kSettings(
+    "planner.dwa",
+    {bind::Integer<D>("v_samples", &D::vSamples, 1, 1000, "samples of the window along v"),
+     bind::Integer<D>("omega_samples", &D::omegaSamples, 1, 1000,
+                      "samples of the window along omega"),
+     bind::Real<D>("sim_time", &D::simTime, 0.0, 60.0, "length of each simulated arc, s", "", true),
+     bind::Real<D>("heading_weight", &D::headingWeight, 0.0, 1e6,
+                   "weight of the heading to the goal (alpha)"),
+     bind::Real<D>("clearance_weight", &D::clearanceWeight, 0.0, 1e6,
+                   "weight of the clearance (beta)"),
+     bind::Real<D>("velocity_weight", &D::velocityWeight, 0.0, 1e6, "weight of the speed (gamma)"),
+     bind::Real<D>("clearance_cap", &D::clearanceCap, 1e-6, 1e6,
+                   "clearance beyond this, m, scores as this (Fox et al.'s dist)"),
+     bind::Choice<D, bool>("smoothing", &D::smoothing, {{"off", false}, {"on", true}},
+                           "smooth the scores over the grid (Fox et al.'s sigma)"),
+     bind::PredictionOf<D>(&D::prediction),
+     bind::FallbackLimit<D>("v_max", &D::fallback, &RobotLimits::vMax, "v, m/s"),
+     bind::FallbackLimit<D>("omega_max", &D::fallback, &RobotLimits::omegaMax, "omega, rad/s"),
+     bind::FallbackLimit<D>("accel_max", &D::fallback, &RobotLimits::accelMax,
+                            "the acceleration, m/s^2"),
+     bind::FallbackLimit<D>("alpha_max", &D::fallback, &RobotLimits::alphaMax,
+                            "the angular acceleration, rad/s^2")});
+
+int ArcSteps(double simTime, double dt) {
+  return std::max(1, static_cast<int>(std::ceil(simTime / dt - 1e-9)));
+}
+
+WorkEstimate DwaWork(const PlannerSettings& settings, double dt) {
+  const DwaSettings d = DwaSettingsFrom(settings);
+  const int steps = ArcSteps(d.simTime, dt);
+  return {static_cast<double>(d.vSamples) * d.omegaSamples * steps,
+          "planner.dwa: v_samples " + std::to_string(d.vSamples) + " x omega_samples " +
+              std::to_string(d.omegaSamples) + " x " + std::to_string(steps) + " arc steps",
+          "lower v_samples, omega_samples or sim_time"};
+}
+
+[[maybe_unused]] const bool kRegistered = RegisterPlanner({
+    .variants = {{"dwa",
+                  "the Dynamic Window Approach (Fox, Burgard and Thrun 1997): the best-scored "
+                  "safe arc of the velocities reachable within one tick",
+                  {}}},
+    .settingsBlocks = {"planner.dwa"},
+    .values = {{"v_chosen", engine::FieldType::F64, "chosen v, m/s", {}},
+               {"omega_chosen", engine::FieldType::F64, "chosen omega, rad/s", {}},
+               {"best_score", engine::FieldType::F64, "score of the chosen arc", {}},
+               {"admissible", engine::FieldType::I64, "arcs that were admissible", {}}},
+    .make = [](const PlannerContext& context) -> std::unique_ptr<Brain> {
+      return std::make_unique<DwaBrain>(DwaSettingsFrom(context.settings));
+    },
+    .work = DwaWork,
+});
+
+// The i-th of n evenly spaced values from low to high (low alone when n is 1).
+double Sample(double low, double high, int i, int n) {
+  return n == 1 ? low : low + (high - low) * static_cast<double>(i) / (n - 1);
+}
+
+}  // namespace
+
+DwaSettings DwaSettingsFrom(const PlannerSettings& settings) { return kSettings.Read(settings); }
+
+DynamicWindow WindowOf(const Twist& current, const RobotLimits& limits, double dt) {
+  DynamicWindow window;
+  window.vLow = std::max(0.0, current.v - limits.accelMax * dt);
+  window.vHigh = std::min(limits.vMax, current.v + limits.accelMax * dt);
+  window.omegaLow = std::max(-limits.omegaMax, current.omega - limits.alphaMax * dt);
+  window.omegaHigh = std::min(limits.omegaMax, current.omega + limits.alphaMax * dt);
+  // A twist outside the limits (they may have changed) has the nearest reachable one.
+  window.vLow = std::min(window.vLow, window.vHigh);
+  window.omegaLow = std::min(window.omegaLow, window.omegaHigh);
+  return window;
+}
+
+DwaPlan PlanDwa(const BrainInput& input, const DwaSettings& settings,
+                const ObstacleForecast& forecast, bool keepPaths) {
+  const RobotLimits limits = input.limits.Or(settings.fallback);
+  const DynamicWindow window = WindowOf(input.velocity, limits, input.dt);
+  const int steps = ArcSteps(settings.simTime, input.dt);
+  const double toGoal = engine::Distance(input.pose.Position(), input.goal);
+  // Near the goal the best speed is the one from which the robot can still stop there.
+  const double goalSpeed = std::min(limits.vMax, std::sqrt(2.0 * limits.accelMax * toGoal));
+
+  std::vector<double> gaps(forecast.shapes.size());  // each obstacle's at the last step
+  std::vector<double> reaches;  // centre distance within which an obstacle can matter
+  for (const engine::Shape& shape : forecast.shapes) {
+    reaches.push_back(input.robotRadius + engine::BoundingRadius(shape));
+  }
+  DwaPlan plan;
+  plan.arcs.reserve(static_cast<std::size_t>(settings.vSamples * settings.omegaSamples));
+  for (int i = 0; i < settings.vSamples; ++i) {
+    for (int j = 0; j < settings.omegaSamples; ++j) {
+      DwaArc arc;
+      arc.twist = {Sample(window.vLow, window.vHigh, i, settings.vSamples),
+                   Sample(window.omegaLow, window.omegaHigh, j, settings.omegaSamples)};
+      const WheelSpeeds wheels = WheelsFromTwist(arc.twist, input.drive);
+      const bool wheelsOk =
+          std::max(std::abs(wheels.left), std::abs(wheels.right)) <= limits.wheelSpeedMax;
+      // The exact constant-twist arc, a tick at a time: the heading turns by omega dt, so its
+      // cosine and sine follow by one rotation per step.
+      const double turn = arc.twist.omega * input.dt;
+      const double turnCos = std::cos(turn), turnSin = std::sin(turn);
+      double c = std::cos(input.pose.theta), s = std::sin(input.pose.theta);
+      engine::Vec2 p = input.pose.Position();
+      double clearance = INFINITY;
+      bool reachesGoal = false;
+      for (std::size_t o = 0; o < gaps.size(); ++o) {
+        gaps[o] = engine::ShapeDistance(p, input.robotRadius, forecast.shapes[o],
+                                        forecast.Row(0)[o], engine::DistanceMode::Surface);
+      }
+      if (keepPaths) arc.path.push_back(p);
+      double theta = input.pose.theta;
+      for (int k = 1; k <= steps && wheelsOk; ++k) {
+        const double c2 = c * turnCos - s * turnSin;
+        const double s2 = s * turnCos + c * turnSin;
+        if (std::abs(arc.twist.omega) > 1e-9) {
+          const double radius = arc.twist.v / arc.twist.omega;
+          p = p + engine::Vec2{radius * (s2 - s), -radius * (c2 - c)};
+        } else {
+          p = p + (arc.twist.v * input.dt) * engine::Vec2{c, s};
+        }
+        c = c2;
+        s = s2;
+        theta += turn;
+        if (keepPaths) arc.path.push_back(p);
+        // A contact is an overlap that begins or deepens: an arc that leaves an overlap the
+        // robot is already in (pushed by a moving obstacle) is a way out, not a collision.
+        const auto row = forecast.Row(std::min(k, forecast.steps));
+        bool contact = false;
+        for (std::size_t o = 0; o < row.size(); ++o) {
+          // A shape lies within its bounding circle: one whose centre is farther than the
+          // clearance so far (plus both radii) neither touches nor comes closer, and costs no
+          // square root.
+          const engine::Vec2 d = row[o].Position() - p;
+          const double reach = std::min(clearance, settings.clearanceCap) + reaches[o];
+          if (d.x * d.x + d.y * d.y >= reach * reach) {
+            gaps[o] = INFINITY;
+            continue;
+          }
+          const double gap = engine::ShapeDistance(p, input.robotRadius, forecast.shapes[o], row[o],
+                                                   engine::DistanceMode::Surface);
+          clearance = std::min(clearance, std::max(gap, 0.0));
+          contact = contact || (gap < 0.0 && gap < gaps[o]);
+          gaps[o] = gap;
+        }
+        if (contact) {
+          clearance = 0.0;
+          arc.contactTime = k * input.dt;
+          break;
+        }
+        // The run ends where the arc reaches the goal: nothing after matters.
+        const engine::Vec2 g = input.goal - p;
+        if (g.x * g.x + g.y * g.y < input.goalTolerance * input.goalTolerance) {
+          reachesGoal = true;
+          break;
+        }
+      }
+      // Admissible: the robot could stop before the first contact (Fox et al., V_a):
+      // v <= sqrt(2 dist vdot_b) and |omega| <= sqrt(2 angle omegadot_b), with dist and angle
+      // what the arc covers up to its last free step (none if the very first step touches).
+      const double free = arc.contactTime - input.dt;
+      const double travelled = arc.twist.v * free;
+      const double turned = std::abs(arc.twist.omega) * free;
+      arc.admissible =
+          wheelsOk && (std::isinf(arc.contactTime) ||
+                       (arc.twist.v <= std::sqrt(2.0 * travelled * limits.accelMax) &&
+                        std::abs(arc.twist.omega) <= std::sqrt(2.0 * turned * limits.alphaMax)));
+      if (arc.admissible) {
+        // Heading: how far the robot at the arc's end faces away from the goal (none if the arc
+        // reaches it).
+        const engine::Vec2 ahead = input.goal - p;
+        const double error =
+            reachesGoal ? 0.0 : engine::WrapAngle(std::atan2(ahead.y, ahead.x) - theta);
+        arc.heading = 1.0 - std::abs(error) / std::numbers::pi;
+        // Fox et al.'s dist: how far the arc goes before its first contact (capped), and no
+        // farther than its least clearance on the way.
+        const double reach = std::isinf(arc.contactTime) ? INFINITY : travelled;
+        arc.clearance = std::min({reach, clearance, settings.clearanceCap}) / settings.clearanceCap;
+        arc.velocity = 1.0 - std::abs(arc.twist.v - goalSpeed) / limits.vMax;
+        arc.score = settings.headingWeight * arc.heading +
+                    settings.clearanceWeight * arc.clearance +
+                    settings.velocityWeight * arc.velocity;
+      }
+      plan.arcs.push_back(std::move(arc));
+    }
+  }
+  // Fox et al.'s obstacles stand still, so a robot that can stop is safe; ours move, and a
+  // stopped robot can still be hit. Where some arc has no predicted contact over sim_time,
+  // only those are admissible; the stopping rule decides among the rest when none has.
+  const bool anyFree = std::any_of(plan.arcs.begin(), plan.arcs.end(), [](const DwaArc& arc) {
+    return arc.admissible && std::isinf(arc.contactTime);
+  });
+  for (DwaArc& arc : plan.arcs) {
+    if (anyFree && !std::isinf(arc.contactTime)) arc.admissible = false;
+    plan.admissible += arc.admissible ? 1 : 0;
+  }
+  // Fox et al.'s smoothing: each score the mean of the admissible ones around it on the grid.
+  if (settings.smoothing) {
+    std::vector<double> smoothed(plan.arcs.size(), -INFINITY);
+    for (int i = 0; i < settings.vSamples; ++i) {
+      for (int j = 0; j < settings.omegaSamples; ++j) {
+        const auto at = static_cast<std::size_t>(i * settings.omegaSamples + j);
+        if (!plan.arcs[at].admissible) continue;
+        double sum = 0.0;
+        int count = 0;
+        for (int di = -1; di <= 1; ++di) {
+          for (int dj = -1; dj <= 1; ++dj) {
+            const int ni = i + di, nj = j + dj;
+            if (ni < 0 || nj < 0 || ni >= settings.vSamples || nj >= settings.omegaSamples)
+              continue;
+            const DwaArc& near =
+                plan.arcs[static_cast<std::size_t>(ni * settings.omegaSamples + nj)];
+            if (!near.admissible) continue;
+            sum += near.score;
+            ++count;
+          }
+        }
+        smoothed[at] = sum / count;
+      }
+    }
+    for (std::size_t a = 0; a < plan.arcs.size(); ++a) plan.arcs[a].score = smoothed[a];
+  }
+  // The best admissible arc, the first on ties; none: brake as hard as the window allows.
+  plan.chosen = {window.vLow, std::clamp(0.0, window.omegaLow, window.omegaHigh)};
+  for (const DwaArc& arc : plan.arcs) {
+    if (arc.admissible && arc.score > plan.bestScore) {
+      plan.bestScore = arc.score;
+      plan.chosen = arc.twist;
+    }
+  }
+  return plan;
+}
+
+BrainDecision DwaBrain::Decide(const BrainInput& input) {
+  Forecast(*input.obstacles, input.time, input.dt, m_settings.prediction,
+           ArcSteps(m_settings.simTime, input.dt), m_forecast);
+  DwaPlan plan = PlanDwa(input, m_settings, m_forecast, m_tracing);
+  BrainDecision decision;
+  decision.twist = plan.chosen;
+  decision.values.Push(engine::Value::F64(plan.chosen.v));
+  decision.values.Push(engine::Value::F64(plan.chosen.omega));
+  decision.values.Push(engine::Value::F64(plan.admissible > 0 ? plan.bestScore : 0.0));
+  decision.values.Push(engine::Value::I64(plan.admissible));
+  if (m_tracing) m_last = std::move(plan);
+  return decision;
+}
+
+void DwaBrain::Draw(BrainCanvas& canvas, const engine::Pose2&) const {
+  if (!m_last) return;
+  const DwaArc* chosen = nullptr;
+  for (const DwaArc& arc : m_last->arcs) {
+    if (!arc.admissible) {
+      canvas.Path(arc.path, {150, 150, 150, 50}, 1.0);
+      continue;
+    }
+    // Red (worst) to green (best) over the scores in [0, 1].
+    const double share = std::clamp(arc.score, 0.0, 1.0);
+    const auto red = static_cast<std::uint8_t>(230 * (1.0 - share));
+    const auto green = static_cast<std::uint8_t>(200 * share);
+    canvas.Path(arc.path, {red, green, 40, 120}, 1.0);
+    if (arc.twist == m_last->chosen && arc.score == m_last->bestScore) chosen = &arc;
+  }
+  if (chosen != nullptr) canvas.Path(chosen->path, {240, 130, 0, 255}, 3.5);
+}
+
+}  // namespace game

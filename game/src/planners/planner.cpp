@@ -1,0 +1,94 @@
+// The registry of planner descriptors.
+#include "game/planners/planner.h"
+
+#include <algorithm>
+#include <deque>
+#include <stdexcept>
+
+#include "engine/assert.h"
+
+namespace game {
+
+namespace {
+
+std::deque<PlannerDescriptor>& Descriptors() {
+  static std::deque<PlannerDescriptor> descriptors;  // initialised on first use
+  return descriptors;
+}
+
+}  // namespace
+
+bool RegisterPlanner(PlannerDescriptor descriptor) {
+  for (const PlannerVariant& variant : descriptor.variants) {
+    ENGINE_ASSERT(FindPlanner(variant.name) == nullptr);
+  }
+  ENGINE_ASSERT(descriptor.values.size() <= PlannerValues::kCapacity && descriptor.make);
+  Descriptors().push_back(std::move(descriptor));
+  return true;
+}
+
+const PlannerDescriptor* FindPlanner(std::string_view name) {
+  for (const PlannerDescriptor& descriptor : Descriptors()) {
+    for (const PlannerVariant& variant : descriptor.variants) {
+      if (variant.name == name) return &descriptor;
+    }
+  }
+  return nullptr;
+}
+
+const PlannerDescriptor& PlannerOf(std::string_view name) {
+  if (const PlannerDescriptor* descriptor = FindPlanner(name)) return *descriptor;
+  std::string known;
+  for (const auto& planner : PlannerNames()) known += (known.empty() ? "" : ", ") + planner;
+  throw std::invalid_argument("unknown planner '" + std::string(name) +
+                              "' (expected one of: " + known + ")");
+}
+
+const PlannerVariant& VariantOf(std::string_view name) {
+  for (const PlannerVariant& variant : PlannerOf(name).variants) {
+    if (variant.name == name) return variant;
+  }
+  ENGINE_ASSERT(false);
+  std::abort();
+}
+
+std::vector<std::string> PlannerNames() {
+  std::vector<std::string> names;
+  for (const PlannerDescriptor& descriptor : Descriptors()) {
+    for (const PlannerVariant& variant : descriptor.variants) names.push_back(variant.name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::vector<std::string> PaperPlanners() {
+  std::vector<std::pair<int, std::string>> ranked;
+  for (const PlannerDescriptor& descriptor : Descriptors()) {
+    for (const PlannerVariant& variant : descriptor.variants) {
+      if (variant.paperTable) ranked.emplace_back(*variant.paperTable, variant.name);
+    }
+  }
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<std::string> names;
+  for (auto& [rank, name] : ranked) names.push_back(std::move(name));
+  return names;
+}
+
+bool PlannerOptimises(std::string_view name) {
+  const PlannerDescriptor* descriptor = FindPlanner(name);
+  return descriptor != nullptr && descriptor->optimises;
+}
+
+std::unique_ptr<Brain> MakeBrain(std::string_view name, const PlannerSettings& settings,
+                                 std::uint64_t seed) {
+  const PlannerDescriptor& descriptor = PlannerOf(name);
+  const std::string variant(name);
+  return descriptor.make({variant, settings, seed});
+}
+
+std::uint64_t DefaultSeed(std::string_view name, const PlannerSettings& settings) {
+  const PlannerDescriptor& descriptor = PlannerOf(name);
+  return descriptor.seedSetting.empty() ? 1 : settings.Seed(descriptor.seedSetting);
+}
+
+}  // namespace game

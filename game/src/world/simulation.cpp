@@ -1,0 +1,605 @@
+// One run of a scenario: entities, systems and the physics world.
+#include "game/world/simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "game/planners/planner.h"
+
+namespace game {
+
+namespace {
+
+// Contact categories: robots touch obstacles and each other, obstacles only robots. A robot
+// is an obstacle to the others: sensing, rays and clearances (which exclude the robot itself)
+// see it.
+constexpr std::uint16_t kRobotCategory = 0x0001;
+constexpr std::uint16_t kObstacleCategory = 0x0002;
+
+struct BrainSlot {
+  std::unique_ptr<Brain> brain;
+};
+
+// True if the physics world can hold v (Box2D keeps floats and asserts on non-finite ones).
+bool Representable(engine::Vec2 v) {
+  constexpr double kLimit = 1e30;
+  return std::abs(v.x) < kLimit && std::abs(v.y) < kLimit;  // false for NaN too
+}
+
+// Contacts a robot began on the way into the current state.
+struct ContactTally {
+  std::uint64_t begun = 0;
+};
+
+}  // namespace
+
+Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
+    : m_loop(scenario.dt),
+      m_tickLimit(scenario.TickLimit()),
+      m_endOnCollision(scenario.episode.onCollision == EpisodeSpec::OnCollision::End) {
+  // Bodies are created in scenario order: Box2D is deterministic only for the same input.
+  for (std::size_t i = 0; i < scenario.obstacles.size(); ++i) {
+    const auto& spec = scenario.obstacles[i];
+    const engine::Entity entity = m_registry.Create();
+    engine::BodyDef def = engine::DefaultBodyDef();
+    def.kind = engine::BodyKind::Scripted;
+    def.shape = spec.shape;
+    // A copy of the motion: its expressions read their own t, so runs on other threads may
+    // share the scenario.
+    ObstacleState& state = m_registry.Emplace<ObstacleState>(entity, i, spec.motion);
+    state.pose = state.motion.PoseAt(0.0);
+    state.poseTime = spec.Reacts() ? NAN : 0.0;
+    state.previous = state.pose;
+    state.agent = spec.agent;
+    if (spec.Reacts()) {
+      state.reacting = FindAgentBehaviour(spec.agent->behaviour);
+      m_agentsReact = true;
+    }
+    def.pose = state.pose;
+    // What never moves is a static body: Box2D never revisits it.
+    if (!state.motion.Moves() && !state.agent) def.kind = engine::BodyKind::Static;
+    def.category = kObstacleCategory;
+    def.mask = kRobotCategory;
+    def.owner = entity;
+    state.body = m_world.CreateBody(def);
+    m_obstacles.push_back(entity);
+  }
+  if (scenario.map) {
+    // The map is one static body, everything the robot can hit after the obstacles.
+    const engine::Entity entity = m_registry.Create();
+    ObstacleState& state = m_registry.Emplace<ObstacleState>(
+        entity, scenario.obstacles.size(), Trajectory(scenario.map->loaded.origin));
+    state.pose = state.previous = scenario.map->loaded.origin;
+    state.map = true;
+    m_hasMap = true;
+    engine::BodyDef def = engine::DefaultBodyDef();
+    def.kind = engine::BodyKind::Static;
+    def.shape = MapShape(*scenario.map);
+    def.pose = state.pose;
+    def.category = kObstacleCategory;
+    def.mask = kRobotCategory;
+    def.owner = entity;
+    state.body = m_world.CreateBody(def);
+    m_obstacles.push_back(entity);
+  }
+  for (auto& setup : robots) {
+    const engine::Entity entity = m_registry.Create();
+    engine::BodyDef def = engine::DefaultBodyDef();
+    def.kind = engine::BodyKind::Sensor;
+    def.shape = engine::CircleShape{setup.robot.radius};
+    def.pose = setup.robot.start;
+    def.category = kRobotCategory | kObstacleCategory;
+    def.mask = kObstacleCategory | kRobotCategory;
+    def.owner = entity;
+    RobotState state;
+    state.spec = setup.robot;
+    state.goal = setup.goal;
+    state.pose = setup.robot.start;
+    state.previous = state.pose;
+    state.touching.assign(m_obstacles.size() + robots.size(), 0);
+    state.sweptTouching.assign(m_obstacles.size() + robots.size(), 0);
+    state.sensing = setup.brain->Sensing();
+    if (setup.robot.lidar) {
+      // Its own stream, apart from any the planner draws from the same seed.
+      state.lidarNoise.emplace(setup.seed ^ 0x9E3779B97F4A7C15ULL);
+      state.scan.assign(static_cast<std::size_t>(setup.robot.lidar->beams), INFINITY);
+    }
+    state.body = m_world.CreateBody(def);
+    m_registry.Emplace<RobotState>(entity, std::move(state));
+    m_registry.Emplace<BrainSlot>(entity, std::move(setup.brain));
+    m_registry.Emplace<MetricsAccumulator>(entity);
+    m_registry.Emplace<ContactTally>(entity);
+    m_robots.push_back(entity);
+  }
+  for (const engine::Entity robot : m_robots) {
+    m_views.push_back(std::make_unique<Obstacles>(*this, robot));
+  }
+  PlaceObstacles(0.0);
+
+  m_loop.AddSystem("sensing", [this](const engine::TickInfo& tick) { Sense(tick); });
+  m_loop.AddSystem("brains", [this](const engine::TickInfo& tick) { Decide(tick); });
+  m_loop.AddSystem("agents", [this](const engine::TickInfo& tick) { DecideAgents(tick); });
+  m_loop.AddSystem("kinematics", [this](const engine::TickInfo& tick) { Drive(tick); });
+  m_loop.AddSystem("trajectories", [this](const engine::TickInfo& tick) { MoveObstacles(tick); });
+  m_loop.AddSystem("physics", [this](const engine::TickInfo& tick) { StepPhysics(tick); });
+  m_loop.AddSystem("contacts", [this](const engine::TickInfo& tick) { CountContacts(tick); });
+  m_loop.AddSystem("swept", [this](const engine::TickInfo& tick) { CheckSwept(tick); });
+  m_loop.AddSystem("metrics",
+                   [this](const engine::TickInfo& tick) { Measure(tick.tick + 1, tick.nextTime); });
+
+  // The initial state is a state like any other: find its contacts and measure it.
+  m_world.Step(0.0);
+  CountContacts({});
+  for (const engine::Entity entity : m_robots) {
+    m_registry.Get<RobotState>(entity).touching = TouchingNow(entity);
+  }
+  Measure(0, 0.0);
+}
+
+void Simulation::PlaceObstacles(double t) {
+  const double dt = m_loop.Dt();
+  m_registry.Each<ObstacleState>([&](engine::Entity, ObstacleState& obstacle) {
+    obstacle.previous = obstacle.pose;
+    // Agents that react stand still to their script (MoveAgents moves them).
+    if (!obstacle.motion.Moves()) return;
+    const double earlier = t - dt;
+    // Most ticks' t - dt is bit for bit the last tick's t: its pose is known.
+    const bool known = earlier == obstacle.poseTime;
+    obstacle.pose = obstacle.motion.PoseAt(t);
+    obstacle.poseTime = t;
+    // The velocity an observer would measure over the last tick (a backward difference). At
+    // t = 0 a script need not be defined before 0 (loading checks it from 0 on): then the
+    // forward difference, and no velocity if that is not defined either.
+    const engine::Pose2 before = known ? obstacle.previous : obstacle.motion.PoseAt(earlier);
+    engine::Vec2 velocity = (1.0 / dt) * (obstacle.pose.Position() - before.Position());
+    double turnRate = (obstacle.pose.theta - before.theta) / dt;
+    if (!Representable(velocity) || !Representable({turnRate, 0.0})) {
+      const engine::Pose2 after = obstacle.motion.PoseAt(t + dt);
+      velocity = (1.0 / dt) * (after.Position() - obstacle.pose.Position());
+      turnRate = (after.theta - obstacle.pose.theta) / dt;
+      if (!Representable(velocity) || !Representable({turnRate, 0.0})) {
+        velocity = {};
+        turnRate = 0.0;
+      }
+    }
+    m_world.SetPose(obstacle.body, obstacle.pose, velocity, turnRate);
+  });
+}
+
+// method §2's sensing through the lidar: every beam a Box2D ray cast, measured exactly against
+// the shape it meets (engine::RayDistance), with the run's seeded noise on each hit.
+void Simulation::Scan(RobotState& robot) {
+  if (!robot.spec.lidar) return;
+  const LidarSpec& lidar = *robot.spec.lidar;
+  engine::RayQuery ray;
+  ray.origin = robot.pose.Position();
+  ray.range = lidar.range;
+  ray.mask = kObstacleCategory;
+  ray.exclude = robot.body;
+  for (int i = 0; i < lidar.beams; ++i) {
+    const double angle = robot.pose.theta + lidar.Angle(i);
+    ray.direction = {std::cos(angle), std::sin(angle)};
+    const auto hit = m_world.CastRay(ray);
+    double range = hit ? hit->distance : INFINITY;
+    if (hit && lidar.noiseStd > 0.0) {
+      range = std::clamp(range + lidar.noiseStd * robot.lidarNoise->Gaussian(), 0.0, lidar.range);
+    }
+    robot.scan[static_cast<std::size_t>(i)] = range;
+  }
+}
+
+Perception Simulation::Perceive(const RobotState& robot) const {
+  if (robot.spec.sensing == Sensing::Lidar) {
+    // The nearest beam: its range is the distance to the surface it meets from the robot's
+    // centre (Centre sensing), less the robot's radius for Surface sensing.
+    Perception nearest;
+    const LidarSpec& lidar = *robot.spec.lidar;
+    for (int i = 0; i < lidar.beams; ++i) {
+      const double range = robot.scan[static_cast<std::size_t>(i)];
+      const double distance =
+          robot.sensing == engine::DistanceMode::Surface ? range - robot.spec.radius : range;
+      if (distance < nearest.distance) {
+        nearest.distance = distance;
+        nearest.bearing = engine::WrapAngle(robot.pose.theta + lidar.Angle(i));
+      }
+    }
+    return nearest;
+  }
+  engine::NearestQuery query;
+  query.point = robot.pose.Position();
+  query.pointRadius = robot.spec.radius;
+  query.range = robot.spec.sensorRange;
+  query.mask = kObstacleCategory;
+  query.mode = robot.sensing;
+  query.exclude = robot.body;
+  const auto hit = m_world.QueryNearest(query);
+  return hit ? Perception{hit->distance, hit->bearing} : Perception{};
+}
+
+BrainInput Simulation::InputFor(engine::Entity entity, const RobotState& robot) const {
+  BrainInput input;
+  input.tick = m_loop.TickCount();
+  input.time = m_loop.Time();
+  input.dt = m_loop.Dt();
+  input.pose = robot.pose;
+  input.velocity = robot.applied;
+  input.goal = robot.goal.position;
+  input.goalTolerance = robot.goal.tolerance;
+  input.nearest = robot.nearest;
+  input.robotRadius = robot.spec.radius;
+  input.sensorRange = robot.spec.sensorRange;
+  input.drive = robot.spec.drive;
+  input.limits = robot.spec.limits;
+  input.obstacles = m_views[RobotIndex(entity)].get();
+  if (robot.spec.lidar) {
+    input.lidar = &*robot.spec.lidar;
+    input.scan = robot.scan;
+  }
+  return input;
+}
+
+BrainInput Simulation::NextBrainInput(engine::Entity robot) {
+  RobotState& state = m_registry.Get<RobotState>(robot);
+  BrainInput input = InputFor(robot, state);
+  input.nearest = Perceive(state);
+  return input;
+}
+
+void Simulation::Sense(const engine::TickInfo&) {
+  m_registry.Each<RobotState>([&](engine::Entity, RobotState& robot) {
+    if (!robot.finished) robot.nearest = Perceive(robot);
+  });
+}
+
+void Simulation::Decide(const engine::TickInfo&) {
+  m_registry.Each<RobotState, BrainSlot>(
+      [&](engine::Entity entity, RobotState& robot, BrainSlot& slot) {
+        if (robot.finished) return;
+        robot.decision = slot.brain->Decide(InputFor(entity, robot));
+      });
+}
+
+void Simulation::Drive(const engine::TickInfo& tick) {
+  m_registry.Each<RobotState, MetricsAccumulator>([&](engine::Entity, RobotState& robot,
+                                                      MetricsAccumulator& metrics) {
+    if (robot.finished) return;
+    robot.applied =
+        Limited(robot.decision.twist, robot.applied, robot.spec.limits, robot.spec.drive, tick.dt);
+    robot.wheels = WheelsFromTwist(robot.applied, robot.spec.drive);
+    robot.previous = robot.pose;
+    robot.pose = IntegrateEuler(robot.pose, robot.applied, tick.dt);
+    metrics.CountTick(robot.decision.optimised);
+  });
+}
+
+// Every agent that reacts decides on the state at t, as the robots do: what it sees of the
+// others is where they are now and the velocity they moved with over the last tick.
+void Simulation::DecideAgents(const engine::TickInfo& tick) {
+  if (!m_agentsReact) return;
+  std::vector<AgentNeighbour> agents;    // every agent, in scenario order
+  std::vector<AgentObstacle> obstacles;  // everything else but the robots
+  std::vector<ObstacleState*> deciding;
+  for (const engine::Entity entity : m_obstacles) {
+    ObstacleState& obstacle = m_registry.Get<ObstacleState>(entity);
+    if (obstacle.agent) {
+      // One that does not react is still a pedestrian to the others, one that will not give way.
+      const engine::Vec2 velocity =
+          obstacle.reacting ? obstacle.velocity : m_world.GetVelocity(obstacle.body);
+      agents.push_back({obstacle.pose.Position(), velocity, obstacle.agent->radius,
+                        obstacle.reacting != nullptr});
+      deciding.push_back(obstacle.reacting ? &obstacle : nullptr);
+    } else {
+      obstacles.push_back(
+          {&m_world.GetShape(obstacle.body), obstacle.pose, m_world.GetVelocity(obstacle.body)});
+    }
+  }
+  std::vector<AgentNeighbour> robots;
+  for (const engine::Entity entity : m_robots) {
+    const RobotState& robot = m_registry.Get<RobotState>(entity);
+    const double v = robot.finished ? 0.0 : robot.applied.v;
+    robots.push_back({robot.pose.Position(),
+                      v * engine::Vec2{std::cos(robot.pose.theta), std::sin(robot.pose.theta)},
+                      robot.spec.radius, true});
+  }
+  std::vector<AgentNeighbour> neighbours;
+  for (std::size_t i = 0; i < deciding.size(); ++i) {
+    if (deciding[i] == nullptr) continue;
+    ObstacleState& agent = *deciding[i];
+    const AgentSpec& spec = *agent.agent;
+    neighbours.clear();
+    for (std::size_t j = 0; j < agents.size(); ++j) {
+      if (j != i) neighbours.push_back(agents[j]);
+    }
+    if (spec.seesRobot) neighbours.insert(neighbours.end(), robots.begin(), robots.end());
+    AgentInput input;
+    input.spec = &spec;
+    input.position = agent.pose.Position();
+    input.velocity = agent.velocity;
+    input.goal = agent.goal < spec.goals.size() ? spec.goals[agent.goal] : spec.start;
+    input.dt = tick.dt;
+    input.neighbours = neighbours;
+    input.obstacles = obstacles;
+    agent.planned = agent.reacting->velocity(input);
+  }
+}
+
+void Simulation::MoveAgents(double dt) {
+  m_registry.Each<ObstacleState>([&](engine::Entity, ObstacleState& obstacle) {
+    if (obstacle.reacting == nullptr) return;
+    const AgentSpec& spec = *obstacle.agent;
+    obstacle.previous = obstacle.pose;
+    // A velocity the physics world could not hold (no behaviour should give one) stands still.
+    obstacle.velocity = Representable(obstacle.planned) &&
+                                Representable(obstacle.pose.Position() + dt * obstacle.planned)
+                            ? obstacle.planned
+                            : engine::Vec2{};
+    const engine::Vec2 at = obstacle.pose.Position() + dt * obstacle.velocity;
+    obstacle.pose = {at.x, at.y, 0.0};
+    m_world.SetPose(obstacle.body, obstacle.pose, obstacle.velocity, 0.0);
+    // On to the next goal; after the last, back to the start if it loops, else stay.
+    const std::size_t stops = spec.goals.size() + (spec.loop ? 1 : 0);
+    const engine::Vec2 goal =
+        obstacle.goal < spec.goals.size() ? spec.goals[obstacle.goal] : spec.start;
+    if (AtGoal(at, goal, spec.radius) && (spec.loop || obstacle.goal + 1 < stops)) {
+      obstacle.goal = (obstacle.goal + 1) % stops;
+    }
+  });
+}
+
+void Simulation::MoveObstacles(const engine::TickInfo& tick) {
+  PlaceObstacles(tick.nextTime);
+  MoveAgents(tick.dt);
+}
+
+void Simulation::StepPhysics(const engine::TickInfo& tick) {
+  m_registry.Each<RobotState>(
+      [&](engine::Entity, RobotState& robot) { m_world.SetPose(robot.body, robot.pose); });
+  m_world.Step(tick.dt);
+}
+
+void Simulation::CountContacts(const engine::TickInfo&) {
+  m_registry.Each<ContactTally>([](engine::Entity, ContactTally& tally) { tally.begun = 0; });
+  for (const engine::ContactEvent& event : m_world.StepEvents()) {
+    if (!event.begin) continue;
+    for (const engine::Entity owner : {event.ownerA, event.ownerB}) {
+      if (auto* tally = m_registry.TryGet<ContactTally>(owner)) ++tally->begun;
+    }
+  }
+}
+
+// Every moment of the tick just run, not only its end: the robot and each obstacle move
+// linearly (and turn evenly) from one state to the next, and the least gap between them is
+// found exactly (engine::SweptGap). A contact at either state counts as one in the interval,
+// so the swept count never misses what the per-tick count (method §4) sees.
+void Simulation::CheckSwept(const engine::TickInfo&) {
+  m_registry.Each<RobotState, MetricsAccumulator>([&](engine::Entity entity, RobotState& robot,
+                                                      MetricsAccumulator& metrics) {
+    if (robot.finished) return;
+    std::vector<std::uint8_t> touching = TouchingNow(entity);
+    double least = INFINITY;
+    std::uint64_t begun = 0;
+    const auto check = [&](std::size_t k, double gap) {
+      least = std::min(least, gap);
+      const bool contact = gap < 0.0 || touching[k] != 0 || robot.touching[k] != 0;
+      if (contact && robot.sweptTouching[k] == 0) ++begun;
+      robot.sweptTouching[k] = contact ? 1 : 0;
+    };
+    for (std::size_t k = 0; k < m_obstacles.size(); ++k) {
+      const ObstacleState& obstacle = m_registry.Get<ObstacleState>(m_obstacles[k]);
+      check(k, engine::SweptGap(robot.previous.Position(), robot.pose.Position(), robot.spec.radius,
+                                m_world.GetShape(obstacle.body), obstacle.previous, obstacle.pose,
+                                metrics.SweptFloor()));
+    }
+    // The other robots, each a disc moving from its last pose to its pose now.
+    for (std::size_t j = 0; j < m_robots.size(); ++j) {
+      if (m_robots[j] == entity) continue;
+      const RobotState& other = m_registry.Get<RobotState>(m_robots[j]);
+      const engine::Pose2 from = other.finished ? other.pose : other.previous;
+      check(m_obstacles.size() + j,
+            engine::SweptGap(robot.previous.Position(), robot.pose.Position(), robot.spec.radius,
+                             engine::Shape{engine::CircleShape{other.spec.radius}}, from,
+                             other.pose, metrics.SweptFloor()));
+    }
+    robot.touching = std::move(touching);
+    metrics.ObserveSwept(least, begun);
+  });
+}
+
+void Simulation::Measure(std::uint64_t state, double stateTime) {
+  m_registry.Each<RobotState, MetricsAccumulator, ContactTally>(
+      [&](engine::Entity, RobotState& robot, MetricsAccumulator& metrics, ContactTally& tally) {
+        if (robot.finished) return;
+        engine::NearestQuery query;
+        query.point = robot.pose.Position();
+        query.pointRadius = robot.spec.radius;
+        query.mask = kObstacleCategory;
+        query.mode = engine::DistanceMode::Surface;
+        query.exclude = robot.body;
+        const auto hit = m_world.QueryNearest(query);
+        metrics.Observe(robot.pose.Position(), hit ? hit->distance : INFINITY,
+                        !m_world.Touching(robot.body).empty(), tally.begun);
+        if (engine::Distance(robot.pose.Position(), robot.goal.position) < robot.goal.tolerance) {
+          robot.finished = true;
+          metrics.MarkArrived(stateTime);
+        }
+        if (m_endOnCollision && !metrics.Metrics().CollisionFree()) robot.finished = true;
+        // State k is scanned if k is a multiple of the lidar's period: state 0 always.
+        if (robot.spec.lidar && state % robot.spec.lidar->PeriodTicks(m_loop.Dt()) == 0) {
+          Scan(robot);
+        }
+      });
+}
+
+bool Simulation::Done() const {
+  if (m_loop.TickCount() >= m_tickLimit) return true;
+  for (const engine::Entity entity : m_robots) {
+    if (!m_registry.Get<RobotState>(entity).finished) return false;
+  }
+  return true;
+}
+
+void Simulation::Tick() {
+  if (!Done()) m_loop.Tick();
+}
+
+void Simulation::Run() {
+  while (!Done()) m_loop.Tick();
+}
+
+const RobotState& Simulation::Robot(engine::Entity robot) {
+  return m_registry.Get<RobotState>(robot);
+}
+
+const RunMetrics& Simulation::Metrics(engine::Entity robot) {
+  return m_registry.Get<MetricsAccumulator>(robot).Metrics();
+}
+
+std::vector<engine::Vec2> Simulation::ObstaclePositions() {
+  std::vector<engine::Vec2> positions;
+  m_registry.Each<ObstacleState>([&](engine::Entity, ObstacleState& obstacle) {
+    if (!obstacle.map) positions.push_back(obstacle.pose.Position());
+  });
+  return positions;
+}
+
+std::vector<engine::Pose2> Simulation::ObstaclePoses() {
+  std::vector<engine::Pose2> poses;
+  m_registry.Each<ObstacleState>([&](engine::Entity, ObstacleState& obstacle) {
+    if (!obstacle.map) poses.push_back(obstacle.pose);
+  });
+  return poses;
+}
+
+std::size_t Simulation::Obstacles::Count() const {
+  return m_simulation.m_obstacles.size() + m_simulation.m_robots.size() - 1;
+}
+
+const ObstacleState* Simulation::Obstacles::State(std::size_t i) const {
+  if (i >= m_simulation.m_obstacles.size()) return nullptr;
+  return &m_simulation.m_registry.Get<ObstacleState>(m_simulation.m_obstacles[i]);
+}
+
+// View index obstacles.size() + j is the j-th of the other robots, in order, this one skipped.
+const RobotState& Simulation::Obstacles::Robot(std::size_t i) const {
+  std::size_t j = i - m_simulation.m_obstacles.size();
+  if (j >= m_simulation.RobotIndex(m_self)) ++j;
+  return m_simulation.m_registry.Get<RobotState>(m_simulation.m_robots[j]);
+}
+
+const engine::Shape& Simulation::Obstacles::ShapeOf(std::size_t i) const {
+  const ObstacleState* obstacle = State(i);
+  return m_simulation.m_world.GetShape(obstacle ? obstacle->body : Robot(i).body);
+}
+
+engine::Pose2 Simulation::Obstacles::ScriptedPose(std::size_t i, double t) const {
+  // What has no script (an agent that reacts, another robot; OracleProblem keeps oracles from
+  // asking): where it is.
+  const ObstacleState* obstacle = State(i);
+  if (obstacle == nullptr) return Robot(i).pose;
+  if (obstacle->reacting || t == obstacle->poseTime) return obstacle->pose;
+  return obstacle->motion.PoseAt(t);
+}
+
+double Simulation::Obstacles::ScriptedTravel(std::size_t i, double from, double to) const {
+  // ScriptedPose holds what has no script where it is.
+  const ObstacleState* obstacle = State(i);
+  if (obstacle == nullptr || obstacle->reacting) return 0.0;
+  return obstacle->motion.TravelBound(from, to, m_simulation.m_loop.Dt());
+}
+
+engine::Pose2 Simulation::Obstacles::ObservedPose(std::size_t i) const {
+  const ObstacleState* obstacle = State(i);
+  return obstacle ? m_simulation.m_world.GetPose(obstacle->body) : Robot(i).pose;
+}
+
+double Simulation::Obstacles::ObservedTurnRate(std::size_t i) const {
+  const ObstacleState* obstacle = State(i);
+  if (obstacle) return m_simulation.m_world.GetTurnRate(obstacle->body);
+  const RobotState& robot = Robot(i);
+  return robot.finished ? 0.0 : robot.applied.omega;
+}
+
+engine::Vec2 Simulation::Obstacles::ObservedVelocity(std::size_t i) const {
+  const ObstacleState* obstacle = State(i);
+  if (obstacle) return m_simulation.m_world.GetVelocity(obstacle->body);
+  // Another robot: how far it moved over the last tick (none once it stopped).
+  const RobotState& robot = Robot(i);
+  if (robot.finished) return {};
+  return (1.0 / m_simulation.m_loop.Dt()) * (robot.pose.Position() - robot.previous.Position());
+}
+
+Brain& Simulation::BrainOf(engine::Entity robot) { return *m_registry.Get<BrainSlot>(robot).brain; }
+
+std::size_t Simulation::RobotIndex(engine::Entity robot) const {
+  return static_cast<std::size_t>(std::find(m_robots.begin(), m_robots.end(), robot) -
+                                  m_robots.begin());
+}
+
+std::vector<std::uint8_t> Simulation::TouchingNow(engine::Entity robot) {
+  std::vector<std::uint8_t> touching(m_obstacles.size() + m_robots.size(), 0);
+  for (const std::size_t k : ObstaclesTouching(robot)) touching[k] = 1;
+  for (const engine::BodyId body : m_world.Touching(m_registry.Get<RobotState>(robot).body)) {
+    const engine::Entity owner = m_world.Owner(body);
+    if (m_registry.TryGet<RobotState>(owner) != nullptr) {
+      touching[m_obstacles.size() + RobotIndex(owner)] = 1;
+    }
+  }
+  return touching;
+}
+
+std::vector<std::size_t> Simulation::ObstaclesTouching(engine::Entity robot) {
+  std::vector<std::size_t> touching;
+  for (const engine::BodyId body : m_world.Touching(m_registry.Get<RobotState>(robot).body)) {
+    if (const auto* obstacle = m_registry.TryGet<ObstacleState>(m_world.Owner(body))) {
+      touching.push_back(obstacle->index);
+    }
+  }
+  std::sort(touching.begin(), touching.end());
+  return touching;
+}
+
+std::vector<RobotSetup> RobotsOf(const Scenario& scenario, const std::string& planner,
+                                 std::uint64_t seed) {
+  std::vector<RobotSetup> robots;
+  robots.push_back(
+      {scenario.robot, scenario.goal, MakeBrain(planner, scenario.planner, seed), seed});
+  for (std::size_t k = 1; k <= scenario.otherRobots.size(); ++k) {
+    const OtherRobot& other = scenario.otherRobots[k - 1];
+    const std::uint64_t robotSeed = SeedOfRobot(seed, k);
+    robots.push_back({other.robot, other.goal,
+                      MakeBrain(PlannerOfRobot(scenario, k, planner), scenario.planner, robotSeed),
+                      robotSeed});
+  }
+  return robots;
+}
+
+RunResult RunScenario(const Scenario& scenario, const std::string& planner, std::uint64_t seed,
+                      const StateObserver& observe) {
+  const auto start = std::chrono::steady_clock::now();
+  RunResult result = RunRobots(scenario, RobotsOf(scenario, planner, seed), observe);
+  // The robots' set-up (building their brains) counts as planning.
+  result.execTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+RunResult RunRobots(const Scenario& scenario, std::vector<RobotSetup> robots,
+                    const StateObserver& observe) {
+  const auto start = std::chrono::steady_clock::now();
+  Simulation simulation(scenario, std::move(robots));
+  const engine::Entity robot = simulation.Robots().front();
+  if (observe) observe(simulation, robot);
+  while (!simulation.Done()) {
+    simulation.Tick();
+    if (observe) observe(simulation, robot);
+  }
+  RunResult result;
+  result.metrics = simulation.Metrics(simulation.Robots().front());
+  for (std::size_t k = 1; k < simulation.Robots().size(); ++k) {
+    result.others.push_back(simulation.Metrics(simulation.Robots()[k]));
+  }
+  result.execTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace game

@@ -1,0 +1,125 @@
+// DWA on cases worked out by hand: the window, an obstacle straight ahead at full speed, and
+// an open field.
+#include "game/planners/dwa.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "brain_canvas.h"
+#include "engine/geometry.h"
+
+namespace {
+
+game::DwaSettings Settings() {
+  game::DwaSettings settings;
+  settings.fallback = {0.5, 3.0, 1.0, 6.0, INFINITY};
+  return settings;
+}
+
+game::BrainInput At(engine::Pose2 pose, game::Twist velocity, engine::Vec2 goal) {
+  game::BrainInput input;
+  input.dt = 0.03;
+  input.pose = pose;
+  input.velocity = velocity;
+  input.goal = goal;
+  input.goalTolerance = 0.01;
+  input.robotRadius = 0.075;
+  return input;
+}
+
+game::ObstacleForecast Still(std::vector<engine::Vec2> at, int steps) {
+  game::ObstacleForecast forecast;
+  forecast.steps = steps;
+  forecast.shapes.assign(at.size(), engine::CircleShape{0.075});
+  for (int l = 0; l <= steps; ++l)
+    for (const engine::Vec2 p : at) forecast.poses.push_back({p.x, p.y, 0.0});
+  return forecast;
+}
+
+TEST(Dwa, TheWindowIsWhatOneTickOfAccelerationReaches) {
+  const game::RobotLimits limits{0.5, 3.0, 1.0, 6.0, INFINITY};
+  // From (0.2, 0.1): v +- 1 * 0.03, omega +- 6 * 0.03.
+  const game::DynamicWindow window = game::WindowOf({0.2, 0.1}, limits, 0.03);
+  EXPECT_NEAR(window.vLow, 0.17, 1e-15);
+  EXPECT_NEAR(window.vHigh, 0.23, 1e-15);
+  EXPECT_NEAR(window.omegaLow, -0.08, 1e-15);
+  EXPECT_NEAR(window.omegaHigh, 0.28, 1e-15);
+  // Near the limits the window is cut by them, and v never goes backwards.
+  const game::DynamicWindow edge = game::WindowOf({0.49, 2.95}, limits, 0.03);
+  EXPECT_NEAR(edge.vHigh, 0.5, 1e-15);
+  EXPECT_NEAR(edge.omegaHigh, 3.0, 1e-15);
+  EXPECT_EQ(game::WindowOf({0.01, 0.0}, limits, 0.03).vLow, 0.0);
+}
+
+// At v_max with an obstacle 0.9 m straight ahead: the straight arc reaches it after 1.5 s of
+// its 1.7 s; turning at the most one tick allows, 0.18 rad/s, clears it by 0.5 * 0.18 * 1.5^2
+// / 2 = 0.10 m sideways (0.18 m centre to centre against the 0.15 m of contact). Some arcs are
+// free of predicted contact, so only they are admissible: the robot keeps a way to stop.
+TEST(Dwa, AtFullSpeedTowardAnObstacleItTurnsOntoAnArcThatStaysFree) {
+  const game::DwaSettings settings = Settings();
+  const game::BrainInput input = At({0.0, 0.0, 0.0}, {0.5, 0.0}, {4.0, 0.0});
+  const game::ObstacleForecast forecast = Still({{0.9, 0.0}}, 57);
+  const game::DwaPlan plan = game::PlanDwa(input, settings, forecast, false);
+  ASSERT_GT(plan.admissible, 0);
+  EXPECT_LE(std::abs(plan.chosen.v - 0.5), 1.0 * 0.03 + 1e-12);  // accel_max
+  EXPECT_LE(std::abs(plan.chosen.omega), 6.0 * 0.03 + 1e-12);    // alpha_max
+  EXPECT_NE(plan.chosen.omega, 0.0);
+  // The chosen arc, in closed form for sim_time, stays clear of the obstacle.
+  const double radius = plan.chosen.v / plan.chosen.omega;
+  for (int k = 1; k <= 57; ++k) {
+    const double turned = plan.chosen.omega * 0.03 * k;
+    const double x = radius * std::sin(turned);
+    const double y = radius * (1.0 - std::cos(turned));
+    EXPECT_GE(std::hypot(x - 0.9, y), 0.15) << "step " << k;
+  }
+  // The nearly straight arcs would hit it and were not admissible.
+  int straight = 0;
+  for (const game::DwaArc& arc : plan.arcs) {
+    if (std::abs(arc.twist.omega) > 0.01) continue;
+    EXPECT_FALSE(arc.admissible) << arc.twist.v << ", " << arc.twist.omega;
+    EXPECT_TRUE(std::isfinite(arc.contactTime));
+    ++straight;
+  }
+  EXPECT_EQ(straight, 40);
+}
+
+TEST(Dwa, InTheOpenItDrivesAtFullSpeedTowardTheGoal) {
+  const game::DwaSettings settings = Settings();
+  const game::BrainInput input = At({0.0, 0.0, 0.0}, {0.5, 0.0}, {10.0, 0.0});
+  const game::DwaPlan plan = game::PlanDwa(input, settings, Still({}, 57), false);
+  EXPECT_EQ(plan.admissible, 400);
+  EXPECT_EQ(plan.chosen.v, 0.5);
+  // 20 samples over [-0.18, 0.18] rad/s: the two nearest 0 are +-0.18 / 19.
+  EXPECT_NEAR(std::abs(plan.chosen.omega), 0.18 / 19, 1e-12);
+}
+
+}  // namespace
+
+namespace {
+
+// What the editor shows of DWA: every arc of the last step, and the chosen one bold.
+TEST(Dwa, ItDrawsEveryArcColouredAndTheChosenOneBold) {
+  game::DwaBrain brain(Settings());
+  brain.SetTracing(true);
+  struct None final : game::ObstacleView {
+    std::size_t Count() const override { return 0; }
+    const engine::Shape& ShapeOf(std::size_t) const override { std::abort(); }
+    engine::Pose2 ScriptedPose(std::size_t, double) const override { return {}; }
+    engine::Pose2 ObservedPose(std::size_t) const override { return {}; }
+    engine::Vec2 ObservedVelocity(std::size_t) const override { return {}; }
+    double ObservedTurnRate(std::size_t) const override { return 0.0; }
+  } none;
+  game::BrainInput input = At({0.0, 0.0, 0.0}, {0.3, 0.0}, {4.0, 0.0});
+  input.obstacles = &none;
+  const game::BrainDecision decision = brain.Decide(input);
+  EXPECT_EQ(decision.values.count, 4u);
+  EXPECT_EQ(decision.values.values[3].AsI64(), 400);  // admissible arcs
+  game_test::CountingCanvas canvas;
+  brain.Draw(canvas, input.pose);
+  EXPECT_EQ(canvas.paths.size(), 401u);
+  EXPECT_EQ(canvas.Bold(), 1);
+  EXPECT_EQ(canvas.paths.back().points, 58u);  // the start and 57 steps of 1.7 s
+}
+
+}  // namespace
