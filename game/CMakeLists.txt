@@ -95,6 +95,7 @@ add_library(dbugsim_cli OBJECT
   cli/replay_command.cpp
   cli/report.cpp
   cli/run_command.cpp
+  cli/settings_command.cpp
 )
 target_include_directories(dbugsim_cli PUBLIC cli)
 target_link_libraries(dbugsim_cli PUBLIC game_all CLI11::CLI11 nlohmann_json::nlohmann_json)

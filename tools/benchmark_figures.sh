@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's benchmark: the standard suite (the paper's scenario, the shipped scenes and 20
+# docs/benchmark.md's benchmark: the standard suite (the paper's scenario, the shipped scenes and 20
 # scenes of each generated family) with every planner, and the throughput run of 500
 # circle-crossing scenes; copies the report's pictures to assets/benchmark/. About 4 minutes on
 # 2 cores.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's editor screenshot: plays tools/editor_demo.script into the editor headless
+# docs/editor.md's screenshot: plays tools/editor_demo.script into the editor headless
 # (SDL's dummy video driver) and writes what the window shows to assets/editor.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The README's pictures of the scene generators: scene 1 of seed 1 of each family, run with
+# docs/scenes.md's pictures of the scene generators: scene 1 of seed 1 of each family, run with
 # one planner and recorded, checked by --verify, and drawn as a sheet into assets/figures/.
 set -euo pipefail
 cd "$(dirname "$0")/.."

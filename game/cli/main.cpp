@@ -20,6 +20,7 @@
 #include "generate_command.h"
 #include "replay_command.h"
 #include "run_command.h"
+#include "settings_command.h"
 #include "usage_error.h"
 
 namespace {
@@ -54,7 +55,8 @@ std::string UsageLine(const CLI::ParseError& error) {
       R"(^The following arguments? (?:was|were) not expected: (.*)$)");
   std::smatch match;
   if (message == "A subcommand is required") {
-    return "a command is required: run, experiment, benchmark, merge, generate, replay or edit "
+    return "a command is required: run, experiment, benchmark, merge, generate, replay, settings "
+           "or edit "
            "(see "
            "dbugsim --help)";
   }
@@ -102,6 +104,7 @@ int main(int argc, char** argv) {
   CLI::App* replayCommand = cli::AddReplayCommand(app, replay);
   cli::GenerateOptions generate;
   CLI::App* generateCommand = cli::AddGenerateCommand(app, generate);
+  CLI::App* settingsCommand = cli::AddSettingsCommand(app);
   CLI::App* editCommand = app.add_subcommand(
       "edit",
       "Open the interactive editor: dbugsim edit [SCENARIO] [--script FILE --screenshot "
@@ -125,6 +128,7 @@ int main(int argc, char** argv) {
     if (*generateCommand) return cli::Generate(generate);
     if (*benchmarkCommand) return cli::Benchmark(benchmark);
     if (*mergeCommand) return cli::Merge(merge);
+    if (*settingsCommand) return cli::Settings();
   } catch (const engine::InputError& error) {
     std::cerr << error.what() << "\n";
   } catch (const engine::OutputError& error) {

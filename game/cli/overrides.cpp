@@ -16,25 +16,6 @@ namespace cli {
 
 namespace {
 
-std::string TypeName(const game::SettingSpec& spec) {
-  switch (spec.type) {
-    case game::SettingType::Real:
-      return "number";
-    case game::SettingType::Integer:
-      return "whole number";
-    case game::SettingType::Seed:
-      return "seed";
-    case game::SettingType::Choice: {
-      std::string names;
-      for (const auto& name : spec.choices) names += (names.empty() ? "" : "|") + name;
-      return names;
-    }
-    case game::SettingType::Interval:
-      return "LO,HI";
-  }
-  return {};
-}
-
 // Sets one setting from text; problems are the loader's, under the option's name.
 void Apply(const std::string& option, const std::string& key, const std::string& text,
            game::PlannerSettings& settings) {
@@ -56,7 +37,7 @@ void AddSettingOptions(CLI::App* command, SettingOverrides& overrides) {
       flagged.key = block->path + "." + spec.key;
       flagged.option = "--" + spec.flag;
       command->add_option(flagged.option, flagged.text, spec.help + " (" + flagged.key + ")")
-          ->type_name(TypeName(spec))
+          ->type_name(game::SettingTypeName(spec))
           ->group(group);
     }
   }
@@ -67,8 +48,8 @@ void AddSettingOptions(CLI::App* command, SettingOverrides& overrides) {
       ->type_name("planner.KEY=VALUE")
       ->group(group);
   command->add_flag("--no-work-budget", overrides.unlimitedWork,
-                    "Run even when the settings could take more than the work budget (README, "
-                    "Limits)");
+                    "Run even when the settings could take more than the work budget "
+                    "(docs/testing.md, Limits)");
 }
 
 void ApplyOverrides(const SettingOverrides& overrides, game::PlannerSettings& settings) {
@@ -150,8 +131,9 @@ std::string SettingsHelp() {
   std::string help;
   for (const game::SettingsBlock* block : game::SettingsBlocks()) {
     for (const game::SettingSpec& spec : block->settings) {
-      help += "  " + block->path + "." + spec.key + " (" + TypeName(spec) + ", default " +
-              game::FormatSetting(spec, spec.defaultValue) + "): " + spec.help + "\n";
+      help += "  " + block->path + "." + spec.key + " (" + game::SettingTypeName(spec) +
+              ", default " + game::FormatSetting(spec, spec.defaultValue) + "): " + spec.help +
+              "\n";
     }
   }
   return help;

@@ -271,7 +271,7 @@ CLI::App* AddReplayCommand(CLI::App& app, ReplayOptions& options) {
                     "replaced; other files are left alone)");
   command->add_flag("--no-work-budget", options.unlimitedWork,
                     "Verify even when the recorded settings could take more than the work "
-                    "budget (README, Limits)");
+                    "budget (docs/testing.md, Limits)");
   command->footer(
       "Exit status: 0 on success, 1 if --verify finds a difference, 2 for a bad recording.\n");
   return command;

@@ -257,8 +257,8 @@ PYBIND11_MODULE(dbugsim, m) {
   m.attr("planners") = game::PlannerNames();
 
   py::class_<game::Scenario>(m, "Scenario",
-                             "A scenario, validated as the CLI validates it (see the README's "
-                             "Scenario files).")
+                             "A scenario, validated as the CLI validates it (see "
+                             "docs/scenario-format.md).")
       .def_static(
           "from_yaml",
           [](const std::string& text, const std::string& path) {

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -58,6 +59,37 @@ TEST(Cli, HumanSummaryNamesTheScenarioAndMetrics) {
                            "path length", "collisions", "min clearance", "execution time"}) {
     EXPECT_NE(run.out.find(text), std::string::npos) << text << " missing from\n" << run.out;
   }
+}
+
+// docs/settings.md is the settings tables' own output, and every setting another page names is
+// one the tables declare.
+TEST(Cli, DocumentedSettingsAreTheTablesSettings) {
+  const Outcome settings = Dbugsim("settings");
+  ASSERT_EQ(settings.status, 0) << settings.err;
+  const fs::path docs = fs::path(DBUGSIM_SOURCE_DIR) / "docs";
+  EXPECT_EQ(settings.out, Slurp(docs / "settings.md"))
+      << "docs/settings.md is not what the tables declare: build/dbugsim settings > "
+         "docs/settings.md";
+  // extending.md shows the test tree's planner, which only that build has.
+  const Outcome withTestPlanner =
+      Dbugsim("settings", DBUGSIM_SOURCE_DIR, DBUGSIM_TEST_PLANNER_BINARY);
+  ASSERT_EQ(withTestPlanner.status, 0) << withTestPlanner.err;
+  const std::regex named(R"(`(planner(\.[A-Za-z0-9_]+)+)`)");
+  int checked = 0;
+  for (const auto& page : fs::directory_iterator(docs)) {
+    const std::string text = Slurp(page.path());
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), named);
+         it != std::sregex_iterator(); ++it) {
+      const std::string key = (*it)[1].str();
+      if (key.ends_with(".h")) continue;  // a header's name
+      // A setting's row, or a block's heading.
+      EXPECT_TRUE(withTestPlanner.out.find("| `" + key + "` |") != std::string::npos ||
+                  withTestPlanner.out.find("### " + key + "\n") != std::string::npos)
+          << page.path().filename() << " names " << key << ", which no settings table declares";
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 40);
 }
 
 TEST(Cli, HelpDescribesEveryOption) {

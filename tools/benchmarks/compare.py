@@ -11,7 +11,7 @@ same run, with their ratio (run by tools/benchmark.sh, from the repository's top
      the drawing library loaded at start.
   3. a D-Bug0 tick (a run's mean: sensing, optimisation, physics, contacts) in worlds of 7, 98
      and 994 obstacles at the paper's local density (dbug0_benchmark's WorldTick), against 7;
-     no previous path is kept selectable (the README gives the figures before each change).
+     no previous path is kept selectable (docs/performance.md gives the latest figures; git's history the earlier ones).
 """
 
 import json

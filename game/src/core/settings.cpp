@@ -110,6 +110,41 @@ SettingSpec IntervalSetting(std::string key, Bounds value, double limit, std::st
   return spec;
 }
 
+std::string SettingTypeName(const SettingSpec& spec) {
+  switch (spec.type) {
+    case SettingType::Real:
+      return "number";
+    case SettingType::Integer:
+      return "whole number";
+    case SettingType::Seed:
+      return "seed";
+    case SettingType::Choice: {
+      std::string names;
+      for (const auto& name : spec.choices) names += (names.empty() ? "" : "|") + name;
+      return names;
+    }
+    case SettingType::Interval:
+      return "LO,HI";
+  }
+  return {};
+}
+
+std::string SettingRange(const SettingSpec& spec) {
+  switch (spec.type) {
+    case SettingType::Real:
+      return (spec.minOpen ? "(" : "[") + Show(spec.min) + ", " + Show(spec.max) + "]";
+    case SettingType::Integer:
+      return std::to_string(static_cast<std::int64_t>(spec.min)) + " to " +
+             std::to_string(static_cast<std::int64_t>(spec.max));
+    case SettingType::Interval:
+      return "ends in [" + Show(spec.min) + ", " + Show(spec.max) + "]";
+    case SettingType::Seed:
+    case SettingType::Choice:
+      return {};
+  }
+  return {};
+}
+
 std::optional<std::string> CheckSetting(const SettingSpec& spec, const SettingValue& value) {
   ENGINE_ASSERT(value.index() == static_cast<std::size_t>(spec.type));
   const std::string name = MessageName(spec);

@@ -64,7 +64,7 @@ engine::Vec2 PreferredVelocity(const AgentInput& input);
 /// One behaviour.
 struct AgentBehaviourDescriptor {
   std::string name;
-  std::string summary;  ///< one line for the README and the editor
+  std::string summary;  ///< one line for docs/settings.md and the editor
   std::vector<SettingSpec> parameters;
   /// The velocity over the coming tick; empty for a behaviour that does not react: it walks
   /// the straight lines between its goals at its preferred speed, a script that `prediction:

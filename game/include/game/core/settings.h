@@ -72,6 +72,14 @@ std::variant<SettingValue, std::string> ParseSetting(const SettingSpec& spec,
 /// The text ParseSetting reads back to exactly the same value (shortest exact decimals).
 std::string FormatSetting(const SettingSpec& spec, const SettingValue& value);
 
+/// What a value of spec is written as, for help: "number", "whole number", "seed", the choices
+/// joined by "|", "LO,HI".
+std::string SettingTypeName(const SettingSpec& spec);
+
+/// The values spec allows, for help: "[0, 1]", "(0, 2]", "4 to 10000", "ends in [-1e+06, 1e+06]";
+/// empty for a seed or a choice (its type name lists the choices).
+std::string SettingRange(const SettingSpec& spec);
+
 /// The settings at one place of a scenario's planner section: `planner` itself
 /// (`planner.d_min`) or a block under it (`planner.dbug0.population`).
 struct SettingsBlock {

@@ -15,7 +15,7 @@
 
 namespace game {
 
-/// DWA's settings (block planner.dwa); defaults ours where the paper gives none (README).
+/// DWA's settings (block planner.dwa); defaults ours where the paper gives none (docs/planners.md).
 struct DwaSettings {
   int vSamples = 20;      ///< grid of the window along v (20 x 20 as ROS 2 nav2's DWB)
   int omegaSamples = 20;  ///< and along omega

@@ -14,7 +14,7 @@
 
 namespace game {
 
-/// The ORCA planner's settings (block planner.orca); defaults ours (README).
+/// The ORCA planner's settings (block planner.orca); defaults ours (docs/planners.md).
 struct OrcaSettings {
   double timeHorizon = 2.0;        ///< tau, s
   double neighbourDistance = 3.0;  ///< m: obstacles whose surface is farther are left out
@@ -26,7 +26,7 @@ struct OrcaSettings {
 };
 OrcaSettings OrcaSettingsFrom(const PlannerSettings& settings);
 
-/// The differential drive command that tracks a holonomic velocity (README, ORCA):
+/// The differential drive command that tracks a holonomic velocity (docs/planners.md, ORCA):
 /// e = wrap(atan2(velocity) - theta), omega = clamp(gain e, +-omegaMax),
 /// v = |velocity| max(0, cos e): it turns in place toward a velocity behind it.
 Twist TrackVelocity(const engine::Pose2& pose, engine::Vec2 velocity, double gain, double omegaMax);

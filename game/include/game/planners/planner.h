@@ -2,7 +2,7 @@
 // which settings it reads, whether it optimises, what it records each tick and how to make its
 // brain. The scenario loader and writer, the command line, recordings, reports and the editor
 // all read descriptors, so adding a planner is its own .h/.cpp pair plus one line in the
-// planners list of game/CMakeLists.txt (see the README, "How it is built").
+// planners list of game/CMakeLists.txt (see docs/extending.md).
 #pragma once
 
 #include <cstdint>
