@@ -17,11 +17,18 @@ add_library(game STATIC
   src/robot/kinematics.cpp
   src/robot/orca_solver.cpp
   src/robot/prediction.cpp
+  src/scenario/agents_reader.cpp
   src/scenario/map_file.cpp
+  src/scenario/motion_reader.cpp
   src/scenario/scenario.cpp
   src/scenario/scenario_writer.cpp
+  src/scenario/settings_reader.cpp
+  src/scenario/shapes.cpp
+  src/world/agent_systems.cpp
   src/world/expression.cpp
   src/world/metrics.cpp
+  src/world/obstacle_view.cpp
+  src/world/run_scenario.cpp
   src/world/simulation.cpp
   src/world/trajectory.cpp
   src/world/work_budget.cpp
@@ -87,6 +94,7 @@ target_link_libraries(game_all INTERFACE game "$<LINK_LIBRARY:WHOLE_ARCHIVE,game
 # same program with a planner of its own (tests/CMakeLists.txt).
 add_library(dbugsim_cli OBJECT
   cli/benchmark_command.cpp
+  cli/benchmark_plan.cpp
   cli/benchmark_report.cpp
   cli/experiment_command.cpp
   cli/generate_command.cpp

@@ -27,4 +27,13 @@ std::string Printable(std::string_view text) {
   return out;
 }
 
+std::string Joined(const std::vector<std::string>& names, std::string_view separator) {
+  std::string joined;
+  for (const auto& name : names) {
+    if (!joined.empty()) joined += separator;
+    joined += name;
+  }
+  return joined;
+}
+
 }  // namespace engine

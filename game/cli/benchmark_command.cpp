@@ -18,6 +18,7 @@
 #include "engine/file_input.h"
 #include "engine/file_output.h"
 #include "engine/input_error.h"
+#include "engine/printable.h"
 #include "engine/workers.h"
 #include "game/planners/planner.h"
 #include "progress.h"
@@ -47,12 +48,6 @@ struct Folder {
            fs::exists(journal, error) || fs::exists(summary.parent_path() / "report.md", error);
   }
 };
-
-std::string Joined(const std::vector<std::string>& names) {
-  std::string joined;
-  for (const auto& name : names) joined += (joined.empty() ? "" : ",") + name;
-  return joined;
-}
 
 game::Shard ShardOption(const std::string& text) {
   if (const auto shard = game::ParseShard(text)) return *shard;
@@ -147,7 +142,7 @@ CLI::App* AddBenchmarkCommand(CLI::App& app, BenchmarkOptions& options) {
       ->required();
   command
       ->add_option("--planners", options.planners,
-                   "Comma-separated planners from " + Joined(game::PlannerNames()) +
+                   "Comma-separated planners from " + engine::Joined(game::PlannerNames()) +
                        " (default: the paper's, then the rest); the first is the one the others "
                        "are paired with")
       ->delimiter(',')

@@ -13,6 +13,7 @@
 #include "engine/file_input.h"
 #include "engine/file_output.h"
 #include "engine/input_error.h"
+#include "engine/printable.h"
 #include "engine/workers.h"
 #include "game/eval/confidence_intervals.h"
 #include "game/render/scene_figures.h"
@@ -22,22 +23,6 @@ namespace cli {
 namespace fs = std::filesystem;
 using game::Metric;
 
-std::vector<game::Episode> BenchmarkPlan::EpisodeList() const {
-  return game::EpisodeList(scenes.size(), planners.size(), seedBase, seeds);
-}
-
-SettingOverrides BenchmarkPlan::Overrides() const {
-  SettingOverrides overrides;
-  overrides.sets = settings;
-  overrides.unlimitedWork = unlimitedWork;
-  return overrides;
-}
-
-std::string BenchmarkPlan::ShardName() const {
-  if (!shard) return "the whole benchmark";
-  return "shard " + std::to_string(shard->k) + "/" + std::to_string(shard->n);
-}
-
 namespace {
 
 // digits < 0 asks for that many significant digits (clearances span micrometres to metres).
@@ -46,37 +31,7 @@ std::string Fixed(double value, int digits) {
                     : engine::FixedDigits(value, digits);
 }
 
-std::string Joined(const std::vector<std::string>& names, const char* separator = ",") {
-  std::string joined;
-  for (const auto& name : names) joined += (joined.empty() ? "" : separator) + name;
-  return joined;
-}
-
 }  // namespace
-
-std::string PlanFingerprint(const game::Suite& suite, const BenchmarkPlan& plan) {
-  game::Fingerprint fingerprint;
-  for (const game::SuiteScene& scene : suite.scenes) {
-    fingerprint.Add(scene.id);
-    fingerprint.Add(scene.text);
-  }
-  fingerprint.Add(Joined(plan.planners));
-  fingerprint.Add(std::to_string(plan.seeds) + "/" + std::to_string(plan.seedBase));
-  for (const std::string& setting : plan.settings) fingerprint.Add(setting);
-  fingerprint.Add(plan.unlimitedWork ? "unlimited" : "budget");
-  fingerprint.Add(engine::SeventeenDigits(plan.discomfortDistance));
-  return fingerprint.Hex();
-}
-
-std::vector<game::Scenario> ParseScenes(const game::Suite& suite, const BenchmarkPlan& plan) {
-  const SettingOverrides overrides = plan.Overrides();
-  std::vector<game::Scenario> scenes;
-  scenes.reserve(suite.scenes.size());
-  for (const game::SuiteScene& scene : suite.scenes) {
-    scenes.push_back(ParseWithOverrides(scene.text, scene.path, overrides));
-  }
-  return scenes;
-}
 
 namespace {
 
@@ -266,80 +221,6 @@ nlohmann::ordered_json SummaryJson(const BenchmarkPlan& plan,
       Reports(plan, complete) ? Results(plan, episodes, 1) : std::vector<PlannerResults>{});
 }
 
-StoredPlan ReadSummary(const fs::path& file) {
-  const std::string name = file.string();
-  nlohmann::json json;
-  try {
-    json = nlohmann::json::parse(engine::ReadFileBounded(file, 256u << 20, "summary file"));
-  } catch (const nlohmann::json::exception& error) {
-    throw engine::InputError(name, 0, 0, std::string("not a benchmark summary: ") + error.what());
-  }
-  StoredPlan stored;
-  BenchmarkPlan& plan = stored.plan;
-  try {
-    plan.version = json.at("dbugsim").get<std::string>();
-    const auto& suite = json.at("suite");
-    plan.suite = suite.at("given").get<std::string>();
-    plan.suitePath = suite.at("path").get<std::string>();
-    plan.suiteName = suite.at("name").get<std::string>();
-    plan.fingerprint = suite.at("fingerprint").get<std::string>();
-    plan.planners = json.at("planners").get<std::vector<std::string>>();
-    plan.seeds = json.at("seeds").get<std::uint64_t>();
-    plan.seedBase = json.at("seed_base").get<std::uint64_t>();
-    plan.settings = json.at("settings").get<std::vector<std::string>>();
-    plan.unlimitedWork = json.at("no_work_budget").get<bool>();
-    plan.discomfortDistance = json.at("discomfort_distance_m").get<double>();
-    if (!json.at("shard").is_null()) {
-      plan.shard = game::ParseShard(json.at("shard").get<std::string>());
-      if (!plan.shard) {
-        throw engine::InputError(
-            name, 0, 0,
-            "'shard' must be K/N with 1 <= K <= N <= " + std::to_string(game::kMaxShards));
-      }
-    }
-    plan.scenes = json.at("scenes").get<std::vector<std::string>>();
-    stored.complete = json.at("complete").get<bool>();
-    stored.done = json.at("episodes_done").get<std::size_t>();
-  } catch (const nlohmann::json::exception& error) {
-    throw engine::InputError(name, 0, 0, std::string("not a benchmark summary: ") + error.what());
-  }
-  if (plan.planners.empty() || plan.seeds == 0 || plan.scenes.empty()) {
-    throw engine::InputError(name, 0, 0, "the summary names no planners, seeds or scenes");
-  }
-  return stored;
-}
-
-std::optional<std::string> PlanDifference(const BenchmarkPlan& a, const std::string& aName,
-                                          const BenchmarkPlan& b, const std::string& bName) {
-  const auto differs = [&](const std::string& what, const std::string& x, const std::string& y) {
-    return aName + " has " + what + " " + x + ", " + bName + " has " + y;
-  };
-  if (a.version != b.version) return differs("dbugsim version", a.version, b.version);
-  if (a.planners != b.planners) {
-    return differs("planners", Joined(a.planners), Joined(b.planners));
-  }
-  if (a.seeds != b.seeds || a.seedBase != b.seedBase) {
-    return differs("seeds", std::to_string(a.seeds) + " from " + std::to_string(a.seedBase),
-                   std::to_string(b.seeds) + " from " + std::to_string(b.seedBase));
-  }
-  if (a.settings != b.settings || a.unlimitedWork != b.unlimitedWork ||
-      a.discomfortDistance != b.discomfortDistance) {
-    return differs("settings", "[" + Joined(a.settings, " ") + "]",
-                   "[" + Joined(b.settings, " ") + "]");
-  }
-  if (a.scenes != b.scenes || a.fingerprint != b.fingerprint) {
-    return differs("suite", a.suite + " (" + a.fingerprint + ")",
-                   b.suite + " (" + b.fingerprint + ")");
-  }
-  return std::nullopt;
-}
-
-std::string EpisodesCsv(const std::vector<game::EpisodeRecord>& episodes) {
-  std::string csv = game::EpisodeCsvHeader();
-  for (const auto& e : episodes) csv += game::EpisodeCsvRow(e);
-  return csv;
-}
-
 namespace {
 
 std::string MeanCell(const Mean& mean, int digits, double scale) {
@@ -436,7 +317,7 @@ std::string WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, const
      << plan.fingerprint << "): " << plan.scenes.size() << " scenes x " << plan.planners.size()
      << " planners x " << plan.seeds << " seeds (from " << plan.seedBase
      << ") = " << plan.Episodes() << " episodes.";
-  if (!plan.settings.empty()) md << " Settings: `" << Joined(plan.settings, " ") << "`.";
+  if (!plan.settings.empty()) md << " Settings: `" << engine::Joined(plan.settings, " ") << "`.";
   md << " Discomfort distance " << plan.discomfortDistance << " m.\n\n";
 
   md << "## Outcomes (95 % Wilson intervals)\n\n"

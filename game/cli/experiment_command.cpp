@@ -7,6 +7,7 @@
 
 #include "engine/file_output.h"
 #include "engine/input_error.h"
+#include "engine/printable.h"
 #include "game/eval/benchmark.h"
 #include "game/eval/experiment.h"
 #include "game/planners/planner.h"
@@ -40,12 +41,6 @@ std::vector<std::string> ScenarioFiles(const std::vector<std::string>& named) {
   return files;
 }
 
-std::string Joined(const std::vector<std::string>& names) {
-  std::string joined;
-  for (const auto& name : names) joined += (joined.empty() ? "" : ",") + name;
-  return joined;
-}
-
 }  // namespace
 
 CLI::App* AddExperimentCommand(CLI::App& app, ExperimentOptions& options) {
@@ -61,8 +56,8 @@ CLI::App* AddExperimentCommand(CLI::App& app, ExperimentOptions& options) {
   command->add_option("--runs", options.runs, "Runs per planner")->capture_default_str();
   command
       ->add_option("--planners", options.planners,
-                   "Comma-separated planners from " + Joined(game::PlannerNames()) +
-                       " (default: the paper's, " + Joined(game::PaperPlanners()) + ")")
+                   "Comma-separated planners from " + engine::Joined(game::PlannerNames()) +
+                       " (default: the paper's, " + engine::Joined(game::PaperPlanners()) + ")")
       ->delimiter(',')
       ->check(CLI::IsMember(game::PlannerNames()));
   command->add_option("--seed-base", options.seedBase, "Seed of run 1")->capture_default_str();

@@ -9,6 +9,7 @@
 
 #include "editor.h"
 #include "game/planners/planner.h"
+#include "game/scenario/limits.h"
 #include "imgui_helpers.h"
 
 namespace editor {
@@ -99,8 +100,8 @@ void Editor::DrawAgentFields(game::Scenario& scenario, bool& changed) {
     ImGui::EndCombo();
   }
   RememberWidget("behaviour");
-  number("radius", agent.radius, 1e-6, 1e3);
-  number("preferred speed", agent.preferredSpeed, 1e-6, 1000.0);
+  number("radius", agent.radius, game::kMinSize, game::kMaxMagnitude);
+  number("preferred speed", agent.preferredSpeed, game::kMinSize, game::kMaxPathSpeed);
   number("start x", agent.start.x, -1e6, 1e6);
   number("start y", agent.start.y, -1e6, 1e6);
   for (const auto& [label, flag] :
@@ -272,24 +273,11 @@ void Editor::DrawInspector() {
       auto& obstacle = scenario.obstacles[*m_selected];
       // The shape's own numbers; an edit that makes no shape is refused with its reason.
       game::ShapeSpec description = obstacle.description;
-      const char* kind = "polygon";
-      if (auto* circle = std::get_if<game::CircleSpec>(&description)) {
-        kind = "circle";
-        number("radius", circle->radius, 1e-6, 1e3);
-      } else if (auto* box = std::get_if<game::BoxSpec>(&description)) {
-        kind = "box";
-        number("width", box->width, 1e-6, 1e3);
-        number("height", box->height, 1e-6, 1e3);
-      } else if (auto* wall = std::get_if<game::WallSpec>(&description)) {
-        kind = "wall";
-        number("from x", wall->from.x, -1e6, 1e6);
-        number("from y", wall->from.y, -1e6, 1e6);
-        number("to x", wall->to.x, -1e6, 1e6);
-        number("to y", wall->to.y, -1e6, 1e6);
-        number("thickness", wall->thickness, 1e-6, 1e3);
-      } else {
+      const char* kind = game::ShapeKindName(description);
+      game::ForEachShapeNumber(description, number);
+      if (const auto* polygon = std::get_if<game::PolygonSpec>(&description)) {
         ImGui::TextWrapped("%zu points: drag a vertex in the view to move it",
-                           std::get<game::PolygonSpec>(description).points.size());
+                           polygon->points.size());
       }
       if (changed) {
         auto made = game::MakeShape(description);
@@ -339,7 +327,7 @@ void Editor::DrawInspector() {
       } else if (auto path = obstacle.motion.Path()) {
         // A path: its speed, mode and wait here; its waypoints are dragged in the view.
         const game::WaypointPath was = *path;
-        number("speed", path->speed, 1e-6, 1000.0);
+        number("speed", path->speed, game::kMinSize, game::kMaxPathSpeed);
         number("wait", path->wait, 0.0, 1e6);
         if (ImGui::BeginCombo("mode", game::ModeName(path->mode))) {
           for (const auto mode : {game::WaypointPath::Mode::Once, game::WaypointPath::Mode::Loop,
@@ -425,12 +413,12 @@ void Editor::DrawInspector() {
     number("start x", r.start.x, -1e6, 1e6);
     number("start y", r.start.y, -1e6, 1e6);
     number("start theta", r.start.theta, -std::numbers::pi, std::numbers::pi);
-    number("axle length", r.drive.axleLength, 1e-6, 100.0);
-    number("wheel radius", r.drive.wheelRadius, 1e-6, 100.0);
-    number("robot radius", r.radius, 1e-6, 100.0);
+    number("axle length", r.drive.axleLength, game::kMinSize, game::kMaxMagnitude);
+    number("wheel radius", r.drive.wheelRadius, game::kMinSize, game::kMaxMagnitude);
+    number("robot radius", r.radius, game::kMinSize, game::kMaxMagnitude);
     number("goal x", scenario.goal.position.x, -1e6, 1e6);
     number("goal y", scenario.goal.position.y, -1e6, 1e6);
-    number("tolerance", scenario.goal.tolerance, 1e-6, 100.0);
+    number("tolerance", scenario.goal.tolerance, game::kMinSize, game::kMaxMagnitude);
     DrawRobotsPanel(scenario, changed);
   }
   if (ImGui::CollapsingHeader("Planner", ImGuiTreeNodeFlags_DefaultOpen)) {

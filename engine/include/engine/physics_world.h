@@ -4,6 +4,7 @@
 // precision, and Box2D gets float copies of those poses.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -22,6 +23,12 @@ enum class BodyKind {
   Scripted,  ///< posed each tick from a script (an obstacle); static to Box2D, which never moves it
   Sensor,    ///< Box2D dynamic body with a sensor fixture, posed by its owner (a robot)
 };
+
+/// True if the physics world can hold v (Box2D keeps floats and asserts on non-finite ones).
+inline bool Representable(Vec2 v) {
+  constexpr double kLimit = 1e30;
+  return std::abs(v.x) < kLimit && std::abs(v.y) < kLimit;  // false for NaN too
+}
 
 /// Everything needed to create a body; start from DefaultBodyDef(). A polygon gets a fixture
 /// per convex part (or, for a part too thin for Box2D, its bounding box: contacts are confirmed

@@ -9,6 +9,7 @@
 
 #include "engine/assert.h"
 #include "engine/decimal.h"
+#include "engine/printable.h"
 
 namespace game {
 
@@ -23,12 +24,6 @@ std::string Show(double value) {
 
 // The name a message uses for a setting: its key's first part ("bounds" of "bounds.s").
 std::string MessageName(const SettingSpec& spec) { return spec.key.substr(0, spec.key.find('.')); }
-
-std::string Join(const std::vector<std::string>& names) {
-  std::string joined;
-  for (const auto& name : names) joined += (joined.empty() ? "" : ", ") + name;
-  return joined;
-}
 
 template <typename T>
 bool ParseWhole(std::string_view text, T& value) {
@@ -131,13 +126,18 @@ std::string SettingTypeName(const SettingSpec& spec) {
 
 std::string SettingRange(const SettingSpec& spec) {
   switch (spec.type) {
-    case SettingType::Real:
-      return (spec.minOpen ? "(" : "[") + Show(spec.min) + ", " + Show(spec.max) + "]";
+    // Appended rather than "literal" + string: GCC 12 warns falsely on that (-Wrestrict).
+    case SettingType::Real: {
+      std::string range = spec.minOpen ? "(" : "[";
+      return range.append(Show(spec.min)).append(", ").append(Show(spec.max)).append("]");
+    }
     case SettingType::Integer:
       return std::to_string(static_cast<std::int64_t>(spec.min)) + " to " +
              std::to_string(static_cast<std::int64_t>(spec.max));
-    case SettingType::Interval:
-      return "ends in [" + Show(spec.min) + ", " + Show(spec.max) + "]";
+    case SettingType::Interval: {
+      std::string range = "ends in [";
+      return range.append(Show(spec.min)).append(", ").append(Show(spec.max)).append("]");
+    }
     case SettingType::Seed:
     case SettingType::Choice:
       return {};
@@ -172,7 +172,8 @@ std::optional<std::string> CheckSetting(const SettingSpec& spec, const SettingVa
       if (std::find(spec.choices.begin(), spec.choices.end(), v) != spec.choices.end()) {
         return std::nullopt;
       }
-      return "unknown " + name + " '" + v + "' (expected: " + Join(spec.choices) + ")";
+      return "unknown " + name + " '" + v + "' (expected: " + engine::Joined(spec.choices, ", ") +
+             ")";
     }
     case SettingType::Interval: {
       const Bounds b = std::get<Bounds>(value);

@@ -8,49 +8,12 @@
 
 #include "engine/decimal.h"
 #include "engine/file_output.h"
+#include "scenario/shape_codec.h"
+#include "scenario/yaml_writer.h"
 
 namespace game {
 
 namespace {
-
-// The shortest text that reads back to the same double, in YAML's spelling.
-std::string Number(double value) {
-  if (std::isinf(value)) return value > 0 ? ".inf" : "-.inf";
-  return engine::ShortestDecimal(value);
-}
-
-void Pair(YAML::Emitter& out, const char* key, double value) {
-  out << YAML::Key << key << YAML::Value << Number(value);
-}
-
-void Point(YAML::Emitter& out, const char* key, engine::Vec2 p) {
-  out << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq << Number(p.x)
-      << Number(p.y) << YAML::EndSeq;
-}
-
-// An obstacle's shape as the scenario described it.
-void WriteShape(YAML::Emitter& out, const ShapeSpec& spec) {
-  if (const auto* circle = std::get_if<CircleSpec>(&spec)) {
-    out << YAML::Key << "shape" << YAML::Value << "circle";
-    Pair(out, "radius", circle->radius);
-  } else if (const auto* box = std::get_if<BoxSpec>(&spec)) {
-    out << YAML::Key << "shape" << YAML::Value << "box";
-    Pair(out, "width", box->width);
-    Pair(out, "height", box->height);
-  } else if (const auto* wall = std::get_if<WallSpec>(&spec)) {
-    out << YAML::Key << "shape" << YAML::Value << "wall";
-    Point(out, "from", wall->from);
-    Point(out, "to", wall->to);
-    Pair(out, "thickness", wall->thickness);
-  } else {
-    out << YAML::Key << "shape" << YAML::Value << "polygon";
-    out << YAML::Key << "points" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (const engine::Vec2 p : std::get<PolygonSpec>(spec).points) {
-      out << YAML::Flow << YAML::BeginSeq << Number(p.x) << Number(p.y) << YAML::EndSeq;
-    }
-    out << YAML::EndSeq;
-  }
-}
 
 // The planner section as a tree: blocks and dotted keys become nested mappings.
 struct SettingsNode {

@@ -13,14 +13,10 @@
 
 #include "engine/assert.h"
 #include "engine/input_error.h"
+#include "engine/math.h"
+#include "game/scenario/limits.h"
 
 namespace game {
-
-// Box2D keeps float coordinates and asserts on ones it cannot hold; nothing in a robot's world
-// is this large, and everything below it (times the speeds it allows) fits a float. Sizes below
-// a micrometre would round to nothing there.
-constexpr double kMaxMagnitude = 1e6;
-constexpr double kMinSize = 1e-6;
 
 // One place in the file, 1-based, from a yaml-cpp mark (0-based).
 struct Place {
@@ -175,5 +171,30 @@ class MapReader {
   std::string m_what;
   std::set<std::string> m_allowed;
 };
+
+// A point [x, y]; `item` (from 1) names its place in a list of them.
+inline engine::Vec2 ReadPoint(const MapReader& reader, const YAML::Node& value,
+                              const std::string& key, std::size_t item = 0) {
+  if (!value.IsSequence() || value.size() != 2) {
+    reader.Fail(value, "'" + key + "'" + (item ? " item " + std::to_string(item) : "") +
+                           " must be a point [x, y]");
+  }
+  return {reader.Coordinate(value[0], key), reader.Coordinate(value[1], key)};
+}
+
+// A list of at most kMaxPolygonPoints points [x, y] (a polygon's, a path's waypoints).
+inline std::vector<engine::Vec2> ReadPoints(const MapReader& reader, const YAML::Node& list,
+                                            const std::string& key) {
+  if (!list.IsSequence()) reader.Fail(list, "'" + key + "' must be a list of [x, y]");
+  if (list.size() > static_cast<std::size_t>(kMaxPolygonPoints)) {
+    reader.Fail(list, std::to_string(list.size()) + " " + key + "; the limit is " +
+                          std::to_string(kMaxPolygonPoints));
+  }
+  std::vector<engine::Vec2> points;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    points.push_back(ReadPoint(reader, list[i], key, i + 1));
+  }
+  return points;
+}
 
 }  // namespace game

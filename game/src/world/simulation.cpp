@@ -21,12 +21,6 @@ struct BrainSlot {
   std::unique_ptr<Brain> brain;
 };
 
-// True if the physics world can hold v (Box2D keeps floats and asserts on non-finite ones).
-bool Representable(engine::Vec2 v) {
-  constexpr double kLimit = 1e30;
-  return std::abs(v.x) < kLimit && std::abs(v.y) < kLimit;  // false for NaN too
-}
-
 // Contacts a robot began on the way into the current state.
 struct ContactTally {
   std::uint64_t begun = 0;
@@ -154,11 +148,11 @@ void Simulation::PlaceObstacles(double t) {
     const engine::Pose2 before = known ? obstacle.previous : obstacle.motion.PoseAt(earlier);
     engine::Vec2 velocity = (1.0 / dt) * (obstacle.pose.Position() - before.Position());
     double turnRate = (obstacle.pose.theta - before.theta) / dt;
-    if (!Representable(velocity) || !Representable({turnRate, 0.0})) {
+    if (!engine::Representable(velocity) || !engine::Representable({turnRate, 0.0})) {
       const engine::Pose2 after = obstacle.motion.PoseAt(t + dt);
       velocity = (1.0 / dt) * (after.Position() - obstacle.pose.Position());
       turnRate = (after.theta - obstacle.pose.theta) / dt;
-      if (!Representable(velocity) || !Representable({turnRate, 0.0})) {
+      if (!engine::Representable(velocity) || !engine::Representable({turnRate, 0.0})) {
         velocity = {};
         turnRate = 0.0;
       }
@@ -270,80 +264,6 @@ void Simulation::Drive(const engine::TickInfo& tick) {
     robot.previous = robot.pose;
     robot.pose = IntegrateEuler(robot.pose, robot.applied, tick.dt);
     metrics.CountTick(robot.decision.optimised);
-  });
-}
-
-// Every agent that reacts decides on the state at t, as the robots do: what it sees of the
-// others is where they are now and the velocity they moved with over the last tick.
-void Simulation::DecideAgents(const engine::TickInfo& tick) {
-  if (!m_agentsReact) return;
-  std::vector<AgentNeighbour> agents;    // every agent, in scenario order
-  std::vector<AgentObstacle> obstacles;  // everything else but the robots
-  std::vector<ObstacleState*> deciding;
-  for (const engine::Entity entity : m_obstacles) {
-    ObstacleState& obstacle = m_registry.Get<ObstacleState>(entity);
-    if (obstacle.agent) {
-      // One that does not react is still a pedestrian to the others, one that will not give way.
-      const engine::Vec2 velocity =
-          obstacle.reacting ? obstacle.velocity : m_world.GetVelocity(obstacle.body);
-      agents.push_back({obstacle.pose.Position(), velocity, obstacle.agent->radius,
-                        obstacle.reacting != nullptr});
-      deciding.push_back(obstacle.reacting ? &obstacle : nullptr);
-    } else {
-      obstacles.push_back(
-          {&m_world.GetShape(obstacle.body), obstacle.pose, m_world.GetVelocity(obstacle.body)});
-    }
-  }
-  std::vector<AgentNeighbour> robots;
-  for (const engine::Entity entity : m_robots) {
-    const RobotState& robot = m_registry.Get<RobotState>(entity);
-    const double v = robot.finished ? 0.0 : robot.applied.v;
-    robots.push_back({robot.pose.Position(),
-                      v * engine::Vec2{std::cos(robot.pose.theta), std::sin(robot.pose.theta)},
-                      robot.spec.radius, true});
-  }
-  std::vector<AgentNeighbour> neighbours;
-  for (std::size_t i = 0; i < deciding.size(); ++i) {
-    if (deciding[i] == nullptr) continue;
-    ObstacleState& agent = *deciding[i];
-    const AgentSpec& spec = *agent.agent;
-    neighbours.clear();
-    for (std::size_t j = 0; j < agents.size(); ++j) {
-      if (j != i) neighbours.push_back(agents[j]);
-    }
-    if (spec.seesRobot) neighbours.insert(neighbours.end(), robots.begin(), robots.end());
-    AgentInput input;
-    input.spec = &spec;
-    input.position = agent.pose.Position();
-    input.velocity = agent.velocity;
-    input.goal = agent.goal < spec.goals.size() ? spec.goals[agent.goal] : spec.start;
-    input.dt = tick.dt;
-    input.neighbours = neighbours;
-    input.obstacles = obstacles;
-    agent.planned = agent.reacting->velocity(input);
-  }
-}
-
-void Simulation::MoveAgents(double dt) {
-  m_registry.Each<ObstacleState>([&](engine::Entity, ObstacleState& obstacle) {
-    if (obstacle.reacting == nullptr) return;
-    const AgentSpec& spec = *obstacle.agent;
-    obstacle.previous = obstacle.pose;
-    // A velocity the physics world could not hold (no behaviour should give one) stands still.
-    obstacle.velocity = Representable(obstacle.planned) &&
-                                Representable(obstacle.pose.Position() + dt * obstacle.planned)
-                            ? obstacle.planned
-                            : engine::Vec2{};
-    const engine::Vec2 at = obstacle.pose.Position() + dt * obstacle.velocity;
-    obstacle.pose = {at.x, at.y, 0.0};
-    m_world.SetPose(obstacle.body, obstacle.pose, obstacle.velocity, 0.0);
-    // On to the next goal; after the last, back to the start if it loops, else stay.
-    const std::size_t stops = spec.goals.size() + (spec.loop ? 1 : 0);
-    const engine::Vec2 goal =
-        obstacle.goal < spec.goals.size() ? spec.goals[obstacle.goal] : spec.start;
-    if (AtGoal(at, goal, spec.radius) && (spec.loop || obstacle.goal + 1 < stops)) {
-      obstacle.goal = (obstacle.goal + 1) % stops;
-    }
   });
 }
 
@@ -471,64 +391,6 @@ std::vector<engine::Pose2> Simulation::ObstaclePoses() {
   return poses;
 }
 
-std::size_t Simulation::Obstacles::Count() const {
-  return m_simulation.m_obstacles.size() + m_simulation.m_robots.size() - 1;
-}
-
-const ObstacleState* Simulation::Obstacles::State(std::size_t i) const {
-  if (i >= m_simulation.m_obstacles.size()) return nullptr;
-  return &m_simulation.m_registry.Get<ObstacleState>(m_simulation.m_obstacles[i]);
-}
-
-// View index obstacles.size() + j is the j-th of the other robots, in order, this one skipped.
-const RobotState& Simulation::Obstacles::Robot(std::size_t i) const {
-  std::size_t j = i - m_simulation.m_obstacles.size();
-  if (j >= m_simulation.RobotIndex(m_self)) ++j;
-  return m_simulation.m_registry.Get<RobotState>(m_simulation.m_robots[j]);
-}
-
-const engine::Shape& Simulation::Obstacles::ShapeOf(std::size_t i) const {
-  const ObstacleState* obstacle = State(i);
-  return m_simulation.m_world.GetShape(obstacle ? obstacle->body : Robot(i).body);
-}
-
-engine::Pose2 Simulation::Obstacles::ScriptedPose(std::size_t i, double t) const {
-  // What has no script (an agent that reacts, another robot; OracleProblem keeps oracles from
-  // asking): where it is.
-  const ObstacleState* obstacle = State(i);
-  if (obstacle == nullptr) return Robot(i).pose;
-  if (obstacle->reacting || t == obstacle->poseTime) return obstacle->pose;
-  return obstacle->motion.PoseAt(t);
-}
-
-double Simulation::Obstacles::ScriptedTravel(std::size_t i, double from, double to) const {
-  // ScriptedPose holds what has no script where it is.
-  const ObstacleState* obstacle = State(i);
-  if (obstacle == nullptr || obstacle->reacting) return 0.0;
-  return obstacle->motion.TravelBound(from, to, m_simulation.m_loop.Dt());
-}
-
-engine::Pose2 Simulation::Obstacles::ObservedPose(std::size_t i) const {
-  const ObstacleState* obstacle = State(i);
-  return obstacle ? m_simulation.m_world.GetPose(obstacle->body) : Robot(i).pose;
-}
-
-double Simulation::Obstacles::ObservedTurnRate(std::size_t i) const {
-  const ObstacleState* obstacle = State(i);
-  if (obstacle) return m_simulation.m_world.GetTurnRate(obstacle->body);
-  const RobotState& robot = Robot(i);
-  return robot.finished ? 0.0 : robot.applied.omega;
-}
-
-engine::Vec2 Simulation::Obstacles::ObservedVelocity(std::size_t i) const {
-  const ObstacleState* obstacle = State(i);
-  if (obstacle) return m_simulation.m_world.GetVelocity(obstacle->body);
-  // Another robot: how far it moved over the last tick (none once it stopped).
-  const RobotState& robot = Robot(i);
-  if (robot.finished) return {};
-  return (1.0 / m_simulation.m_loop.Dt()) * (robot.pose.Position() - robot.previous.Position());
-}
-
 Brain& Simulation::BrainOf(engine::Entity robot) { return *m_registry.Get<BrainSlot>(robot).brain; }
 
 std::size_t Simulation::RobotIndex(engine::Entity robot) const {
@@ -557,49 +419,6 @@ std::vector<std::size_t> Simulation::ObstaclesTouching(engine::Entity robot) {
   }
   std::sort(touching.begin(), touching.end());
   return touching;
-}
-
-std::vector<RobotSetup> RobotsOf(const Scenario& scenario, const std::string& planner,
-                                 std::uint64_t seed) {
-  std::vector<RobotSetup> robots;
-  robots.push_back(
-      {scenario.robot, scenario.goal, MakeBrain(planner, scenario.planner, seed), seed});
-  for (std::size_t k = 1; k <= scenario.otherRobots.size(); ++k) {
-    const OtherRobot& other = scenario.otherRobots[k - 1];
-    const std::uint64_t robotSeed = SeedOfRobot(seed, k);
-    robots.push_back({other.robot, other.goal,
-                      MakeBrain(PlannerOfRobot(scenario, k, planner), scenario.planner, robotSeed),
-                      robotSeed});
-  }
-  return robots;
-}
-
-RunResult RunScenario(const Scenario& scenario, const std::string& planner, std::uint64_t seed,
-                      const StateObserver& observe) {
-  const auto start = std::chrono::steady_clock::now();
-  RunResult result = RunRobots(scenario, RobotsOf(scenario, planner, seed), observe);
-  // The robots' set-up (building their brains) counts as planning.
-  result.execTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
-}
-
-RunResult RunRobots(const Scenario& scenario, std::vector<RobotSetup> robots,
-                    const StateObserver& observe) {
-  const auto start = std::chrono::steady_clock::now();
-  Simulation simulation(scenario, std::move(robots));
-  const engine::Entity robot = simulation.Robots().front();
-  if (observe) observe(simulation, robot);
-  while (!simulation.Done()) {
-    simulation.Tick();
-    if (observe) observe(simulation, robot);
-  }
-  RunResult result;
-  result.metrics = simulation.Metrics(simulation.Robots().front());
-  for (std::size_t k = 1; k < simulation.Robots().size(); ++k) {
-    result.others.push_back(simulation.Metrics(simulation.Robots()[k]));
-  }
-  result.execTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return result;
 }
 
 }  // namespace game

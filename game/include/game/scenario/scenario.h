@@ -16,6 +16,7 @@
 #include "game/core/settings.h"
 #include "game/robot/kinematics.h"
 #include "game/scenario/map_file.h"
+#include "game/scenario/shapes.h"
 #include "game/world/trajectory.h"
 
 namespace game {
@@ -69,30 +70,6 @@ struct GoalSpec {
   engine::Vec2 position;
   double tolerance = 0.01;
 };
-
-/// The shapes as a scenario describes them (what the writer writes back), in the obstacle's
-/// own frame.
-struct CircleSpec {
-  double radius = 0.0;
-  friend bool operator==(const CircleSpec&, const CircleSpec&) = default;
-};
-struct BoxSpec {
-  double width = 0.0, height = 0.0;
-  friend bool operator==(const BoxSpec&, const BoxSpec&) = default;
-};
-struct PolygonSpec {
-  std::vector<engine::Vec2> points;  ///< as given
-  friend bool operator==(const PolygonSpec&, const PolygonSpec&) = default;
-};
-struct WallSpec {
-  engine::Vec2 from, to;
-  double thickness = 0.0;
-  friend bool operator==(const WallSpec&, const WallSpec&) = default;
-};
-using ShapeSpec = std::variant<CircleSpec, BoxSpec, PolygonSpec, WallSpec>;
-
-/// The shape a description stands for, or the problem with it (a polygon whose edges cross).
-std::variant<engine::Shape, std::string> MakeShape(const ShapeSpec& spec);
 
 /// One obstacle: its shape in its own frame, and where that frame is over time (scripted, or
 /// standing still). An agent (`agents:`) is an obstacle too, a circle of its radius: one that

@@ -1,0 +1,100 @@
+// Reading the agents (pedestrians) of a scenario.
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "engine/input_error.h"
+#include "game/scenario/limits.h"
+#include "scenario/scenario_reading.h"
+#include "scenario/shape_codec.h"
+#include "scenario/yaml_reader.h"
+
+namespace game {
+
+using engine::InputError;
+
+// The agents (`agents:`), appended to the obstacles.
+void ReadAgents(const YAML::Node& list, const MapReader& top, Scenario& scenario) {
+  if (!list.IsSequence()) top.Fail(list, "'agents' must be a list");
+  const std::size_t total = scenario.obstacles.size() + list.size();
+  if (total > kMaxObstacles) {
+    top.Fail(list, std::to_string(total) + " obstacles and agents; the limit is " +
+                       std::to_string(kMaxObstacles));
+  }
+  if (total * (scenario.DurationTicks() + 1) > kMaxObstacleTicks) {
+    top.Fail(list, std::to_string(total) + " obstacles and agents over " +
+                       std::to_string(scenario.DurationTicks()) +
+                       " ticks is more than this dbugsim simulates (" +
+                       std::to_string(kMaxObstacleTicks) + " obstacle-ticks)");
+  }
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string what = "agent " + std::to_string(i + 1);
+    const MapReader reader(list[i], top.File(), what,
+                           {"start", "goal", "goals", "loop", "radius", "preferred_speed",
+                            "behaviour", "sees_robot", "parameters"});
+    AgentSpec agent;
+    agent.start = ReadPoint(reader, reader.Required("start"), "start");
+    const YAML::Node goal = reader.Optional("goal"), goals = reader.Optional("goals");
+    if (goal.IsDefined() == goals.IsDefined()) {
+      reader.Fail(goal.IsDefined() ? goals : list[i],
+                  what + " needs either 'goal' [x, y] or 'goals' (a list of [x, y]), not both");
+    }
+    if (goal.IsDefined()) {
+      agent.goals = {ReadPoint(reader, goal, "goal")};
+    } else {
+      agent.goals = ReadPoints(reader, goals, "goals");
+      if (agent.goals.empty()) reader.Fail(goals, "'goals' must hold at least one point");
+    }
+    if (const YAML::Node loop = reader.Optional("loop"); loop.IsDefined()) {
+      agent.loop = reader.Boolean(loop, "loop");
+    }
+    agent.radius = reader.SizeOr("radius", agent.radius);
+    if (const YAML::Node speed = reader.Optional("preferred_speed"); speed.IsDefined()) {
+      agent.preferredSpeed = reader.AtMost(
+          speed, "preferred_speed", reader.Positive(speed, "preferred_speed"), kMaxPathSpeed);
+    }
+    agent.behaviour = "orca";
+    if (const YAML::Node behaviour = reader.Optional("behaviour"); behaviour.IsDefined()) {
+      agent.behaviour = reader.Choice(behaviour, "behaviour", AgentBehaviourNames());
+    }
+    if (const YAML::Node sees = reader.Optional("sees_robot"); sees.IsDefined()) {
+      agent.seesRobot = reader.Boolean(sees, "sees_robot");
+    }
+    const AgentBehaviourDescriptor& behaviour = *FindAgentBehaviour(agent.behaviour);
+    agent.parameters = ParameterValues(behaviour.parameters);
+    if (const YAML::Node parameters = reader.Optional("parameters"); parameters.IsDefined()) {
+      std::vector<std::string> keys;
+      for (const SettingSpec& spec : behaviour.parameters) keys.push_back(spec.key);
+      if (keys.empty() && parameters.IsMap() && parameters.size() > 0) {
+        reader.Fail(parameters, what + ": behaviour '" + agent.behaviour + "' has no parameters");
+      }
+      const MapReader values(parameters, top.File(), what + "'s " + agent.behaviour + " parameters",
+                             keys);
+      for (const auto& entry : parameters) {
+        const std::string key = entry.first.Scalar();
+        const SettingSpec& spec = *agent.parameters.Spec(key);
+        agent.parameters.SetValue(key, ReadSetting(values, entry.second, spec, key));
+      }
+    }
+    // A linear agent's path is its start and goals: two in a row the same make no leg.
+    if (!AgentReacts(agent)) {
+      for (std::size_t g = 0; g < agent.goals.size(); ++g) {
+        const engine::Vec2 from = g == 0 ? agent.start : agent.goals[g - 1];
+        if (agent.goals[g] == from) {
+          reader.Fail(goal.IsDefined() ? goal : goals[g],
+                      what + " (linear) has goal " + std::to_string(g + 1) + " where " +
+                          (g == 0 ? "it starts" : "goal " + std::to_string(g) + " is"));
+        }
+      }
+    }
+    ObstacleSpec obstacle = AgentObstacleSpec(agent);
+    scenario.obstacles.push_back(std::move(obstacle));
+  }
+}
+
+}  // namespace game

@@ -1,0 +1,87 @@
+// The agents' systems of the tick: deciding (each agent that reacts, on the state at t) and
+// moving by the velocity decided.
+#include <algorithm>
+#include <cmath>
+
+#include "engine/physics_world.h"
+#include "game/agents/agents.h"
+#include "game/world/simulation.h"
+
+namespace game {
+
+// Every agent that reacts decides on the state at t, as the robots do: what it sees of the
+// others is where they are now and the velocity they moved with over the last tick.
+void Simulation::DecideAgents(const engine::TickInfo& tick) {
+  if (!m_agentsReact) return;
+  std::vector<AgentNeighbour> agents;    // every agent, in scenario order
+  std::vector<AgentObstacle> obstacles;  // everything else but the robots
+  std::vector<ObstacleState*> deciding;
+  for (const engine::Entity entity : m_obstacles) {
+    ObstacleState& obstacle = m_registry.Get<ObstacleState>(entity);
+    if (obstacle.agent) {
+      // One that does not react is still a pedestrian to the others, one that will not give way.
+      const engine::Vec2 velocity =
+          obstacle.reacting ? obstacle.velocity : m_world.GetVelocity(obstacle.body);
+      agents.push_back({obstacle.pose.Position(), velocity, obstacle.agent->radius,
+                        obstacle.reacting != nullptr});
+      deciding.push_back(obstacle.reacting ? &obstacle : nullptr);
+    } else {
+      obstacles.push_back(
+          {&m_world.GetShape(obstacle.body), obstacle.pose, m_world.GetVelocity(obstacle.body)});
+    }
+  }
+  std::vector<AgentNeighbour> robots;
+  for (const engine::Entity entity : m_robots) {
+    const RobotState& robot = m_registry.Get<RobotState>(entity);
+    const double v = robot.finished ? 0.0 : robot.applied.v;
+    robots.push_back({robot.pose.Position(),
+                      v * engine::Vec2{std::cos(robot.pose.theta), std::sin(robot.pose.theta)},
+                      robot.spec.radius, true});
+  }
+  std::vector<AgentNeighbour> neighbours;
+  for (std::size_t i = 0; i < deciding.size(); ++i) {
+    if (deciding[i] == nullptr) continue;
+    ObstacleState& agent = *deciding[i];
+    const AgentSpec& spec = *agent.agent;
+    neighbours.clear();
+    for (std::size_t j = 0; j < agents.size(); ++j) {
+      if (j != i) neighbours.push_back(agents[j]);
+    }
+    if (spec.seesRobot) neighbours.insert(neighbours.end(), robots.begin(), robots.end());
+    AgentInput input;
+    input.spec = &spec;
+    input.position = agent.pose.Position();
+    input.velocity = agent.velocity;
+    input.goal = agent.goal < spec.goals.size() ? spec.goals[agent.goal] : spec.start;
+    input.dt = tick.dt;
+    input.neighbours = neighbours;
+    input.obstacles = obstacles;
+    agent.planned = agent.reacting->velocity(input);
+  }
+}
+
+void Simulation::MoveAgents(double dt) {
+  m_registry.Each<ObstacleState>([&](engine::Entity, ObstacleState& obstacle) {
+    if (obstacle.reacting == nullptr) return;
+    const AgentSpec& spec = *obstacle.agent;
+    obstacle.previous = obstacle.pose;
+    // A velocity the physics world could not hold (no behaviour should give one) stands still.
+    obstacle.velocity =
+        engine::Representable(obstacle.planned) &&
+                engine::Representable(obstacle.pose.Position() + dt * obstacle.planned)
+            ? obstacle.planned
+            : engine::Vec2{};
+    const engine::Vec2 at = obstacle.pose.Position() + dt * obstacle.velocity;
+    obstacle.pose = {at.x, at.y, 0.0};
+    m_world.SetPose(obstacle.body, obstacle.pose, obstacle.velocity, 0.0);
+    // On to the next goal; after the last, back to the start if it loops, else stay.
+    const std::size_t stops = spec.goals.size() + (spec.loop ? 1 : 0);
+    const engine::Vec2 goal =
+        obstacle.goal < spec.goals.size() ? spec.goals[obstacle.goal] : spec.start;
+    if (AtGoal(at, goal, spec.radius) && (spec.loop || obstacle.goal + 1 < stops)) {
+      obstacle.goal = (obstacle.goal + 1) % stops;
+    }
+  });
+}
+
+}  // namespace game
