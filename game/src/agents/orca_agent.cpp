@@ -6,19 +6,43 @@
 #include <vector>
 
 #include "game/agents/agents.h"
+#include "game/core/settings_table.h"
 #include "game/robot/orca_solver.h"
 
 namespace game {
 namespace {
 
+// RVO2's parameters as CrowdNav sets them for its humans.
+struct OrcaAgent {
+  double neighbourDistance = 10.0;  ///< m, centre to centre
+  int maxNeighbours = 10;
+  double timeHorizon = 5.0;           ///< s
+  double timeHorizonObstacles = 5.0;  ///< s
+  double safetySpace = 0.0;           ///< m added to the radius
+};
+
+using O = OrcaAgent;
+const ParameterTable<O> kParameters({
+    bind::Real<O>("neighbour_distance", &O::neighbourDistance, 0.0, 1e3,
+                  "agents and robots nearer than this (centre to centre) are avoided, m", "", true),
+    bind::Integer<O>("max_neighbours", &O::maxNeighbours, 0, 1000,
+                     "at most this many of them, the nearest"),
+    bind::Real<O>("time_horizon", &O::timeHorizon, 0.0, 1e3,
+                  "how far ahead collisions with agents and robots are avoided, s", "", true),
+    bind::Real<O>("time_horizon_obstacles", &O::timeHorizonObstacles, 0.0, 1e3,
+                  "how far ahead collisions with obstacles and the map are avoided, s", "", true),
+    bind::Real<O>("safety_space", &O::safetySpace, 0.0, 10.0,
+                  "added to the agent's radius when it avoids, m"),
+});
+
 engine::Vec2 Velocity(const AgentInput& input) {
-  const ParameterValues& p = input.spec->parameters;
-  const double horizon = p.Real("time_horizon");
-  const double obstacleHorizon = p.Real("time_horizon_obstacles");
-  const double neighbourDistance = p.Real("neighbour_distance");
-  const auto most = static_cast<std::size_t>(p.Integer("max_neighbours"));
+  const OrcaAgent p = kParameters.Read(input.spec->parameters);
+  const double horizon = p.timeHorizon;
+  const double obstacleHorizon = p.timeHorizonObstacles;
+  const double neighbourDistance = p.neighbourDistance;
+  const auto most = static_cast<std::size_t>(p.maxNeighbours);
   const double maxSpeed = input.spec->preferredSpeed;
-  const OrcaBody self{input.position, input.velocity, input.spec->radius + p.Real("safety_space")};
+  const OrcaBody self{input.position, input.velocity, input.spec->radius + p.safetySpace};
 
   std::vector<OrcaLine> lines;
   // RVO2's range for obstacles: what the agent can reach within the obstacle horizon.
@@ -60,14 +84,7 @@ engine::Vec2 Velocity(const AgentInput& input) {
 [[maybe_unused]] const bool kRegistered = RegisterAgentBehaviour({
     "orca",
     "ORCA among agents, robots it sees and obstacles (CrowdNav's humans)",
-    {RealSetting("neighbour_distance", 10.0, 0.0, 1e3,
-                 "agents and robots nearer than this (centre to centre) are avoided, m", "", true),
-     IntegerSetting("max_neighbours", 10, 0, 1000, "at most this many of them, the nearest"),
-     RealSetting("time_horizon", 5.0, 0.0, 1e3,
-                 "how far ahead collisions with agents and robots are avoided, s", "", true),
-     RealSetting("time_horizon_obstacles", 5.0, 0.0, 1e3,
-                 "how far ahead collisions with obstacles and the map are avoided, s", "", true),
-     RealSetting("safety_space", 0.0, 0.0, 10.0, "added to the agent's radius when it avoids, m")},
+    kParameters.Specs(),
     Velocity,
 });
 

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "game/agents/agents.h"
+#include "game/core/settings_table.h"
 
 namespace game {
 namespace {
@@ -28,12 +29,44 @@ engine::Vec2 PedestrianRepulsion(engine::Vec2 r, engine::Vec2 s, double v0, doub
   return (v0 / sigma) * std::exp(-b / sigma) * (sum / (4.0 * b)) * (unit1 + unit2);
 }
 
+// The model's parameters (block `parameters` of an agent); defaults the paper's.
+struct SocialForce {
+  double tau = 0.5;                                       ///< s
+  double v0 = 2.1;                                        ///< m^2/s^2
+  double sigma = 0.3;                                     ///< m
+  double stepTime = 2.0;                                  ///< s, the paper's delta t
+  double u0 = 10.0;                                       ///< m^2/s^2
+  double r = 0.2;                                         ///< m
+  double fieldOfView = 200.0 * std::numbers::pi / 180.0;  ///< rad, 2 phi
+  double outsideWeight = 0.5;                             ///< c
+  double maxSpeedFactor = 1.3;                            ///< of the preferred speed (eq. 9)
+};
+
+using F = SocialForce;
+const ParameterTable<F> kParameters({
+    bind::Real<F>("tau", &F::tau, 0.0, 100.0, "relaxation time toward the preferred velocity, s",
+                  "", true),
+    bind::Real<F>("v0", &F::v0, 0.0, 1e3, "strength of the repulsion between pedestrians, m^2/s^2"),
+    bind::Real<F>("sigma", &F::sigma, 0.0, 100.0, "range of the repulsion between pedestrians, m",
+                  "", true),
+    bind::Real<F>("step_time", &F::stepTime, 0.0, 100.0,
+                  "how far ahead another's step is taken into account (the paper's delta t), s"),
+    bind::Real<F>("u0", &F::u0, 0.0, 1e3, "strength of the repulsion of obstacles, m^2/s^2"),
+    bind::Real<F>("r", &F::r, 0.0, 100.0, "range of the repulsion of obstacles, m", "", true),
+    bind::Real<F>("field_of_view", &F::fieldOfView, 0.0, 2.0 * std::numbers::pi,
+                  "angle about the walking direction in which others count fully (2 phi), rad"),
+    bind::Real<F>("outside_weight", &F::outsideWeight, 0.0, 1.0,
+                  "weight of the repulsion of those outside the field of view (c)"),
+    bind::Real<F>("max_speed_factor", &F::maxSpeedFactor, 1.0, 10.0,
+                  "the speed limit as a multiple of the preferred speed"),
+});
+
 engine::Vec2 Velocity(const AgentInput& input) {
-  const ParameterValues& p = input.spec->parameters;
-  const double tau = p.Real("tau"), v0 = p.Real("v0"), sigma = p.Real("sigma");
-  const double stepTime = p.Real("step_time"), u0 = p.Real("u0"), range = p.Real("r");
-  const double cosPhi = std::cos(p.Real("field_of_view") / 2.0);
-  const double outside = p.Real("outside_weight");
+  const SocialForce p = kParameters.Read(input.spec->parameters);
+  const double tau = p.tau, v0 = p.v0, sigma = p.sigma;
+  const double stepTime = p.stepTime, u0 = p.u0, range = p.r;
+  const double cosPhi = std::cos(p.fieldOfView / 2.0);
+  const double outside = p.outsideWeight;
   // The driving term toward the preferred velocity (eq. 2).
   engine::Vec2 force = (1.0 / tau) * (PreferredVelocity(input) - input.velocity);
   const engine::Vec2 heading = PreferredVelocity(input);
@@ -61,7 +94,7 @@ engine::Vec2 Velocity(const AgentInput& input) {
   }
   engine::Vec2 velocity = input.velocity + input.dt * force;
   // The speed limit (eq. 9's v_max = 1.3 v0 by default).
-  const double most = p.Real("max_speed_factor") * input.spec->preferredSpeed;
+  const double most = p.maxSpeedFactor * input.spec->preferredSpeed;
   if (const double speed = engine::Length(velocity); speed > most) {
     velocity = (most / speed) * velocity;
   }
@@ -71,21 +104,7 @@ engine::Vec2 Velocity(const AgentInput& input) {
 [[maybe_unused]] const bool kRegistered = RegisterAgentBehaviour({
     "social_force",
     "Helbing and Molnar's social force model (1995), with the paper's parameters",
-    {RealSetting("tau", 0.5, 0.0, 100.0, "relaxation time toward the preferred velocity, s", "",
-                 true),
-     RealSetting("v0", 2.1, 0.0, 1e3, "strength of the repulsion between pedestrians, m^2/s^2"),
-     RealSetting("sigma", 0.3, 0.0, 100.0, "range of the repulsion between pedestrians, m", "",
-                 true),
-     RealSetting("step_time", 2.0, 0.0, 100.0,
-                 "how far ahead another's step is taken into account (the paper's delta t), s"),
-     RealSetting("u0", 10.0, 0.0, 1e3, "strength of the repulsion of obstacles, m^2/s^2"),
-     RealSetting("r", 0.2, 0.0, 100.0, "range of the repulsion of obstacles, m", "", true),
-     RealSetting("field_of_view", 200.0 * std::numbers::pi / 180.0, 0.0, 2.0 * std::numbers::pi,
-                 "angle about the walking direction in which others count fully (2 phi), rad"),
-     RealSetting("outside_weight", 0.5, 0.0, 1.0,
-                 "weight of the repulsion of those outside the field of view (c)"),
-     RealSetting("max_speed_factor", 1.3, 1.0, 10.0,
-                 "the speed limit as a multiple of the preferred speed")},
+    kParameters.Specs(),
     Velocity,
 });
 

@@ -5,16 +5,38 @@
 
 #include "engine/decimal.h"
 #include "engine/math.h"
+#include "game/core/settings_table.h"
 #include "game/generators/generator.h"
 
 namespace game {
 namespace {
 
+struct Corridor {
+  double length = 12.0;  ///< m
+  double width = 2.0;    ///< m, between the walls' inner faces
+  int pedestrians = 6;
+  double radius = 0.25;                   ///< m
+  double speedMin = 0.6, speedMax = 1.2;  ///< m/s
+  double duration = 40.0;                 ///< s
+};
+
+using C = Corridor;
+const ParameterTable<C> kParameters({
+    bind::Real<C>("length", &C::length, 3.0, 100.0, "the corridor's length, m"),
+    bind::Real<C>("width", &C::width, 0.8, 20.0, "between the walls' inner faces, m"),
+    bind::Integer<C>("pedestrians", &C::pedestrians, 0, 100, "how many walk it"),
+    bind::Real<C>("radius", &C::radius, 0.05, 1.0, "a pedestrian's radius, m"),
+    bind::Real<C>("speed_min", &C::speedMin, 0.05, 5.0, "the slowest walking speed, m/s"),
+    bind::Real<C>("speed_max", &C::speedMax, 0.05, 5.0, "the fastest walking speed, m/s"),
+    bind::Real<C>("duration", &C::duration, 1.0, 600.0, "the scenario's duration, s"),
+});
+
 std::string Make(const ParameterValues& parameters, Random& random, int index) {
-  const double length = parameters.Real("length"), width = parameters.Real("width");
-  const double radius = parameters.Real("radius");
-  const double slow = parameters.Real("speed_min"), fast = parameters.Real("speed_max");
-  const int count = static_cast<int>(parameters.Integer("pedestrians"));
+  const Corridor p = kParameters.Read(parameters);
+  const double length = p.length, width = p.width;
+  const double radius = p.radius;
+  const double slow = p.speedMin, fast = p.speedMax;
+  const int count = p.pedestrians;
   const double half = width / 2;
   if (slow > fast) {
     throw GeneratorError("speed_min (" + engine::ShortestDecimal(slow) +
@@ -26,8 +48,8 @@ std::string Make(const ParameterValues& parameters, Random& random, int index) {
   }
   const engine::Vec2 start{0.5, 0.0};
   std::ostringstream yaml;
-  yaml << LimitedRobotScene("corridor-" + std::to_string(index + 1), parameters.Real("duration"),
-                            start, {length - 0.5, 0.0});
+  yaml << LimitedRobotScene("corridor-" + std::to_string(index + 1), p.duration, start,
+                            {length - 0.5, 0.0});
   // The walls, their inner faces at +-width / 2.
   for (const double side : {1.0, -1.0}) {
     const std::string y = engine::ShortestDecimal(side * (half + 0.05));
@@ -65,13 +87,7 @@ std::string Make(const ParameterValues& parameters, Random& random, int index) {
 [[maybe_unused]] const bool kRegistered = RegisterGenerator({
     "corridor",
     "a corridor between two walls with pedestrians walking their lanes both ways",
-    {RealSetting("length", 12.0, 3.0, 100.0, "the corridor's length, m"),
-     RealSetting("width", 2.0, 0.8, 20.0, "between the walls' inner faces, m"),
-     IntegerSetting("pedestrians", 6, 0, 100, "how many walk it"),
-     RealSetting("radius", 0.25, 0.05, 1.0, "a pedestrian's radius, m"),
-     RealSetting("speed_min", 0.6, 0.05, 5.0, "the slowest walking speed, m/s"),
-     RealSetting("speed_max", 1.2, 0.05, 5.0, "the fastest walking speed, m/s"),
-     RealSetting("duration", 40.0, 1.0, 600.0, "the scenario's duration, s")},
+    kParameters.Specs(),
     Make,
 });
 

@@ -7,10 +7,12 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <string>
 #include <vector>
 
 #include "engine/decimal.h"
 #include "engine/math.h"
+#include "game/core/settings_table.h"
 #include "game/generators/generator.h"
 
 namespace game {
@@ -23,17 +25,79 @@ struct Placed {
   double radius;
 };
 
+// CrowdNav's defaults (env.config); the robot's turn rate is ours, CrowdNav's robot being
+// holonomic.
+struct CrossingParameters {
+  double size = 0.0;  ///< m: the circle's radius or the square's side (each family's default)
+  int humans = 5;
+  double humanRadius = 0.3;        ///< m
+  double humanSpeed = 1.0;         ///< m/s, preferred
+  std::string behaviour = "orca";  ///< the agents' behaviour
+  std::string robotVisible = "false";
+  double discomfortDistance = 0.2;          ///< m kept between starts (and goals) when drawing them
+  double robotDistance = 4.0;               ///< m: the robot goes from (0, -this) to (0, this)
+  double robotRadius = 0.3;                 ///< m, and the goal tolerance
+  double robotSpeed = 1.0;                  ///< m/s
+  double robotOmegaMax = std::numbers::pi;  ///< rad/s
+  double dMin = 1.0;                        ///< m, the planners' d_min
+  double timeLimit = 25.0;                  ///< s
+  double dt = 0.25;                         ///< s
+};
+struct CircleParameters : CrossingParameters {
+  CircleParameters() { size = 4.0; }
+};
+struct SquareParameters : CrossingParameters {
+  SquareParameters() { size = 10.0; }
+};
+
+// The rows of both families, the size (named sizeKey) first.
+template <class S>
+std::vector<BoundSetting<S>> CrossingRows(const char* sizeKey, const char* sizeHelp) {
+  return {
+      bind::Real<S>(sizeKey, &S::size, 0.5, 100.0, sizeHelp),
+      bind::Integer<S>("humans", &S::humans, 0, 100, "how many humans cross"),
+      bind::Real<S>("human_radius", &S::humanRadius, 0.05, 2.0, "a human's radius, m"),
+      bind::Real<S>("human_speed", &S::humanSpeed, 0.05, 5.0, "a human's preferred speed, m/s"),
+      bind::Choice<S, std::string>(
+          "behaviour", &S::behaviour,
+          {{"orca", "orca"}, {"social_force", "social_force"}, {"linear", "linear"}},
+          "how the humans move (agents' behaviour)"),
+      bind::Choice<S, std::string>(
+          "robot_visible", &S::robotVisible, {{"false", "false"}, {"true", "true"}},
+          "whether the humans see the robot (CrowdNav's invisible robot: false)"),
+      bind::Real<S>("discomfort_distance", &S::discomfortDistance, 0.0, 5.0,
+                    "extra room kept between starts (and goals) when drawing them, m"),
+      bind::Real<S>("robot_distance", &S::robotDistance, 0.5, 100.0,
+                    "the robot goes from (0, -this) to (0, this), m"),
+      bind::Real<S>("robot_radius", &S::robotRadius, 0.05, 2.0,
+                    "the robot's radius and goal tolerance, m"),
+      bind::Real<S>("robot_speed", &S::robotSpeed, 0.05, 5.0, "the robot's top speed, m/s"),
+      bind::Real<S>("robot_omega_max", &S::robotOmegaMax, 0.1, 100.0,
+                    "the robot's top turn rate, rad/s"),
+      bind::Real<S>("d_min", &S::dMin, 1e-6, 100.0,
+                    "the planners' d_min (planner.d_min): the paper's 0.2 m is for its robot of "
+                    "7.5 cm at 0.03 s ticks, and here two humans close up to 0.5 m a tick"),
+      bind::Real<S>("time_limit", &S::timeLimit, 1.0, 600.0, "the episode's time limit, s"),
+      bind::Real<S>("dt", &S::dt, 0.001, 1.0, "the tick, s"),
+  };
+}
+
+const ParameterTable<CircleParameters> kCircleParameters(
+    CrossingRows<CircleParameters>("circle_radius", "the circle the humans start on, m"));
+const ParameterTable<SquareParameters> kSquareParameters(
+    CrossingRows<SquareParameters>("square_width", "the square's side, m"));
+
 // What both layouts share: the robot, the episode and the humans' common fields.
 struct Crossing {
   double robotRadius, humanRadius, speed, space;
   std::vector<Placed> placed;  // the robot first
 
-  explicit Crossing(const ParameterValues& p)
-      : robotRadius(p.Real("robot_radius")),
-        humanRadius(p.Real("human_radius")),
-        speed(p.Real("human_speed")),
-        space(p.Real("discomfort_distance")) {
-    const double r = p.Real("robot_distance");
+  explicit Crossing(const CrossingParameters& p)
+      : robotRadius(p.robotRadius),
+        humanRadius(p.humanRadius),
+        speed(p.humanSpeed),
+        space(p.discomfortDistance) {
+    const double r = p.robotDistance;
     placed.push_back({{0.0, -r}, {0.0, r}, robotRadius});
   }
   // CrowdNav's test: nearer than both radii and the discomfort distance to another's start
@@ -50,24 +114,23 @@ struct Crossing {
 
 constexpr int kMaxDraws = 10000;
 
-std::string Scene(const std::string& name, const ParameterValues& p, const Crossing& crossing) {
-  const double r = p.Real("robot_distance");
+std::string Scene(const std::string& name, const CrossingParameters& p, const Crossing& crossing) {
+  const double r = p.robotDistance;
   std::ostringstream yaml;
-  yaml << "name: " << name << "\ndt: " << ShortestDecimal(p.Real("dt"))
-       << "\nduration: " << ShortestDecimal(p.Real("time_limit"))
+  yaml << "name: " << name << "\ndt: " << ShortestDecimal(p.dt)
+       << "\nduration: " << ShortestDecimal(p.timeLimit)
        << "\nrobot:\n  start: {x: 0, y: " << ShortestDecimal(-r)
        << ", theta: " << ShortestDecimal(std::numbers::pi / 2)
        << "}\n  radius: " << ShortestDecimal(crossing.robotRadius)
-       << "\n  limits: {v_max: " << ShortestDecimal(p.Real("robot_speed"))
-       << ", omega_max: " << ShortestDecimal(p.Real("robot_omega_max"))
+       << "\n  limits: {v_max: " << ShortestDecimal(p.robotSpeed)
+       << ", omega_max: " << ShortestDecimal(p.robotOmegaMax)
        << "}\ngoal: {x: 0, y: " << ShortestDecimal(r)
        << ", tolerance: " << ShortestDecimal(crossing.robotRadius)
-       << "}\nepisode: {on_collision: end}\nplanner: {d_min: " << ShortestDecimal(p.Real("d_min"))
+       << "}\nepisode: {on_collision: end}\nplanner: {d_min: " << ShortestDecimal(p.dMin)
        << "}\nobstacles: []\nagents:\n";
   const std::string common = "radius: " + ShortestDecimal(crossing.humanRadius) +
                              ", preferred_speed: " + ShortestDecimal(crossing.speed) +
-                             ", behaviour: " + std::get<std::string>(p.Value("behaviour")) +
-                             ", sees_robot: " + std::get<std::string>(p.Value("robot_visible"));
+                             ", behaviour: " + p.behaviour + ", sees_robot: " + p.robotVisible;
   for (std::size_t k = 1; k < crossing.placed.size(); ++k) {
     const Placed& human = crossing.placed[k];
     yaml << "  - {start: [" << ShortestDecimal(human.position.x) << ", "
@@ -79,10 +142,11 @@ std::string Scene(const std::string& name, const ParameterValues& p, const Cross
 
 // generate_circle_crossing_human: on the circle at a uniform angle, each coordinate jittered by
 // up to half the preferred speed, the goal straight across the centre.
-std::string Circle(const ParameterValues& p, Random& random, int index) {
+std::string Circle(const ParameterValues& parameters, Random& random, int index) {
+  const CircleParameters p = kCircleParameters.Read(parameters);
   Crossing crossing(p);
-  const double radius = p.Real("circle_radius");
-  for (std::int64_t k = 0; k < p.Integer("humans"); ++k) {
+  const double radius = p.size;
+  for (int k = 0; k < p.humans; ++k) {
     for (int draw = 0;; ++draw) {
       if (draw == kMaxDraws) {
         throw GeneratorError("no room for human " + std::to_string(k + 1) + " on a circle of " +
@@ -103,10 +167,11 @@ std::string Circle(const ParameterValues& p, Random& random, int index) {
 
 // generate_square_crossing_human: a start in one half of the square (left or right at random),
 // the goal anywhere in the other half, each drawn again while too close to the others'.
-std::string Square(const ParameterValues& p, Random& random, int index) {
+std::string Square(const ParameterValues& parameters, Random& random, int index) {
+  const SquareParameters p = kSquareParameters.Read(parameters);
   Crossing crossing(p);
-  const double width = p.Real("square_width");
-  for (std::int64_t k = 0; k < p.Integer("humans"); ++k) {
+  const double width = p.size;
+  for (int k = 0; k < p.humans; ++k) {
     const double sign = random.Uniform01() > 0.5 ? -1.0 : 1.0;
     auto draw = [&](double side, bool position) {
       for (int attempt = 0; attempt < kMaxDraws; ++attempt) {
@@ -125,43 +190,17 @@ std::string Square(const ParameterValues& p, Random& random, int index) {
   return Scene("square_crossing-" + std::to_string(index + 1), p, crossing);
 }
 
-// CrowdNav's defaults (env.config); the robot's turn rate is ours, CrowdNav's robot being
-// holonomic.
-std::vector<SettingSpec> Parameters(const char* sizeKey, double size, const char* sizeHelp) {
-  return {RealSetting(sizeKey, size, 0.5, 100.0, sizeHelp),
-          IntegerSetting("humans", 5, 0, 100, "how many humans cross"),
-          RealSetting("human_radius", 0.3, 0.05, 2.0, "a human's radius, m"),
-          RealSetting("human_speed", 1.0, 0.05, 5.0, "a human's preferred speed, m/s"),
-          ChoiceSetting("behaviour", {"orca", "social_force", "linear"},
-                        "how the humans move (agents' behaviour)"),
-          ChoiceSetting("robot_visible", {"false", "true"},
-                        "whether the humans see the robot (CrowdNav's invisible robot: false)"),
-          RealSetting("discomfort_distance", 0.2, 0.0, 5.0,
-                      "extra room kept between starts (and goals) when drawing them, m"),
-          RealSetting("robot_distance", 4.0, 0.5, 100.0,
-                      "the robot goes from (0, -this) to (0, this), m"),
-          RealSetting("robot_radius", 0.3, 0.05, 2.0, "the robot's radius and goal tolerance, m"),
-          RealSetting("robot_speed", 1.0, 0.05, 5.0, "the robot's top speed, m/s"),
-          RealSetting("robot_omega_max", std::numbers::pi, 0.1, 100.0,
-                      "the robot's top turn rate, rad/s"),
-          RealSetting("d_min", 1.0, 1e-6, 100.0,
-                      "the planners' d_min (planner.d_min): the paper's 0.2 m is for its robot "
-                      "of 7.5 cm at 0.03 s ticks, and here two humans close up to 0.5 m a tick"),
-          RealSetting("time_limit", 25.0, 1.0, 600.0, "the episode's time limit, s"),
-          RealSetting("dt", 0.25, 0.001, 1.0, "the tick, s")};
-}
-
 [[maybe_unused]] const bool kCircle = RegisterGenerator({
     "circle_crossing",
     "CrowdNav's circle crossing: humans from a circle to the opposite point, the robot across",
-    Parameters("circle_radius", 4.0, "the circle the humans start on, m"),
+    kCircleParameters.Specs(),
     Circle,
 });
 
 [[maybe_unused]] const bool kSquare = RegisterGenerator({
     "square_crossing",
     "CrowdNav's square crossing: humans from one half of a square to the other, the robot across",
-    Parameters("square_width", 10.0, "the square's side, m"),
+    kSquareParameters.Specs(),
     Square,
 });
 

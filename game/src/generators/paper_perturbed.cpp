@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "engine/decimal.h"
+#include "game/core/settings_table.h"
 #include "game/generators/generator.h"
 
 namespace game {
@@ -34,8 +35,16 @@ std::string Expression(const Term& term, double scale, double phase) {
          engine::ShortestDecimal(term.omega) + "*t + " + engine::ShortestDecimal(phase) + ")";
 }
 
+struct Perturbation {
+  double fraction = 0.2;  ///< of each amplitude, and of a period for the phases
+};
+
+const ParameterTable<Perturbation> kParameters({bind::Real<Perturbation>(
+    "fraction", &Perturbation::fraction, 0.0, 1.0,
+    "how far amplitudes (a fraction of each) and phases (of a period) are moved")});
+
 std::string Make(const ParameterValues& parameters, Random& random, int index) {
-  const double fraction = parameters.Real("fraction");
+  const double fraction = kParameters.Read(parameters).fraction;
   std::ostringstream yaml;
   yaml << "name: paper_perturbed-" << index + 1 << "\ndt: 0.03\nduration: 15.0\n"
        << "robot: {start: {x: 0.0, y: 0.0, theta: 0.0}}\n"
@@ -52,8 +61,7 @@ std::string Make(const ParameterValues& parameters, Random& random, int index) {
 [[maybe_unused]] const bool kRegistered = RegisterGenerator({
     "paper_perturbed",
     "the paper's scenario (Table I) with each obstacle's amplitude and phase perturbed",
-    {RealSetting("fraction", 0.2, 0.0, 1.0,
-                 "how far amplitudes (a fraction of each) and phases (of a period) are moved")},
+    kParameters.Specs(),
     Make,
 });
 

@@ -10,6 +10,7 @@
 
 #include "engine/decimal.h"
 #include "engine/geometry.h"
+#include "game/core/settings_table.h"
 #include "game/generators/generator.h"
 #include "game/scenario/scenario.h"
 
@@ -120,10 +121,29 @@ std::string Point(engine::Vec2 p) {
   return text;
 }
 
+struct RandomField {
+  double width = 8.0, height = 6.0;  ///< m
+  double density = 0.08;             ///< fraction of the field covered
+  double moving = 0.5;               ///< chance that a circle or a box walks
+  double speedMax = 0.8;             ///< m/s
+  double duration = 30.0;            ///< s
+};
+
+using F = RandomField;
+const ParameterTable<F> kParameters({
+    bind::Real<F>("width", &F::width, 2.0, 30.0, "the field's width (x), m"),
+    bind::Real<F>("height", &F::height, 1.0, 30.0, "the field's height (y), m"),
+    bind::Real<F>("density", &F::density, 0.0, 0.5, "the fraction of the field obstacles cover"),
+    bind::Real<F>("moving", &F::moving, 0.0, 1.0, "the chance that a circle or a box walks"),
+    bind::Real<F>("speed_max", &F::speedMax, 0.2, 5.0, "the fastest walking speed, m/s"),
+    bind::Real<F>("duration", &F::duration, 1.0, 300.0, "the scenario's duration, s"),
+});
+
 std::string Make(const ParameterValues& parameters, Random& random, int index) {
-  const double width = parameters.Real("width"), height = parameters.Real("height");
-  const double density = parameters.Real("density"), moving = parameters.Real("moving");
-  const double speedMax = parameters.Real("speed_max");
+  const RandomField p = kParameters.Read(parameters);
+  const double width = p.width, height = p.height;
+  const double density = p.density, moving = p.moving;
+  const double speedMax = p.speedMax;
   const engine::Vec2 start{0.5, height / 2}, goal{width - 0.5, height / 2};
   Field field(width, height, start, goal);
   std::ostringstream obstacles;
@@ -195,8 +215,7 @@ std::string Make(const ParameterValues& parameters, Random& random, int index) {
     ++placed;
   }
   std::ostringstream yaml;
-  yaml << LimitedRobotScene("random_field-" + std::to_string(index + 1),
-                            parameters.Real("duration"), start, goal)
+  yaml << LimitedRobotScene("random_field-" + std::to_string(index + 1), p.duration, start, goal)
        << obstacles.str();
   if (obstacles.str().empty()) yaml << "  []\n";
   return yaml.str();
@@ -206,16 +225,12 @@ std::string Make(const ParameterValues& parameters, Random& random, int index) {
     "random_field",
     "circles, boxes and walls scattered over a field, some walking, around a free, connected "
     "start and goal",
-    {RealSetting("width", 8.0, 2.0, 30.0, "the field's width (x), m"),
-     RealSetting("height", 6.0, 1.0, 30.0, "the field's height (y), m"),
-     RealSetting("density", 0.08, 0.0, 0.5, "the fraction of the field obstacles cover"),
-     RealSetting("moving", 0.5, 0.0, 1.0, "the chance that a circle or a box walks"),
-     RealSetting("speed_max", 0.8, 0.2, 5.0, "the fastest walking speed, m/s"),
-     RealSetting("duration", 30.0, 1.0, 300.0, "the scenario's duration, s")},
+    kParameters.Specs(),
     Make,
     // Each draw may block cells near it and search the whole grid once.
     [](const ParameterValues& parameters) {
-      return parameters.Real("width") / kCell * parameters.Real("height") / kCell * 2.0 * kMaxDraws;
+      const RandomField p = kParameters.Read(parameters);
+      return p.width / kCell * p.height / kCell * 2.0 * kMaxDraws;
     },
 });
 

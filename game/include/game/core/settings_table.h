@@ -1,4 +1,4 @@
-// A settings block bound to a struct: each row names a key, the struct member it sets, its
+// Settings bound to a struct: each row names a key, the struct member it sets, its
 // bounds or choices and its help, and takes its default from the struct's own default (as nav2
 // declares a parameter where it is used, once). The table registers the block (settings.h), so
 // the scenario loader, --set, --help, recordings and the docs read the same rows, and Read fills
@@ -142,6 +142,31 @@ class SettingsTable {
  private:
   std::string m_path;
   std::vector<BoundSetting<S>> m_rows;
+};
+
+/// A table of parameters bound to the members of S, for what keeps its values in a
+/// ParameterValues (a generator family's parameters, an agent behaviour's): its specs go into the
+/// descriptor, and Read gives S from the values.
+template <class S>
+class ParameterTable {
+ public:
+  explicit ParameterTable(std::vector<BoundSetting<S>> rows) : m_rows(std::move(rows)) {
+    for (const BoundSetting<S>& row : m_rows) m_specs.push_back(row.spec);
+  }
+  /// The specs, for the descriptor's `parameters`.
+  const std::vector<SettingSpec>& Specs() const { return m_specs; }
+  /// S with every bound member from values (made from Specs()).
+  S Read(const ParameterValues& values) const {
+    S s{};
+    for (const BoundSetting<S>& row : m_rows) {
+      if (row.apply) row.apply(s, values.Value(row.spec.key));
+    }
+    return s;
+  }
+
+ private:
+  std::vector<BoundSetting<S>> m_rows;
+  std::vector<SettingSpec> m_specs;
 };
 
 }  // namespace game
