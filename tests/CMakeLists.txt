@@ -47,6 +47,13 @@ target_compile_definitions(dbugsim_tests PRIVATE
 target_include_directories(dbugsim_tests PRIVATE game)
 gtest_discover_tests(dbugsim_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# docs/extending.md's recipes followed in files of the test tree's own: a scene generator and an
+# agent behaviour, each its own file and a line here.
+add_executable(dbugsim_extension_tests extensions/extensions_test.cpp extensions/drift_agent.cpp
+               extensions/posts_generator.cpp)
+target_link_libraries(dbugsim_extension_tests PRIVATE game_all GTest::gtest_main)
+gtest_discover_tests(dbugsim_extension_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 # dbugsim with a planner of the test tree's own, to show a planner is one file and a line here.
 add_executable(dbugsim_with_test_planner ${DBUGSIM_CLI_MAIN} planners/straight_planner.cpp)
 target_link_libraries(dbugsim_with_test_planner PRIVATE dbugsim_cli)
