@@ -56,57 +56,45 @@ struct Column {
 
 const std::vector<Column>& AllColumns() {
   using K = Column::Kind;
-  auto metric = [](auto read) {
-    return [read](const game::ExperimentRun& r) -> std::optional<double> {
-      return read(r.result.metrics);
+  auto build = [] {
+    std::vector<Column> columns = {
+        {"planner", nullptr, K::Label, 0, false, {}, [](const auto& r) { return r.planner; }},
+        {"seed", nullptr, K::Id, 0, false,
+         [](const game::ExperimentRun& r) -> std::optional<double> {
+           return static_cast<double>(r.seed);
+         },
+         [](const auto& r) { return std::to_string(r.seed); }},
     };
+    for (const game::RunMetricColumn& metric : game::RunMetricColumns()) {
+      using M = game::RunMetricColumn::Kind;
+      const auto value = metric.value;
+      const K kind = metric.kind == M::Flag    ? K::Flag
+                     : metric.kind == M::Count ? K::Count
+                     : metric.kind == M::Name  ? K::Label
+                                               : K::Real;
+      Column column{metric.key, metric.heading, kind, metric.digits, metric.optimisingOnly};
+      if (kind == K::Label) {
+        column.text = [value](const game::ExperimentRun& r) {
+          return std::get<std::string>(value(r.result.metrics));
+        };
+      } else {
+        column.number = [value](const game::ExperimentRun& r) -> std::optional<double> {
+          const game::RunMetricValue v = value(r.result.metrics);
+          if (const auto* flag = std::get_if<bool>(&v)) return *flag ? 1.0 : 0.0;
+          if (const auto* count = std::get_if<std::uint64_t>(&v))
+            return static_cast<double>(*count);
+          if (const auto* number = std::get_if<double>(&v)) return *number;
+          return std::nullopt;
+        };
+      }
+      columns.push_back(std::move(column));
+    }
+    columns.push_back(
+        {"exec_time_s", "Execution time (s)", K::Real, 4, false,
+         [](const game::ExperimentRun& r) -> std::optional<double> { return r.result.execTime; }});
+    return columns;
   };
-  auto count = [](std::uint64_t game::RunMetrics::*field) {
-    return [field](const game::ExperimentRun& r) -> std::optional<double> {
-      return static_cast<double>(r.result.metrics.*field);
-    };
-  };
-  static const std::vector<Column> columns = {
-      {"planner", nullptr, K::Label, 0, false, {}, [](const auto& r) { return r.planner; }},
-      {"seed", nullptr, K::Id, 0, false,
-       [](const game::ExperimentRun& r) -> std::optional<double> {
-         return static_cast<double>(r.seed);
-       },
-       [](const auto& r) { return std::to_string(r.seed); }},
-      {"reached", nullptr, K::Flag, 0, false,
-       metric([](const game::RunMetrics& m) { return m.reached ? 1.0 : 0.0; })},
-      {"path_length_m", "Path length (m)", K::Real, 4, false,
-       metric([](const game::RunMetrics& m) { return m.pathLength; })},
-      {"collision_ticks", "Collisions (ticks)", K::Count, 0, false,
-       count(&game::RunMetrics::collisionTicks)},
-      {"collision_events", "Contacts (events)", K::Count, 0, false,
-       count(&game::RunMetrics::collisionEvents)},
-      {"arrival_time_s", "Arrival time (s)", K::Real, 2, false,
-       metric([](const game::RunMetrics& m) { return m.arrivalTime; })},
-      {"speed_mps", "Speed (m/s)", K::Real, 4, false,
-       metric([](const game::RunMetrics& m) { return m.Speed(); })},
-      {"min_clearance_m", "Min. clearance (m)", K::Real, -2, false,
-       metric([](const game::RunMetrics& m) -> std::optional<double> { return m.minClearance; })},
-      {"ticks", nullptr, K::Count, 0, false, count(&game::RunMetrics::ticks)},
-      {"optimisations", "Optimisations", K::Count, 0, true,
-       count(&game::RunMetrics::optimisations)},
-      {"swept_contact_events", nullptr, K::Count, 0, false,
-       count(&game::RunMetrics::sweptContactEvents)},
-      {"min_clearance_swept_m", nullptr, K::Real, -2, false,
-       metric(
-           [](const game::RunMetrics& m) -> std::optional<double> { return m.minClearanceSwept; })},
-      {"outcome",
-       nullptr,
-       K::Label,
-       0,
-       false,
-       {},
-       [](const auto& r) {
-         return game::OutcomeNames()[static_cast<int>(r.result.metrics.Result())];
-       }},
-      {"exec_time_s", "Execution time (s)", K::Real, 4, false,
-       [](const game::ExperimentRun& r) -> std::optional<double> { return r.result.execTime; }},
-  };
+  static const std::vector<Column> columns = build();
   return columns;
 }
 

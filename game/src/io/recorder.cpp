@@ -172,23 +172,19 @@ engine::RecordingHeader MakeRecordingHeader(const Scenario& scenario, const std:
 namespace {
 
 engine::Metadata MetricsSummary(const RunMetrics& m) {
-  auto number = [](std::optional<double> value) {
-    return value ? FormatValue({"", engine::FieldType::F64}, engine::Value::F64(*value)) : "";
-  };
-  return {
-      {"reached", m.reached ? "true" : "false"},
-      {"path_length_m", number(m.pathLength)},
-      {"collision_ticks", std::to_string(m.collisionTicks)},
-      {"collision_events", std::to_string(m.collisionEvents)},
-      {"arrival_time_s", number(m.arrivalTime)},
-      {"speed_mps", number(m.Speed())},
-      {"min_clearance_m", number(m.minClearance)},
-      {"ticks", std::to_string(m.ticks)},
-      {"optimisations", std::to_string(m.optimisations)},
-      {"swept_contact_events", std::to_string(m.sweptContactEvents)},
-      {"min_clearance_swept_m", number(m.minClearanceSwept)},
-      {"outcome", OutcomeNames()[static_cast<int>(m.Result())]},
-  };
+  engine::Metadata summary;
+  for (const RunMetricColumn& column : RunMetricColumns()) {
+    const RunMetricValue value = column.value(m);
+    std::string text;
+    if (const auto* flag = std::get_if<bool>(&value)) text = *flag ? "true" : "false";
+    if (const auto* count = std::get_if<std::uint64_t>(&value)) text = std::to_string(*count);
+    if (const auto* number = std::get_if<double>(&value)) {
+      text = FormatValue({"", engine::FieldType::F64}, engine::Value::F64(*number));
+    }
+    if (const auto* name = std::get_if<std::string>(&value)) text = *name;
+    summary.push_back({column.key, std::move(text)});
+  }
+  return summary;
 }
 
 }  // namespace
@@ -307,7 +303,10 @@ namespace {
 
 // Summary entries that came with the swept check (recordings made before it lack them).
 bool IsSweptSummaryKey(std::string_view key) {
-  return key == "swept_contact_events" || key == "min_clearance_swept_m" || key == "outcome";
+  for (const RunMetricColumn& column : RunMetricColumns()) {
+    if (column.sweptCheck && key == column.key) return true;
+  }
+  return false;
 }
 
 // The first difference between two key-value lists, skipping the keys ignored says.

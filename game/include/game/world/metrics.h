@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "engine/math.h"
@@ -46,6 +47,26 @@ struct RunMetrics {
     return pathLength / *arrivalTime;
   }
 };
+
+/// A run metric's value: undefined (an arrival time never reached), a flag, a count, a
+/// measurement or a name.
+using RunMetricValue = std::variant<std::monostate, bool, std::uint64_t, double, std::string>;
+
+/// One metric of a run, as runs.csv, `run --json`, the console tables and a recording's summary
+/// name it. Each metric is one row of RunMetricColumns, which all of them iterate.
+struct RunMetricColumn {
+  enum class Kind { Flag, Count, Real, Name };  ///< the value's alternative (Real: or undefined)
+  const char* key;
+  Kind kind;
+  const char* heading;  ///< in the per-planner tables, or nullptr: not in them
+  int digits;           ///< in those tables; negative: that many significant digits
+  bool optimisingOnly;  ///< in JSON and tables only for planners that optimise
+  bool sweptCheck;      ///< came with the swept check: recordings made before lack it
+  RunMetricValue (*value)(const RunMetrics&);
+};
+
+/// Every run metric, in the order of runs.csv's columns.
+const std::vector<RunMetricColumn>& RunMetricColumns();
 
 /// Builds RunMetrics from the sequence of a robot's states.
 class MetricsAccumulator {
