@@ -87,24 +87,19 @@ const ParameterTable<CircleParameters> kCircleParameters(
 const ParameterTable<SquareParameters> kSquareParameters(
     CrossingRows<SquareParameters>("square_width", "the square's side, m"));
 
-// What both layouts share: the robot, the episode and the humans' common fields.
+// The people placed so far, the robot first, drawn with the parameters both layouts share.
 struct Crossing {
-  double robotRadius, humanRadius, speed, space;
-  std::vector<Placed> placed;  // the robot first
+  const CrossingParameters& p;
+  std::vector<Placed> placed;
 
-  explicit Crossing(const CrossingParameters& p)
-      : robotRadius(p.robotRadius),
-        humanRadius(p.humanRadius),
-        speed(p.humanSpeed),
-        space(p.discomfortDistance) {
-    const double r = p.robotDistance;
-    placed.push_back({{0.0, -r}, {0.0, r}, robotRadius});
+  explicit Crossing(const CrossingParameters& parameters) : p(parameters) {
+    placed.push_back({{0.0, -p.robotDistance}, {0.0, p.robotDistance}, p.robotRadius});
   }
   // CrowdNav's test: nearer than both radii and the discomfort distance to another's start
   // (or, with goals, to its goal too) is too close.
   bool Clear(engine::Vec2 at, bool position, bool goal) const {
     for (const Placed& other : placed) {
-      const double least = humanRadius + other.radius + space;
+      const double least = p.humanRadius + other.radius + p.discomfortDistance;
       if (position && engine::Distance(at, other.position) < least) return false;
       if (goal && engine::Distance(at, other.goal) < least) return false;
     }
@@ -114,22 +109,23 @@ struct Crossing {
 
 constexpr int kMaxDraws = 10000;
 
-std::string Scene(const std::string& name, const CrossingParameters& p, const Crossing& crossing) {
+std::string Scene(const std::string& name, const Crossing& crossing) {
+  const CrossingParameters& p = crossing.p;
   const double r = p.robotDistance;
   std::ostringstream yaml;
   yaml << "name: " << name << "\ndt: " << ShortestDecimal(p.dt)
        << "\nduration: " << ShortestDecimal(p.timeLimit)
        << "\nrobot:\n  start: {x: 0, y: " << ShortestDecimal(-r)
        << ", theta: " << ShortestDecimal(std::numbers::pi / 2)
-       << "}\n  radius: " << ShortestDecimal(crossing.robotRadius)
+       << "}\n  radius: " << ShortestDecimal(p.robotRadius)
        << "\n  limits: {v_max: " << ShortestDecimal(p.robotSpeed)
        << ", omega_max: " << ShortestDecimal(p.robotOmegaMax)
        << "}\ngoal: {x: 0, y: " << ShortestDecimal(r)
-       << ", tolerance: " << ShortestDecimal(crossing.robotRadius)
+       << ", tolerance: " << ShortestDecimal(p.robotRadius)
        << "}\nepisode: {on_collision: end}\nplanner: {d_min: " << ShortestDecimal(p.dMin)
        << "}\nobstacles: []\nagents:\n";
-  const std::string common = "radius: " + ShortestDecimal(crossing.humanRadius) +
-                             ", preferred_speed: " + ShortestDecimal(crossing.speed) +
+  const std::string common = "radius: " + ShortestDecimal(p.humanRadius) +
+                             ", preferred_speed: " + ShortestDecimal(p.humanSpeed) +
                              ", behaviour: " + p.behaviour + ", sees_robot: " + p.robotVisible;
   for (std::size_t k = 1; k < crossing.placed.size(); ++k) {
     const Placed& human = crossing.placed[k];
@@ -154,15 +150,15 @@ std::string Circle(const ParameterValues& parameters, Random& random, int index)
                              " draws; fewer or smaller humans, or a larger circle");
       }
       const double angle = random.Uniform01() * 2.0 * std::numbers::pi;
-      const double jitterX = (random.Uniform01() - 0.5) * crossing.speed;
-      const double jitterY = (random.Uniform01() - 0.5) * crossing.speed;
+      const double jitterX = (random.Uniform01() - 0.5) * p.humanSpeed;
+      const double jitterY = (random.Uniform01() - 0.5) * p.humanSpeed;
       const engine::Vec2 at{radius * std::cos(angle) + jitterX, radius * std::sin(angle) + jitterY};
       if (!crossing.Clear(at, true, true)) continue;
-      crossing.placed.push_back({at, -1.0 * at, crossing.humanRadius});
+      crossing.placed.push_back({at, -1.0 * at, p.humanRadius});
       break;
     }
   }
-  return Scene("circle_crossing-" + std::to_string(index + 1), p, crossing);
+  return Scene("circle_crossing-" + std::to_string(index + 1), crossing);
 }
 
 // generate_square_crossing_human: a start in one half of the square (left or right at random),
@@ -185,9 +181,9 @@ std::string Square(const ParameterValues& parameters, Random& random, int index)
     };
     const engine::Vec2 start = draw(sign, true);
     const engine::Vec2 goal = draw(-sign, false);
-    crossing.placed.push_back({start, goal, crossing.humanRadius});
+    crossing.placed.push_back({start, goal, p.humanRadius});
   }
-  return Scene("square_crossing-" + std::to_string(index + 1), p, crossing);
+  return Scene("square_crossing-" + std::to_string(index + 1), crossing);
 }
 
 [[maybe_unused]] const bool kCircle = RegisterGenerator({

@@ -4,14 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "engine/input_error.h"
 #include "game/scenario/limits.h"
 #include "scenario/scenario_reading.h"
-#include "scenario/shape_codec.h"
 #include "scenario/yaml_reader.h"
 
 namespace game {

@@ -2,21 +2,13 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
-#include <cmath>
-#include <optional>
-#include <sstream>
 #include <string>
 #include <vector>
 
-#include "engine/input_error.h"
-#include "game/scenario/limits.h"
 #include "scenario/scenario_reading.h"
-#include "scenario/shape_codec.h"
 #include "scenario/yaml_reader.h"
 
 namespace game {
-
-using engine::InputError;
 
 // One setting's value from YAML, read by its type and checked against its spec (settings.h).
 SettingValue ReadSetting(const MapReader& reader, const YAML::Node& value, const SettingSpec& spec,

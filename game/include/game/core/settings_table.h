@@ -100,7 +100,7 @@ requires MemberOf<S, E, Member> BoundSetting<S> Choice(std::string key, Member m
 template <class S, class Get, class Set>
 BoundSetting<S> Interval(std::string key, Get get, Set set, double limit, std::string help,
                          std::string flag = "") {
-  static const S defaults{};
+  const S defaults{};
   return {IntervalSetting(std::move(key), get(defaults), limit, std::move(help), std::move(flag)),
           [set](S& s, const SettingValue& v) { set(s, std::get<Bounds>(v)); }};
 }
