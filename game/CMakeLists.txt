@@ -4,8 +4,14 @@ add_library(game STATIC
   src/core/planning_threads.cpp
   src/core/previous_implementation.cpp
   src/core/settings.cpp
+  src/eval/batch.cpp
   src/eval/benchmark.cpp
+  src/eval/benchmark_plan.cpp
+  src/eval/benchmark_report.cpp
+  src/eval/comparison.cpp
   src/eval/confidence_intervals.cpp
+  src/eval/episode.cpp
+  src/eval/episode_csv.cpp
   src/eval/experiment.cpp
   src/eval/suite.cpp
   src/generators/generator.cpp
@@ -94,8 +100,6 @@ target_link_libraries(game_all INTERFACE game "$<LINK_LIBRARY:WHOLE_ARCHIVE,game
 # same program with a planner of its own (tests/CMakeLists.txt).
 add_library(dbugsim_cli OBJECT
   cli/benchmark_command.cpp
-  cli/benchmark_plan.cpp
-  cli/benchmark_report.cpp
   cli/experiment_command.cpp
   cli/generate_command.cpp
   cli/overrides.cpp

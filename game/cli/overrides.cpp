@@ -5,7 +5,6 @@
 #include <charconv>
 #include <iostream>
 #include <thread>
-#include <variant>
 
 #include "engine/input_error.h"
 #include "game/planners/planner.h"
@@ -13,20 +12,6 @@
 #include "usage_error.h"
 
 namespace cli {
-
-namespace {
-
-// Sets one setting from text; problems are the loader's, under the option's name.
-void Apply(const std::string& option, const std::string& key, const std::string& text,
-           game::PlannerSettings& settings) {
-  const auto setting = game::FindSetting(key);
-  if (!setting) throw UsageError(option, "no setting " + key + " (see --help)");
-  const auto parsed = game::ParseSetting(*setting->spec, text);
-  if (const auto* problem = std::get_if<std::string>(&parsed)) throw UsageError(option, *problem);
-  settings.Set(key, std::get<game::SettingValue>(parsed));
-}
-
-}  // namespace
 
 void AddSettingOptions(CLI::App* command, SettingOverrides& overrides) {
   const char* group = "Planner settings (override the scenario's planner section)";
@@ -54,15 +39,15 @@ void AddSettingOptions(CLI::App* command, SettingOverrides& overrides) {
 
 void ApplyOverrides(const SettingOverrides& overrides, game::PlannerSettings& settings) {
   for (const auto& flagged : overrides.flagged) {
-    if (flagged.text) Apply(flagged.option, flagged.key, *flagged.text, settings);
-  }
-  for (const std::string& assignment : overrides.sets) {
-    const std::size_t equals = assignment.find('=');
-    if (equals == std::string::npos) {
-      throw UsageError("--set", "expected planner.KEY=VALUE, got '" + assignment + "'");
+    if (!flagged.text) continue;
+    if (auto problem = game::AssignSetting(flagged.key, *flagged.text, settings)) {
+      throw UsageError(flagged.option, *problem);
     }
-    Apply("--set " + assignment.substr(0, equals), assignment.substr(0, equals),
-          assignment.substr(equals + 1), settings);
+  }
+  try {
+    game::ApplyAssignments(overrides.sets, settings);
+  } catch (const game::RequestError& error) {
+    throw AsUsageError(error);
   }
 }
 

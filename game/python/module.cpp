@@ -10,7 +10,10 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+#include "engine/file_output.h"
 #include "engine/input_error.h"
+#include "game/core/request_error.h"
+#include "game/eval/benchmark.h"
 #include "game/eval/experiment.h"
 #include "game/io/recorder.h"
 #include "game/planners/planner.h"
@@ -44,8 +47,8 @@ py::object FromJson(const nlohmann::ordered_json& json) {
 }
 
 // A settings dict ({"planner.dbug0.population": 30}) as the CLI's --set assignments.
-cli::SettingOverrides Overrides(const py::dict& settings) {
-  cli::SettingOverrides overrides;
+std::vector<std::string> Assignments(const py::dict& settings) {
+  std::vector<std::string> assignments;
   for (const auto& [key, value] : settings) {
     std::string text;
     if (py::isinstance<py::bool_>(value)) {
@@ -58,17 +61,35 @@ cli::SettingOverrides Overrides(const py::dict& settings) {
     } else {
       text = py::str(value).cast<std::string>();
     }
-    overrides.sets.push_back(py::str(key).cast<std::string>() + "=" + text);
+    assignments.push_back(py::str(key).cast<std::string>() + "=" + text);
   }
-  return overrides;
+  return assignments;
 }
 
 game::Scenario WithSettings(game::Scenario scenario, const py::dict& settings) {
-  cli::ApplyOverrides(Overrides(settings), scenario.planner);
+  game::ApplyAssignments(Assignments(settings), scenario.planner);
   if (const auto problem = game::OracleProblem(scenario, scenario.planner)) {
-    throw cli::UsageError("settings", problem->message);
+    throw game::RequestError("settings", problem->message);
   }
   return scenario;
+}
+
+// What RunBenchmark and MergeBenchmark left, for Python: the summary as a dict.
+py::dict ResultDict(const game::BenchmarkResult& result) {
+  using Status = game::BenchmarkResult::Status;
+  py::dict dict;
+  dict["status"] = result.status == Status::Complete        ? "complete"
+                   : result.status == Status::ShardComplete ? "shard_complete"
+                                                            : "stopped";
+  dict["scope"] = result.scope;
+  dict["episodes_done"] = result.done;
+  dict["episodes_total"] = result.total;
+  dict["episodes_run"] = result.ran;
+  dict["seconds"] = result.seconds;
+  dict["episodes_csv"] = result.episodes.string();
+  dict["summary"] = FromJson(nlohmann::ordered_json::parse(result.summary));
+  dict["report"] = result.report.empty() ? py::object(py::none()) : py::str(result.report);
+  return dict;
 }
 
 std::uint64_t SeedOr(const game::Scenario& scenario, const std::string& planner,
@@ -249,6 +270,8 @@ PYBIND11_MODULE(dbugsim, m) {
       inputError(error.what());
     } catch (const cli::UsageError& error) {
       PyErr_SetString(PyExc_ValueError, error.what());
+    } catch (const engine::OutputError& error) {
+      PyErr_SetString(PyExc_OSError, error.what());
     } catch (const std::invalid_argument& error) {
       PyErr_SetString(PyExc_ValueError, error.what());
     }
@@ -353,6 +376,91 @@ PYBIND11_MODULE(dbugsim, m) {
       "Runs every planner (default the paper's) `runs` times on each scenario with seeds "
       "seed_base + run index, on `jobs` workers, and returns a row per run (a dict: scenario, "
       "run, then the columns of runs.csv); pandas.DataFrame(rows) takes them as they are.");
+
+  m.def(
+      "benchmark",
+      [](const std::string& suite, const std::string& out,
+         std::optional<std::vector<std::string>> planners, std::uint64_t seeds,
+         std::uint64_t seedBase, const py::dict& settings, bool noWorkBudget,
+         double discomfortDistance, std::optional<std::string> shard, bool resume,
+         std::optional<int> jobs) {
+        game::BenchmarkRequest request;
+        request.suite = suite;
+        request.out = out;
+        request.planners = planners.value_or(std::vector<std::string>{});
+        request.seeds = seeds;
+        request.seedBase = seedBase;
+        request.settings = Assignments(settings);
+        request.unlimitedWork = noWorkBudget;
+        request.discomfortDistance = discomfortDistance;
+        if (shard) {
+          request.shard = game::ParseShard(*shard);
+          if (!request.shard) {
+            throw game::RequestError(
+                "shard", "expected K/N with 1 <= K <= N <= " + std::to_string(game::kMaxShards) +
+                             ", got '" + *shard + "'");
+          }
+        }
+        request.resume = resume;
+        request.jobs = cli::WorkerCount(jobs);
+        std::vector<std::string> warnings;
+        game::BenchmarkResult result;
+        {
+          py::gil_scoped_release release;
+          // Ctrl-C stops it as it stops the CLI's: after the episodes under way, with what is
+          // done kept for resume=True.
+          const engine::InterruptRequest interrupt(
+              "\ndbugsim: stopping once the episodes under way end (Ctrl-C again to abandon "
+              "them)\n");
+          game::BenchmarkHooks hooks;
+          hooks.warning = [&](const std::string& warning) { warnings.push_back(warning); };
+          hooks.stop = [] { return engine::InterruptRequest::Requested(); };
+          result = game::RunBenchmark(request, hooks);
+        }
+        const py::object warn = py::module_::import("warnings").attr("warn");
+        for (const std::string& warning : warnings) warn(warning);
+        if (result.status == game::BenchmarkResult::Status::Stopped) {
+          PyErr_SetString(PyExc_KeyboardInterrupt,
+                          ("benchmark stopped with " + std::to_string(result.done) + " of " +
+                           std::to_string(result.total) + " episodes done, kept in " +
+                           result.episodes.string() + "; call it again with resume=True")
+                              .c_str());
+          throw py::error_already_set();
+        }
+        return ResultDict(result);
+      },
+      py::arg("suite"), py::arg("out"), py::arg("planners") = py::none(), py::arg("seeds") = 1,
+      py::arg("seed_base") = 1, py::arg("settings") = py::dict(), py::arg("no_work_budget") = false,
+      py::arg("discomfort_distance") = 0.2, py::arg("shard") = py::none(),
+      py::arg("resume") = false, py::arg("jobs") = py::none(),
+      "Runs a benchmark as `dbugsim benchmark` does (the same function underneath): every "
+      "(scene, planner, seed) of the suite (a folder, suite file or scenario) as an episode, into "
+      "the folder out (episodes.csv, summary.json, and for a whole benchmark report.md and "
+      "figures/). shard is 'K/N'; resume=True continues the benchmark in out. Returns a dict: "
+      "status ('complete' or 'shard_complete'), the episode counts, the path of episodes.csv, "
+      "summary (summary.json as a dict) and report (report.md's text, or None). Ctrl-C stops it "
+      "after the episodes under way and raises KeyboardInterrupt; what is done is kept.");
+
+  m.def(
+      "merge",
+      [](const std::vector<std::string>& shards, const std::string& out,
+         std::optional<std::string> suite, std::optional<int> jobs) {
+        game::MergeRequest request;
+        request.shards = shards;
+        request.out = out;
+        request.suite = suite;
+        request.jobs = cli::WorkerCount(jobs);
+        game::BenchmarkResult result;
+        {
+          py::gil_scoped_release release;
+          result = game::MergeBenchmark(request);
+        }
+        return ResultDict(result);
+      },
+      py::arg("shards"), py::arg("out"), py::arg("suite") = py::none(),
+      py::arg("jobs") = py::none(),
+      "Merges the folders of a benchmark's shards (benchmark(..., shard='K/N')) into one "
+      "benchmark in out with its report, as `dbugsim merge` does. Returns benchmark()'s dict.");
 
   py::class_<Env>(m, "Env",
                   "A stepping environment in the style of Gymnasium. With planner=None the robot "

@@ -134,3 +134,64 @@ def test_help_explains_itself():
     assert "summary" in dbugsim.run.__doc__ and "numpy" in dbugsim.run.__doc__
     assert "Gymnasium" in dbugsim.Env.__doc__
     assert "bug0+" in dbugsim.planners
+
+
+def untimed(csv_text):
+    """episodes.csv without the columns that depend on the machine (times and CPU)."""
+    rows = [line.split(",") for line in csv_text.splitlines()]
+    keep = [i for i, name in enumerate(rows[0]) if not (name.startswith("exec_time") or "cpu" in name)]
+    return [[row[i] for i in keep] for row in rows]
+
+
+def small_suite(tmp_path):
+    suite = tmp_path / "suite.yaml"
+    suite.write_text(f"suite: small\nscenes:\n  - {os.path.abspath(PAPER)}\n"
+                     "  - generate: circle_crossing\n    count: 2\n    seed: 3\n"
+                     "    parameters: {humans: 3}\n")
+    return str(suite)
+
+
+def test_a_benchmark_is_the_cli_benchmark(tmp_path):
+    suite = small_suite(tmp_path)
+    plan = dict(planners=["bug0+", "orca"], seeds=2, settings={"planner.orca.time_horizon": 3})
+    result = dbugsim.benchmark(suite, str(tmp_path / "py"), jobs=2, **plan)
+    cli("benchmark", suite, "--planners", "bug0+,orca", "--seeds", "2", "--jobs", "1",
+        "--set", "planner.orca.time_horizon=3", "--out", str(tmp_path / "cli"))
+    ours = (tmp_path / "py" / "episodes.csv").read_text()
+    theirs = (tmp_path / "cli" / "episodes.csv").read_text()
+    assert untimed(ours) == untimed(theirs)
+    assert len(untimed(ours)) == 1 + 3 * 2 * 2  # header, scenes x seeds x planners
+    assert result["status"] == "complete"
+    assert (result["episodes_done"], result["episodes_total"]) == (12, 12)
+    assert result["episodes_csv"] == str(tmp_path / "py" / "episodes.csv")
+    assert result["summary"] == json.loads((tmp_path / "py" / "summary.json").read_text())
+    assert result["report"] == (tmp_path / "py" / "report.md").read_text()
+    # Shards merged from Python are the whole benchmark.
+    for k in (1, 2):
+        shard = dbugsim.benchmark(suite, str(tmp_path / f"s{k}"), shard=f"{k}/2", **plan)
+        assert (shard["status"], shard["report"]) == ("shard_complete", None)
+    merged = dbugsim.merge([str(tmp_path / "s2"), str(tmp_path / "s1")], str(tmp_path / "merged"))
+    assert untimed((tmp_path / "merged" / "episodes.csv").read_text()) == untimed(ours)
+    assert merged["status"] == "complete"
+
+
+def test_a_bad_benchmark_request_raises_naming_the_parameter(tmp_path):
+    suite = small_suite(tmp_path)
+    with pytest.raises(ValueError, match=r"^seeds: must be between 1 and 1000000$"):
+        dbugsim.benchmark(suite, str(tmp_path / "a"), seeds=0)
+    with pytest.raises(ValueError, match=r"^shard: expected K/N"):
+        dbugsim.benchmark(suite, str(tmp_path / "a"), shard="3/2")
+    with pytest.raises(ValueError, match=r"^set planner\.orca\.nope: no setting"):
+        dbugsim.benchmark(suite, str(tmp_path / "a"), settings={"planner.orca.nope": 1})
+    with pytest.raises(ValueError, match=r"^planners: no planner teleport$"):
+        dbugsim.benchmark(suite, str(tmp_path / "a"), planners=["teleport"])
+    dbugsim.benchmark(suite, str(tmp_path / "b"), planners=["bug0+"])
+    before = (tmp_path / "b" / "episodes.csv").read_text()
+    with pytest.raises(ValueError, match=r"^out: .* holds a benchmark already"):
+        dbugsim.benchmark(suite, str(tmp_path / "b"), planners=["bug0+"])
+    assert (tmp_path / "b" / "episodes.csv").read_text() == before
+    with pytest.raises(ValueError, match=r"^resume: "):
+        dbugsim.benchmark(suite, str(tmp_path / "b"), planners=["orca"], resume=True)
+    dbugsim.benchmark(suite, str(tmp_path / "c"), planners=["bug0+"], shard="1/2")
+    with pytest.raises(ValueError, match=r"^shards: shard 2/2 missing$"):
+        dbugsim.merge([str(tmp_path / "c")], str(tmp_path / "d"))

@@ -10,6 +10,7 @@
 #include "engine/assert.h"
 #include "engine/decimal.h"
 #include "engine/printable.h"
+#include "game/core/request_error.h"
 
 namespace game {
 
@@ -327,6 +328,29 @@ std::optional<std::string> PlannerSettings::Set(std::string_view fullKey,
   if (auto problem = CheckSetting(*setting->spec, value)) return problem;
   m_values.find(fullKey)->second = value;
   return std::nullopt;
+}
+
+std::optional<std::string> AssignSetting(std::string_view fullKey, std::string_view text,
+                                         PlannerSettings& settings) {
+  const auto setting = FindSetting(fullKey);
+  if (!setting) return "no setting " + std::string(fullKey) + " (see --help)";
+  auto parsed = ParseSetting(*setting->spec, text);
+  if (auto* problem = std::get_if<std::string>(&parsed)) return std::move(*problem);
+  return settings.Set(fullKey, std::get<SettingValue>(parsed));
+}
+
+void ApplyAssignments(const std::vector<std::string>& assignments, PlannerSettings& settings) {
+  for (const std::string& assignment : assignments) {
+    const std::size_t equals = assignment.find('=');
+    if (equals == std::string::npos) {
+      throw RequestError("set", "expected planner.KEY=VALUE, got '" + assignment + "'");
+    }
+    const std::string key = assignment.substr(0, equals);
+    if (auto problem =
+            AssignSetting(key, std::string_view(assignment).substr(equals + 1), settings)) {
+      throw RequestError("set " + key, *problem);
+    }
+  }
 }
 
 ParameterValues::ParameterValues() {

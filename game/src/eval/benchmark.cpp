@@ -1,424 +1,402 @@
-// Episodes of the benchmark: what each measures, how it is stored and compared.
+// Running a benchmark into its folder, resuming it, and merging its shards.
 #include "game/eval/benchmark.h"
 
-#include <time.h>
+#include <fcntl.h>
+#include <unistd.h>
 
 #include <algorithm>
-#include <charconv>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
+#include <cstring>
 #include <map>
-#include <memory>
-#include <stdexcept>
-#include <tuple>
 
-#include "engine/csv.h"
-#include "engine/decimal.h"
+#include "benchmark_files.h"
+#include "engine/file_input.h"
+#include "engine/file_output.h"
 #include "engine/input_error.h"
+#include "game/core/request_error.h"
+#include "game/planners/planner.h"
+#include "game/world/work_budget.h"
 
 namespace game {
 
-void Fingerprint::Add(std::string_view text) {
-  // FNV-1a over the bytes, then a separator no text holds, so ("ab", "c") != ("a", "bc").
-  for (const char c : text) {
-    m_hash ^= static_cast<unsigned char>(c);
-    m_hash *= 0x100000001b3ULL;
-  }
-  m_hash ^= 0xff;
-  m_hash *= 0x100000001b3ULL;
-}
-
-std::string Fingerprint::Hex() const {
-  char text[17];
-  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(m_hash));
-  return text;
-}
-
-std::vector<Episode> EpisodeList(std::size_t scenes, std::size_t planners, std::uint64_t seedBase,
-                                 std::uint64_t seeds) {
-  std::vector<Episode> episodes;
-  episodes.reserve(scenes * planners * seeds);
-  for (std::size_t scene = 0; scene < scenes; ++scene) {
-    for (std::uint64_t s = 0; s < seeds; ++s) {
-      for (std::size_t planner = 0; planner < planners; ++planner) {
-        episodes.push_back({episodes.size(), scene, planner, seedBase + s});
-      }
-    }
-  }
-  return episodes;
-}
-
-const std::vector<MetricColumn>& MetricColumns() {
-  using K = MetricColumn::Kind;
-  static const std::vector<MetricColumn> columns = {
-      {Metric::Reached, "reached", "Reached", K::Flag, false},
-      {Metric::TimeToGoal, "time_to_goal_s", "Time to goal (s)", K::Real, false},
-      {Metric::PathLength, "path_length_m", "Path length (m)", K::Real, false},
-      {Metric::StraightLine, "straight_line_m", "Straight line (m)", K::Real, false},
-      {Metric::Spl, "spl", "SPL", K::Real, false},
-      {Metric::MinClearance, "min_clearance_m", "Min. clearance (m)", K::Real, false},
-      {Metric::MinClearanceSwept, "min_clearance_swept_m", "Min. clearance, swept (m)", K::Real,
-       false},
-      {Metric::CollisionTicks, "collision_ticks", "Contact ticks", K::Count, false},
-      {Metric::CollisionEvents, "collision_events", "Contact events", K::Count, false},
-      {Metric::SweptContactEvents, "swept_contact_events", "Contacts between ticks", K::Count,
-       false},
-      {Metric::Discomfort, "discomfort_frequency", "Discomfort frequency", K::Real, false},
-      {Metric::AngularAcceleration, "angular_acceleration_radps2", "Mean abs. ang. accel. (rad/s²)",
-       K::Real, false},
-      {Metric::Jerk, "jerk_mps3", "Mean abs. jerk (m/s³)", K::Real, false},
-      {Metric::Ticks, "ticks", "Ticks", K::Count, false},
-      {Metric::Optimisations, "optimisations", "Optimisations", K::Count, false},
-      {Metric::ExecTime, "exec_time_s", "Execution time (s)", K::Real, true},
-      {Metric::PlannerCpuMean, "planner_cpu_mean_s", "Planner CPU per tick, mean (s)", K::Real,
-       true},
-      {Metric::PlannerCpuP50, "planner_cpu_p50_s", "Planner CPU per tick, p50 (s)", K::Real, true},
-      {Metric::PlannerCpuP99, "planner_cpu_p99_s", "Planner CPU per tick, p99 (s)", K::Real, true},
-      {Metric::PlannerCpuMax, "planner_cpu_max_s", "Planner CPU per tick, max (s)", K::Real, true},
-  };
-  return columns;
-}
-
-EpisodeMeter::EpisodeMeter(const Scenario& scenario, EpisodeOptions options)
-    : m_scenario(&scenario), m_options(options) {
-  for (std::size_t k = 0; k < scenario.obstacles.size(); ++k) {
-    if (scenario.obstacles[k].agent) m_agents.push_back(k);
-  }
-}
-
-void EpisodeMeter::Observe(const std::vector<engine::Pose2>& obstacles, engine::Pose2 robot,
-                           bool driven, const Twist& applied, double) {
-  if (!driven) return;
-  ++m_driven;
-  m_v.push_back(applied.v);
-  m_omega.push_back(applied.omega);
-  double nearest = INFINITY;
-  for (const std::size_t k : m_agents) {
-    nearest =
-        std::min(nearest, engine::Distance(robot.Position(), obstacles[k].Position()) -
-                              m_scenario->robot.radius - m_scenario->obstacles[k].agent->radius);
-  }
-  if (nearest < m_options.discomfortDistance) ++m_uncomfortable;
-}
-
-std::optional<Shard> ParseShard(std::string_view text) {
-  const auto slash = text.find('/');
-  if (slash == std::string_view::npos) return std::nullopt;
-  const auto number = [](std::string_view part) -> std::optional<std::uint64_t> {
-    std::uint64_t value = 0;
-    const auto [ptr, error] = std::from_chars(part.data(), part.data() + part.size(), value);
-    if (part.empty() || error != std::errc() || ptr != part.data() + part.size()) {
-      return std::nullopt;
-    }
-    return value;
-  };
-  const auto k = number(text.substr(0, slash)), n = number(text.substr(slash + 1));
-  if (!k || !n || *k < 1 || *k > *n || *n > kMaxShards) return std::nullopt;
-  return Shard{*k, *n};
-}
-
-std::optional<double> NearestRank(std::vector<double> values, double q) {
-  if (values.empty()) return std::nullopt;
-  const auto n = static_cast<double>(values.size());
-  const auto rank = static_cast<std::size_t>(std::max(1.0, std::ceil(q * n)));
-  const auto at = values.begin() + static_cast<std::ptrdiff_t>(std::min(rank, values.size()) - 1);
-  std::nth_element(values.begin(), at, values.end());
-  return *at;
-}
-
-EpisodeRecord EpisodeMeter::Finish(const RunMetrics& m, double execTime) {
-  EpisodeRecord record;
-  const auto set = [&](Metric metric, std::optional<double> value) {
-    if (value && !std::isfinite(*value)) value.reset();
-    record.values[static_cast<std::size_t>(metric)] = value;
-  };
-  record.outcome = m.Result();
-  set(Metric::Reached, m.reached ? 1.0 : 0.0);
-  set(Metric::TimeToGoal, m.arrivalTime);
-  set(Metric::PathLength, m.pathLength);
-  const double line = std::max(
-      0.0, engine::Distance(m_scenario->robot.start.Position(), m_scenario->goal.position) -
-               m_scenario->goal.tolerance);
-  set(Metric::StraightLine, line);
-  const double longer = std::max(m.pathLength, line);
-  set(Metric::Spl, record.outcome != Outcome::Success ? 0.0 : longer > 0.0 ? line / longer : 1.0);
-  set(Metric::MinClearance, m.minClearance);
-  set(Metric::MinClearanceSwept, m.minClearanceSwept);
-  set(Metric::CollisionTicks, static_cast<double>(m.collisionTicks));
-  set(Metric::CollisionEvents, static_cast<double>(m.collisionEvents));
-  set(Metric::SweptContactEvents, static_cast<double>(m.sweptContactEvents));
-  if (!m_agents.empty() && m_driven > 0) {
-    set(Metric::Discomfort, static_cast<double>(m_uncomfortable) / static_cast<double>(m_driven));
-  }
-  if (!m_v.empty()) {
-    // From rest: the twist before the first driven tick, and before that, is zero.
-    const double dt = m_scenario->dt;
-    double angular = 0.0, jerk = 0.0;
-    for (std::size_t k = 0; k < m_v.size(); ++k) {
-      const double omega1 = k >= 1 ? m_omega[k - 1] : 0.0;
-      const double v1 = k >= 1 ? m_v[k - 1] : 0.0;
-      const double v2 = k >= 2 ? m_v[k - 2] : 0.0;
-      angular += std::abs(m_omega[k] - omega1) / dt;
-      jerk += std::abs(m_v[k] - 2.0 * v1 + v2) / (dt * dt);
-    }
-    const auto n = static_cast<double>(m_v.size());
-    set(Metric::AngularAcceleration, angular / n);
-    set(Metric::Jerk, jerk / n);
-  }
-  set(Metric::Ticks, static_cast<double>(m.ticks));
-  set(Metric::Optimisations, static_cast<double>(m.optimisations));
-  set(Metric::ExecTime, execTime);
-  if (!m_cpu.empty()) {
-    double sum = 0.0;
-    for (const double t : m_cpu) sum += t;
-    set(Metric::PlannerCpuMean, sum / static_cast<double>(m_cpu.size()));
-    set(Metric::PlannerCpuP50, NearestRank(m_cpu, 0.50));
-    set(Metric::PlannerCpuP99, NearestRank(m_cpu, 0.99));
-    set(Metric::PlannerCpuMax, *std::max_element(m_cpu.begin(), m_cpu.end()));
-  }
-  return record;
-}
+namespace fs = std::filesystem;
 
 namespace {
 
-double ThreadCpuSeconds() {
-  timespec now{};
-  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+constexpr std::size_t kMaxCsvBytes = std::size_t{4} << 30;
+
+// The files of a benchmark's folder.
+struct Folder {
+  fs::path summary, episodes, journal;
+  explicit Folder(const fs::path& out)
+      : summary(out / "summary.json"),
+        episodes(out / "episodes.csv"),
+        journal(out / "episodes.journal.csv") {}
+  bool Used() const {
+    std::error_code error;
+    return fs::exists(summary, error) || fs::exists(episodes, error) ||
+           fs::exists(journal, error) || fs::exists(summary.parent_path() / "report.md", error);
+  }
+};
+
+// Checks records read back from a folder against the plan: each is an episode of the list, in
+// the slice, with that episode's scene, planner and seed. Adds them to done (the first of two
+// copies of one episode wins: a journal repeats what episodes.csv holds).
+void Adopt(const std::vector<EpisodeRecord>& records, const std::string& file,
+           const BenchmarkPlan& plan, const std::vector<Episode>& list,
+           std::map<std::size_t, EpisodeRecord>& done) {
+  for (const EpisodeRecord& record : records) {
+    const std::string what = "episode " + std::to_string(record.episode);
+    if (record.episode >= list.size()) {
+      throw engine::InputError(
+          file, 0, 0, what + " is beyond the plan's " + std::to_string(list.size()) + " episodes");
+    }
+    const Episode& e = list[record.episode];
+    if (plan.shard && !plan.shard->Holds(e.index)) {
+      throw engine::InputError(file, 0, 0, what + " is not in " + plan.ShardName());
+    }
+    if (record.scene != plan.scenes[e.scene] || record.planner != plan.planners[e.planner] ||
+        record.seed != e.seed) {
+      throw engine::InputError(file, 0, 0,
+                               what + " is " + record.scene + " / " + record.planner + " / seed " +
+                                   std::to_string(record.seed) + " but the plan has " +
+                                   plan.scenes[e.scene] + " / " + plan.planners[e.planner] +
+                                   " / seed " + std::to_string(e.seed));
+    }
+    done.emplace(record.episode, record);
+  }
 }
 
-// The robot's own brain, with the CPU time of each decision counted: it decides exactly as the
-// brain it holds.
-class TimedBrain final : public Brain {
+std::vector<EpisodeRecord> ReadEpisodes(const fs::path& file, bool tornTail) {
+  return ParseEpisodeCsv(engine::ReadFileBounded(file, kMaxCsvBytes, "episodes file"),
+                         file.string(), tornTail);
+}
+
+// Finished episodes' rows appended as they come, so that a run killed outright (SIGKILL, a node
+// lost) loses only the episodes under way; a resumed run reads it.
+class Journal {
  public:
-  TimedBrain(std::unique_ptr<Brain> brain, EpisodeMeter& meter)
-      : m_brain(std::move(brain)), m_meter(meter) {}
-  BrainDecision Decide(const BrainInput& input) override {
-    const double start = ThreadCpuSeconds();
-    BrainDecision decision = m_brain->Decide(input);
-    m_meter.CountDecision(ThreadCpuSeconds() - start);
-    return decision;
+  Journal(const fs::path& path, const std::string& start) : m_path(path) {
+    engine::WriteFileAtomically(path, start);
+    m_fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+    if (m_fd < 0) Fail(errno);
   }
-  engine::DistanceMode Sensing() const override { return m_brain->Sensing(); }
-  void SetTracing(bool on) override { m_brain->SetTracing(on); }
-  void Draw(BrainCanvas& canvas, const engine::Pose2& pose) const override {
-    m_brain->Draw(canvas, pose);
+  ~Journal() {
+    if (m_fd >= 0) ::close(m_fd);
+  }
+  Journal(const Journal&) = delete;
+  Journal& operator=(const Journal&) = delete;
+  void Append(std::string_view row) {
+    while (!row.empty()) {
+      const ssize_t written = ::write(m_fd, row.data(), row.size());
+      if (written < 0 && errno == EINTR) continue;
+      if (written <= 0) Fail(errno);
+      row.remove_prefix(static_cast<std::size_t>(written));
+    }
+  }
+  // Once its rows are in episodes.csv.
+  void Remove() {
+    ::close(m_fd);
+    m_fd = -1;
+    std::error_code error;
+    fs::remove(m_path, error);
   }
 
  private:
-  std::unique_ptr<Brain> m_brain;
-  EpisodeMeter& m_meter;
+  [[noreturn]] void Fail(int error) {
+    throw engine::OutputError(m_path.string() + ": " + std::strerror(error));
+  }
+  fs::path m_path;
+  int m_fd = -1;
 };
 
+// The planners a request names: the paper's and then the rest if none.
+std::vector<std::string> PlannersOf(const BenchmarkRequest& request) {
+  std::vector<std::string> planners = request.planners;
+  if (planners.empty()) {
+    // The paper's first (D-Bug0 the one the others are paired with), then the rest.
+    planners = PaperPlanners();
+    for (const std::string& name : PlannerNames()) {
+      if (std::find(planners.begin(), planners.end(), name) == planners.end()) {
+        planners.push_back(name);
+      }
+    }
+  }
+  const std::vector<std::string> known = PlannerNames();
+  for (std::size_t p = 0; p < planners.size(); ++p) {
+    if (std::find(known.begin(), known.end(), planners[p]) == known.end()) {
+      throw RequestError("planners", "no planner " + planners[p]);
+    }
+    for (std::size_t q = 0; q < p; ++q) {
+      if (planners[p] == planners[q]) {
+        throw RequestError("planners", planners[p] + " is named twice");
+      }
+    }
+  }
+  return planners;
+}
+
+// What can be checked of a request before its suite is read.
+void CheckRequest(const BenchmarkRequest& request) {
+  if (request.seeds < 1 || request.seeds > kMaxBenchmarkSeeds) {
+    throw RequestError("seeds", "must be between 1 and " + std::to_string(kMaxBenchmarkSeeds));
+  }
+  if (request.seedBase > UINT64_MAX - request.seeds) {
+    throw RequestError("seed_base", "seed-base + seeds must stay below 2^64");
+  }
+  if (!std::isfinite(request.discomfortDistance) || request.discomfortDistance < 0.0) {
+    throw RequestError("discomfort_distance", "must be a distance of 0 m or more");
+  }
+  if (request.jobs < 1) throw RequestError("jobs", "must be at least 1");
+  if (request.shard && (request.shard->k < 1 || request.shard->k > request.shard->n ||
+                        request.shard->n > kMaxShards)) {
+    throw RequestError("shard", "expected K/N with 1 <= K <= N <= " + std::to_string(kMaxShards));
+  }
+  if (request.out.empty()) throw RequestError("out", "must name a folder");
+  std::error_code error;
+  if (fs::exists(request.out, error) && !fs::is_directory(request.out, error)) {
+    throw RequestError("out", request.out + " is not a folder");
+  }
+}
+
+// The plan of a checked request on its suite.
+BenchmarkPlan PlanOf(const BenchmarkRequest& request, const Suite& suite) {
+  BenchmarkPlan plan;
+  plan.version = DBUGSIM_VERSION;
+  plan.suite = request.suite;
+  plan.suitePath = fs::absolute(request.suite).lexically_normal().string();
+  plan.suiteName = suite.name;
+  for (const SuiteScene& scene : suite.scenes) plan.scenes.push_back(scene.id);
+  plan.planners = PlannersOf(request);
+  plan.seeds = request.seeds;
+  plan.seedBase = request.seedBase;
+  plan.settings = request.settings;
+  plan.unlimitedWork = request.unlimitedWork;
+  plan.discomfortDistance = request.discomfortDistance;
+  plan.shard = request.shard;
+  if (plan.Episodes() > kMaxBenchmarkEpisodes) {
+    throw RequestError("seeds", std::to_string(plan.Episodes()) + " episodes; at most " +
+                                    std::to_string(kMaxBenchmarkEpisodes) + " in one benchmark");
+  }
+  plan.fingerprint = PlanFingerprint(suite, plan);
+  return plan;
+}
+
 }  // namespace
 
-EpisodeRecord RunEpisode(const Scenario& scenario, const std::string& planner, std::uint64_t seed,
-                         const EpisodeOptions& options, const StateObserver& observe) {
-  const auto start = std::chrono::steady_clock::now();
-  EpisodeMeter meter(scenario, options);
-  std::vector<RobotSetup> robots = RobotsOf(scenario, planner, seed);
-  robots.front().brain = std::make_unique<TimedBrain>(std::move(robots.front().brain), meter);
-  std::uint64_t driven = 0;
-  const RunResult result =
-      RunRobots(scenario, std::move(robots), [&](Simulation& simulation, engine::Entity robot) {
-        const RobotState& state = simulation.Robot(robot);
-        const std::uint64_t ticks = simulation.Metrics(robot).ticks;
-        static const std::vector<engine::Pose2> kNone;
-        meter.Observe(meter.NeedsObstacles() ? simulation.ObstaclePoses() : kNone, state.pose,
-                      ticks > driven, state.applied, scenario.dt);
-        driven = ticks;
-        if (observe) observe(simulation, robot);
-      });
-  EpisodeRecord record =
-      meter.Finish(result.metrics,
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-  record.planner = planner;
-  record.seed = seed;
-  return record;
-}
-
-namespace {
-
-constexpr const char* kIdentity[] = {"episode", "scene", "planner", "seed", "outcome"};
-constexpr std::size_t kIdentityColumns = std::size(kIdentity);
-
-}  // namespace
-
-std::string EpisodeCsvHeader() {
-  std::string header;
-  for (const char* key : kIdentity) header += std::string(header.empty() ? "" : ",") + key;
-  for (const MetricColumn& column : MetricColumns()) header += std::string(",") + column.key;
-  return header + "\n";
-}
-
-std::string EpisodeCsvRow(const EpisodeRecord& record) {
-  std::string row = std::to_string(record.episode) + "," + engine::CsvField(record.scene) + "," +
-                    engine::CsvField(record.planner) + "," + std::to_string(record.seed) + "," +
-                    OutcomeNames()[static_cast<std::size_t>(record.outcome)];
-  for (const MetricColumn& column : MetricColumns()) {
-    row += ",";
-    const std::optional<double> value = record[column.metric];
-    if (!value) continue;
-    switch (column.kind) {
-      case MetricColumn::Kind::Flag:
-        row += *value != 0.0 ? "true" : "false";
-        break;
-      case MetricColumn::Kind::Count:
-        row += std::to_string(static_cast<std::uint64_t>(*value));
-        break;
-      case MetricColumn::Kind::Real:
-        row += engine::SeventeenDigits(*value);
-        break;
+BenchmarkResult RunBenchmark(const BenchmarkRequest& request, const BenchmarkHooks& hooks) {
+  CheckRequest(request);
+  PlannersOf(request);
+  const fs::path out(request.out);
+  const Suite suite = LoadSuite(request.suite);
+  const BenchmarkPlan plan = PlanOf(request, suite);
+  const std::vector<Scenario> scenes = ParseScenes(suite, plan);
+  for (const Scenario& scene : scenes) {
+    for (const std::string& warning : scene.warnings) {
+      if (hooks.warning) hooks.warning(warning);
     }
   }
-  return row + "\n";
-}
-
-std::vector<EpisodeRecord> ParseEpisodeCsv(const std::string& text, const std::string& file,
-                                           bool tornTail) {
-  std::vector<EpisodeRecord> records;
-  const std::string header = EpisodeCsvHeader();
-  if (text.compare(0, header.size(), header) != 0) {
-    throw engine::InputError(file, 1, 1,
-                             "the header is not this version's episodes.csv header (" +
-                                 header.substr(0, header.size() - 1) + ")");
-  }
-  const auto& columns = MetricColumns();
-  std::vector<engine::CsvCell> cells;
-  std::size_t at = header.size();
-  int line = 1;
-  while (at < text.size()) {
-    ++line;
-    const std::size_t end = text.find('\n', at);
-    if (end == std::string::npos && tornTail) break;
-    const std::string_view row(text.data() + at,
-                               (end == std::string::npos ? text.size() : end) - at);
-    at = end == std::string::npos ? text.size() : end + 1;
-    const auto fail = [&](int column, const std::string& problem) {
-      throw engine::InputError(file, line, column, problem);
-    };
-    if (!engine::SplitCsvRecord(row, cells))
-      fail(1, "a quoted cell is not closed, or text follows it");
-    if (cells.size() != kIdentityColumns + columns.size()) {
-      fail(1, "expected " + std::to_string(kIdentityColumns + columns.size()) + " cells, got " +
-                  std::to_string(cells.size()));
-    }
-    const auto whole = [&](const engine::CsvCell& cell, const char* what) {
-      std::uint64_t value = 0;
-      const char* first = cell.text.data();
-      const char* last = first + cell.text.size();
-      const auto [ptr, error] = std::from_chars(first, last, value);
-      if (error != std::errc() || ptr != last || first == last) {
-        fail(cell.column, std::string(what) + " must be a whole number, got '" + cell.text + "'");
-      }
-      return value;
-    };
-    EpisodeRecord record;
-    record.episode = whole(cells[0], "episode");
-    record.scene = cells[1].text;
-    record.planner = cells[2].text;
-    record.seed = whole(cells[3], "seed");
-    const auto& names = OutcomeNames();
-    const auto outcome = std::find(names.begin(), names.end(), cells[4].text);
-    if (outcome == names.end()) fail(cells[4].column, "unknown outcome '" + cells[4].text + "'");
-    record.outcome = static_cast<Outcome>(outcome - names.begin());
-    for (std::size_t c = 0; c < columns.size(); ++c) {
-      const engine::CsvCell& cell = cells[kIdentityColumns + c];
-      if (cell.text.empty()) continue;
-      double value = 0.0;
-      if (columns[c].kind == MetricColumn::Kind::Flag) {
-        if (cell.text != "true" && cell.text != "false") {
-          fail(cell.column, std::string(columns[c].key) + " must be true or false");
-        }
-        value = cell.text == "true" ? 1.0 : 0.0;
-      } else if (columns[c].kind == MetricColumn::Kind::Count) {
-        // Counts are kept as doubles: exact up to 2^53, far beyond any episode's.
-        const std::uint64_t count = whole(cell, columns[c].key);
-        if (count > (std::uint64_t{1} << 53)) {
-          fail(cell.column, std::string(columns[c].key) + " must be at most 2^53");
-        }
-        value = static_cast<double>(count);
-      } else {
-        const char* first = cell.text.data();
-        const char* last = first + cell.text.size();
-        const auto [ptr, error] = std::from_chars(first, last, value);
-        if (error != std::errc() || ptr != last || !std::isfinite(value)) {
-          fail(cell.column,
-               std::string(columns[c].key) + " must be a finite number, got '" + cell.text + "'");
+  if (!plan.unlimitedWork) {
+    for (const auto& planner : plan.planners) {
+      for (const Scenario& scene : scenes) {
+        if (const auto problem = RunWorkProblem(scene, planner)) {
+          throw engine::InputError(scene.path, 0, 0, *problem);
         }
       }
-      record.values[static_cast<std::size_t>(columns[c].metric)] = value;
     }
-    records.push_back(std::move(record));
   }
-  return records;
-}
 
-int CompareEpisodes(const EpisodeRecord& a, const EpisodeRecord& b) {
-  const bool sa = a.outcome == Outcome::Success, sb = b.outcome == Outcome::Success;
-  if (sa != sb) return sa ? 1 : -1;
-  if (!sa) return 0;
-  const double ta = *a[Metric::TimeToGoal], tb = *b[Metric::TimeToGoal];
-  return ta < tb ? 1 : ta > tb ? -1 : 0;
-}
+  const Folder folder(out);
+  const std::vector<Episode> list = plan.EpisodeList();
+  std::map<std::size_t, EpisodeRecord> done;
+  if (folder.Used()) {
+    if (!request.resume) {
+      throw RequestError("out", request.out +
+                                    " holds a benchmark already; continue it with --resume, or "
+                                    "choose another folder");
+    }
+    if (!fs::exists(folder.summary)) {
+      throw engine::InputError(folder.summary.string(), 0, 0,
+                               "missing: the folder holds benchmark files but no summary to "
+                               "resume from");
+    }
+    const StoredPlan stored = ReadSummary(folder.summary);
+    if (const auto difference = PlanDifference(stored.plan, request.out, plan, "this command")) {
+      throw RequestError("resume", *difference);
+    }
+    if (stored.plan.ShardName() != plan.ShardName()) {
+      throw RequestError("resume", request.out + " holds " + stored.plan.ShardName() +
+                                       ", this command runs " + plan.ShardName());
+    }
+    if (fs::exists(folder.episodes)) {
+      Adopt(ReadEpisodes(folder.episodes, false), folder.episodes.string(), plan, list, done);
+    }
+    if (fs::exists(folder.journal)) {
+      Adopt(ReadEpisodes(folder.journal, true), folder.journal.string(), plan, list, done);
+    }
+  } else {
+    engine::CreateFolder(out);
+  }
 
-double SignTestPValue(std::size_t wins, std::size_t losses) {
-  const std::size_t n = wins + losses;
-  if (n == 0) return 1.0;
-  // Each term C(n, i) / 2^n in logarithms, so that thousands of episodes do not overflow.
-  const double logHalfN = static_cast<double>(n) * std::log(0.5);
-  const auto logChoose = [&](std::size_t i) {
-    return std::lgamma(static_cast<double>(n) + 1.0) - std::lgamma(static_cast<double>(i) + 1.0) -
-           std::lgamma(static_cast<double>(n - i) + 1.0);
+  std::vector<Episode> todo;
+  std::size_t inShard = 0;
+  for (const Episode& e : list) {
+    if (plan.shard && !plan.shard->Holds(e.index)) continue;
+    ++inShard;
+    if (!done.contains(e.index)) todo.push_back(e);
+  }
+  const auto records = [&] {
+    std::vector<EpisodeRecord> all;
+    for (const auto& [index, record] : done) all.push_back(record);
+    return all;
   };
-  double tail = 0.0;
-  for (std::size_t i = 0; i <= std::min(wins, losses); ++i) {
-    tail += std::exp(logChoose(i) + logHalfN);
-  }
-  return std::min(1.0, 2.0 * tail);
-}
+  // The plan first, so that a run killed before its first episode ends can still be resumed.
+  engine::WriteFileAtomically(folder.summary, SummaryJson(plan, records(), false).dump(2) + "\n");
+  std::string start = EpisodeCsvHeader();
+  for (const auto& [index, record] : done) start += EpisodeCsvRow(record);
+  Journal journal(folder.journal, start);
 
-PairedComparison ComparePlanners(std::span<const EpisodeRecord> episodes, const std::string& a,
-                                 const std::string& b) {
-  // Pairs by scene and seed; the episode list puts a scene's seeds and planners together, but any
-  // order (a merge of shards) pairs the same.
-  std::map<std::pair<std::string, std::uint64_t>, const EpisodeRecord*> ofB;
-  for (const EpisodeRecord& e : episodes) {
-    if (e.planner == b) ofB[{e.scene, e.seed}] = &e;
+  const auto begin = std::chrono::steady_clock::now();
+  if (hooks.progress) hooks.progress(done.size(), inShard);
+  std::vector<const Scenario*> scenePointers;
+  for (const Scenario& scene : scenes) scenePointers.push_back(&scene);
+  BatchOptions batch;
+  batch.jobs = request.jobs;
+  batch.episode.discomfortDistance = plan.discomfortDistance;
+  batch.stop = hooks.stop;
+  BenchmarkResult result;
+  result.ran = RunBatch(scenePointers, plan.planners, todo, batch,
+                        [&](const Episode& e, MeasuredEpisode&& measured) {
+                          EpisodeRecord& record = measured.record;
+                          record.episode = e.index;
+                          record.scene = plan.scenes[e.scene];
+                          journal.Append(EpisodeCsvRow(record));
+                          done.emplace(e.index, std::move(record));
+                          if (hooks.progress) hooks.progress(done.size(), inShard);
+                        });
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+
+  const std::vector<EpisodeRecord> all = records();
+  result.scope = plan.ShardName();
+  result.done = all.size();
+  result.total = inShard;
+  result.episodes = folder.episodes;
+  if (all.size() < inShard || (plan.shard && plan.shard->n > 1)) {
+    result.status = all.size() < inShard ? BenchmarkResult::Status::Stopped
+                                         : BenchmarkResult::Status::ShardComplete;
+    result.summary =
+        SummaryJson(plan, all, result.status == BenchmarkResult::Status::ShardComplete).dump(2) +
+        "\n";
+    engine::OutputBatch files;
+    files.Add(folder.episodes, EpisodesCsv(all));
+    files.Add(folder.summary, result.summary);
+    files.Commit();
+  } else {
+    result.status = BenchmarkResult::Status::Complete;
+    const BenchmarkTexts texts = WriteBenchmark(out, plan, suite, scenes, all, request.jobs);
+    result.report = texts.report;
+    result.summary = texts.summary;
   }
-  PairedComparison result;
-  for (const EpisodeRecord& e : episodes) {
-    if (e.planner != a) continue;
-    const auto other = ofB.find({e.scene, e.seed});
-    if (other == ofB.end()) continue;
-    const int better = CompareEpisodes(e, *other->second);
-    (better > 0 ? result.wins : better < 0 ? result.losses : result.ties)++;
-  }
-  result.pValue = SignTestPValue(result.wins, result.losses);
+  journal.Remove();
   return result;
 }
 
-std::optional<std::size_t> WorstEpisode(std::span<const EpisodeRecord> episodes,
-                                        const std::string& planner) {
-  // A key that is larger for a worse episode, compared in order.
-  const auto badness = [](const EpisodeRecord& e) -> std::tuple<int, double, double> {
-    switch (e.outcome) {
-      case Outcome::Collision:
-        return {2, e[Metric::CollisionTicks].value_or(0.0), -e[Metric::MinClearance].value_or(0.0)};
-      case Outcome::Timeout:
-        return {1, e[Metric::PathLength].value_or(0.0), 0.0};
-      case Outcome::Success:
-        break;
-    }
-    return {0, e[Metric::TimeToGoal].value_or(0.0), 0.0};
-  };
-  std::optional<std::size_t> worst;
-  for (std::size_t i = 0; i < episodes.size(); ++i) {
-    if (episodes[i].planner != planner) continue;
-    if (!worst || badness(episodes[i]) > badness(episodes[*worst])) worst = i;
+BenchmarkResult MergeBenchmark(const MergeRequest& request) {
+  if (request.shards.empty()) throw RequestError("shards", "name at least one shard's folder");
+  if (request.jobs < 1) throw RequestError("jobs", "must be at least 1");
+  const fs::path out(request.out);
+  if (request.out.empty()) throw RequestError("out", "must name a folder");
+  if (Folder(out).Used()) {
+    throw RequestError("out",
+                       request.out + " holds a benchmark already; merge into another folder");
   }
-  return worst;
+  std::vector<StoredPlan> shards;
+  for (const std::string& dir : request.shards) {
+    shards.push_back(ReadSummary(fs::path(dir) / "summary.json"));
+    std::error_code error;
+    if (fs::equivalent(out, dir, error)) throw RequestError("out", "must not be one of the shards");
+  }
+  const BenchmarkPlan& first = shards.front().plan;
+  for (std::size_t i = 1; i < shards.size(); ++i) {
+    if (const auto difference =
+            PlanDifference(first, request.shards[0], shards[i].plan, request.shards[i])) {
+      throw RequestError("shards", "not shards of one benchmark: " + *difference);
+    }
+  }
+  const auto sliceOf = [](const BenchmarkPlan& plan) { return plan.shard.value_or(Shard{}); };
+  const std::uint64_t n = sliceOf(first).n;
+  std::map<std::uint64_t, std::size_t> byShard;  // k -> which folder
+  for (std::size_t i = 0; i < shards.size(); ++i) {
+    const Shard shard = sliceOf(shards[i].plan);
+    if (shard.n != n) {
+      throw RequestError("shards", request.shards[i] + " is a shard of " + std::to_string(shard.n) +
+                                       ", " + request.shards[0] + " of " + std::to_string(n));
+    }
+    if (const auto [at, added] = byShard.emplace(shard.k, i); !added) {
+      throw RequestError("shards", shards[i].plan.ShardName() + " is given twice: " +
+                                       request.shards[at->second] + " and " + request.shards[i]);
+    }
+    if (!shards[i].complete) {
+      throw RequestError("shards", request.shards[i] + " (" + shards[i].plan.ShardName() +
+                                       ") is not finished: " + std::to_string(shards[i].done) +
+                                       " episodes done; finish it with its command and --resume");
+    }
+  }
+  std::string missing;
+  for (std::uint64_t k = 1; k <= n; ++k) {
+    if (!byShard.contains(k)) {
+      missing +=
+          (missing.empty() ? "shard " : ", shard ") + std::to_string(k) + "/" + std::to_string(n);
+    }
+  }
+  if (!missing.empty()) throw RequestError("shards", missing + " missing");
+
+  BenchmarkPlan plan = first;
+  plan.shard.reset();
+  const std::vector<Episode> list = plan.EpisodeList();
+  std::map<std::size_t, EpisodeRecord> done;
+  for (std::size_t i = 0; i < shards.size(); ++i) {
+    const fs::path file = fs::path(request.shards[i]) / "episodes.csv";
+    std::map<std::size_t, EpisodeRecord> mine;
+    Adopt(ReadEpisodes(file, false), file.string(), shards[i].plan, list, mine);
+    const Shard shard = sliceOf(shards[i].plan);
+    for (const Episode& e : list) {
+      if (shard.Holds(e.index) && !mine.contains(e.index)) {
+        throw engine::InputError(file.string(), 0, 0,
+                                 "episode " + std::to_string(e.index) + " (" +
+                                     plan.scenes[e.scene] + ", " + plan.planners[e.planner] +
+                                     ", seed " + std::to_string(e.seed) + ") is missing");
+      }
+    }
+    done.merge(mine);
+  }
+
+  const std::string suitePath = request.suite.value_or(plan.suitePath);
+  const Suite suite = LoadSuite(suitePath);
+  BenchmarkPlan reloaded = plan;
+  reloaded.scenes.clear();
+  for (const SuiteScene& scene : suite.scenes) reloaded.scenes.push_back(scene.id);
+  if (reloaded.scenes != plan.scenes || PlanFingerprint(suite, plan) != plan.fingerprint) {
+    throw RequestError(request.suite ? "suite" : "shards",
+                       "the suite at " + suitePath +
+                           " is not the one the shards ran (fingerprint " + plan.fingerprint + ")" +
+                           (request.suite ? "" : "; give the one they ran with --suite"));
+  }
+  engine::CreateFolder(out);
+  std::vector<EpisodeRecord> all;
+  for (auto& [index, record] : done) all.push_back(std::move(record));
+  BenchmarkResult result;
+  result.status = BenchmarkResult::Status::Complete;
+  result.scope = plan.ShardName();
+  result.done = result.total = all.size();
+  result.episodes = out / "episodes.csv";
+  const BenchmarkTexts texts =
+      WriteBenchmark(out, plan, suite, ParseScenes(suite, plan), all, request.jobs);
+  result.report = texts.report;
+  result.summary = texts.summary;
+  return result;
 }
 
 }  // namespace game

@@ -3,9 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <mutex>
 
-#include "engine/workers.h"
+#include "game/eval/batch.h"
 
 namespace game {
 
@@ -17,26 +16,26 @@ std::vector<ExperimentRun> RunExperiment(const Scenario& scenario, const Experim
 std::vector<ExperimentRun> RunExperiment(const std::vector<const Scenario*>& scenes,
                                          const ExperimentPlan& plan,
                                          const ExperimentProgress& progress) {
-  std::vector<ExperimentRun> runs;
-  for (const auto& planner : plan.planners) {
+  // A batch of episodes in the experiment's order: planner, then scene, then run index.
+  std::vector<Episode> episodes;
+  for (std::size_t planner = 0; planner < plan.planners.size(); ++planner) {
     for (std::size_t scene = 0; scene < scenes.size(); ++scene) {
       for (int i = 0; i < plan.runs; ++i) {
-        runs.push_back({planner, scene, i, plan.seedBase + static_cast<std::uint64_t>(i), {}});
+        episodes.push_back(
+            {episodes.size(), scene, planner, plan.seedBase + static_cast<std::uint64_t>(i)});
       }
     }
   }
-
+  std::vector<ExperimentRun> runs(episodes.size());
+  BatchOptions options;
+  options.jobs = plan.jobs;
   std::size_t done = 0;
-  std::mutex progressMutex;
-  // Runs only read the shared scenario: each Simulation compiles its own copy of the
-  // expressions (whose parsers keep evaluation state) from their text.
-  engine::ForEachIndex(runs.size(), plan.jobs, [&](std::size_t job) {
-    runs[job].result = RunScenario(*scenes[runs[job].scene], runs[job].planner, runs[job].seed);
-    if (progress) {
-      const std::lock_guard lock(progressMutex);
-      progress(++done, runs.size());
-    }
-  });
+  RunBatch(
+      scenes, plan.planners, episodes, options, [&](const Episode& e, MeasuredEpisode&& measured) {
+        const auto index = static_cast<int>(e.seed - plan.seedBase);
+        runs[e.index] = {plan.planners[e.planner], e.scene, index, e.seed, std::move(measured.run)};
+        if (progress) progress(++done, runs.size());
+      });
   return runs;
 }
 

@@ -1,10 +1,11 @@
 // Suites of scenes: a folder, a suite file or one scenario.
+#include "game/eval/suite.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <set>
 
 #include "engine/file_input.h"
-#include "game/eval/benchmark.h"
 #include "game/generators/generator.h"
 #include "scenario/yaml_reader.h"
 

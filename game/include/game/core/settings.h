@@ -130,6 +130,16 @@ class PlannerSettings {
   std::map<std::string, SettingValue, std::less<>> m_values;
 };
 
+/// Sets the setting named by its full key from text, checked as the scenario loader checks it;
+/// returns the problem (no such setting, or the loader's message for the value) and changes
+/// nothing then.
+std::optional<std::string> AssignSetting(std::string_view fullKey, std::string_view text,
+                                         PlannerSettings& settings);
+
+/// Applies `planner.KEY=VALUE` assignments in order. Throws RequestError (parameter `set`, or
+/// `set planner.KEY` for a bad key or value).
+void ApplyAssignments(const std::vector<std::string>& assignments, PlannerSettings& settings);
+
 /// The values of one table of settings that is not the planner section's (a generator family's
 /// parameters, an agent behaviour's): every setting of the table, defaults first.
 class ParameterValues {

@@ -1,27 +1,39 @@
 // The benchmark's plan: what identifies a benchmark (its fingerprint, so that shards and resumed
 // runs are checked against it), its scenes, and reading it back from summary.json.
 #include <algorithm>
+#include <cstdio>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "benchmark_report.h"
 #include "engine/decimal.h"
 #include "engine/file_input.h"
 #include "engine/input_error.h"
 #include "engine/printable.h"
+#include "game/core/request_error.h"
+#include "game/eval/benchmark.h"
 
-namespace cli {
+namespace game {
 
 namespace fs = std::filesystem;
 
-std::vector<game::Episode> BenchmarkPlan::EpisodeList() const {
-  return game::EpisodeList(scenes.size(), planners.size(), seedBase, seeds);
+void Fingerprint::Add(std::string_view text) {
+  // FNV-1a over the bytes, then a separator no text holds, so ("ab", "c") != ("a", "bc").
+  for (const char c : text) {
+    m_hash ^= static_cast<unsigned char>(c);
+    m_hash *= 0x100000001b3ULL;
+  }
+  m_hash ^= 0xff;
+  m_hash *= 0x100000001b3ULL;
 }
 
-SettingOverrides BenchmarkPlan::Overrides() const {
-  SettingOverrides overrides;
-  overrides.sets = settings;
-  overrides.unlimitedWork = unlimitedWork;
-  return overrides;
+std::string Fingerprint::Hex() const {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(m_hash));
+  return text;
+}
+
+std::vector<Episode> BenchmarkPlan::EpisodeList() const {
+  return game::EpisodeList(scenes.size(), planners.size(), seedBase, seeds);
 }
 
 std::string BenchmarkPlan::ShardName() const {
@@ -31,9 +43,9 @@ std::string BenchmarkPlan::ShardName() const {
 
 using engine::Joined;
 
-std::string PlanFingerprint(const game::Suite& suite, const BenchmarkPlan& plan) {
-  game::Fingerprint fingerprint;
-  for (const game::SuiteScene& scene : suite.scenes) {
+std::string PlanFingerprint(const Suite& suite, const BenchmarkPlan& plan) {
+  Fingerprint fingerprint;
+  for (const SuiteScene& scene : suite.scenes) {
     fingerprint.Add(scene.id);
     fingerprint.Add(scene.text);
   }
@@ -45,12 +57,18 @@ std::string PlanFingerprint(const game::Suite& suite, const BenchmarkPlan& plan)
   return fingerprint.Hex();
 }
 
-std::vector<game::Scenario> ParseScenes(const game::Suite& suite, const BenchmarkPlan& plan) {
-  const SettingOverrides overrides = plan.Overrides();
-  std::vector<game::Scenario> scenes;
+std::vector<Scenario> ParseScenes(const Suite& suite, const BenchmarkPlan& plan) {
+  LoadOptions load;
+  load.unlimitedWork = plan.unlimitedWork;
+  std::vector<Scenario> scenes;
   scenes.reserve(suite.scenes.size());
-  for (const game::SuiteScene& scene : suite.scenes) {
-    scenes.push_back(ParseWithOverrides(scene.text, scene.path, overrides));
+  for (const SuiteScene& scene : suite.scenes) {
+    Scenario parsed = ParseScenario(scene.text, scene.path, load);
+    ApplyAssignments(plan.settings, parsed.planner);
+    if (const auto problem = OracleProblem(parsed, parsed.planner)) {
+      throw RequestError("set", problem->message);
+    }
+    scenes.push_back(std::move(parsed));
   }
   return scenes;
 }
@@ -79,11 +97,10 @@ StoredPlan ReadSummary(const fs::path& file) {
     plan.unlimitedWork = json.at("no_work_budget").get<bool>();
     plan.discomfortDistance = json.at("discomfort_distance_m").get<double>();
     if (!json.at("shard").is_null()) {
-      plan.shard = game::ParseShard(json.at("shard").get<std::string>());
+      plan.shard = ParseShard(json.at("shard").get<std::string>());
       if (!plan.shard) {
         throw engine::InputError(
-            name, 0, 0,
-            "'shard' must be K/N with 1 <= K <= N <= " + std::to_string(game::kMaxShards));
+            name, 0, 0, "'shard' must be K/N with 1 <= K <= N <= " + std::to_string(kMaxShards));
       }
     }
     plan.scenes = json.at("scenes").get<std::vector<std::string>>();
@@ -123,10 +140,10 @@ std::optional<std::string> PlanDifference(const BenchmarkPlan& a, const std::str
   return std::nullopt;
 }
 
-std::string EpisodesCsv(const std::vector<game::EpisodeRecord>& episodes) {
-  std::string csv = game::EpisodeCsvHeader();
-  for (const auto& e : episodes) csv += game::EpisodeCsvRow(e);
+std::string EpisodesCsv(const std::vector<EpisodeRecord>& episodes) {
+  std::string csv = EpisodeCsvHeader();
+  for (const auto& e : episodes) csv += EpisodeCsvRow(e);
   return csv;
 }
 
-}  // namespace cli
+}  // namespace game

@@ -1,6 +1,4 @@
 // What the benchmark writes.
-#include "benchmark_report.h"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -8,6 +6,7 @@
 #include <map>
 #include <sstream>
 
+#include "benchmark_files.h"
 #include "engine/chart.h"
 #include "engine/decimal.h"
 #include "engine/file_input.h"
@@ -18,10 +17,9 @@
 #include "game/eval/confidence_intervals.h"
 #include "game/render/scene_figures.h"
 
-namespace cli {
+namespace game {
 
 namespace fs = std::filesystem;
-using game::Metric;
 
 namespace {
 
@@ -39,7 +37,7 @@ namespace {
 struct Mean {
   std::size_t count = 0;
   double mean = 0.0;
-  game::Interval interval;
+  Interval interval;
 };
 
 // The metrics whose means the report gives, and over which episodes: time and path over the
@@ -74,24 +72,24 @@ struct PlannerResults {
   std::string planner;
   std::size_t episodes = 0;
   std::array<std::size_t, 3> outcomes{};
-  std::array<game::Interval, 3> wilson{};
+  std::array<Interval, 3> wilson{};
   std::vector<Mean> means;  // MeanSpecs order
   std::optional<double> cpuMax;
 };
 
-std::vector<double> Values(const std::vector<const game::EpisodeRecord*>& episodes, Metric metric,
+std::vector<double> Values(const std::vector<const EpisodeRecord*>& episodes, Metric metric,
                            bool successesOnly) {
   std::vector<double> values;
   for (const auto* e : episodes) {
-    if (successesOnly && e->outcome != game::Outcome::Success) continue;
+    if (successesOnly && e->outcome != Outcome::Success) continue;
     if (const auto value = (*e)[metric]) values.push_back(*value);
   }
   return values;
 }
 
-std::vector<const game::EpisodeRecord*> EpisodesOf(const std::vector<game::EpisodeRecord>& all,
-                                                   const std::string& planner) {
-  std::vector<const game::EpisodeRecord*> selected;
+std::vector<const EpisodeRecord*> EpisodesOf(const std::vector<EpisodeRecord>& all,
+                                             const std::string& planner) {
+  std::vector<const EpisodeRecord*> selected;
   for (const auto& e : all) {
     if (e.planner == planner) selected.push_back(&e);
   }
@@ -99,7 +97,7 @@ std::vector<const game::EpisodeRecord*> EpisodesOf(const std::vector<game::Episo
 }
 
 std::vector<PlannerResults> Results(const BenchmarkPlan& plan,
-                                    const std::vector<game::EpisodeRecord>& episodes, int jobs) {
+                                    const std::vector<EpisodeRecord>& episodes, int jobs) {
   std::vector<PlannerResults> results;
   const auto& specs = MeanSpecs();
   std::vector<std::vector<double>> samples;  // per planner, then metric
@@ -110,7 +108,7 @@ std::vector<PlannerResults> Results(const BenchmarkPlan& plan,
     r.episodes = selected.size();
     for (const auto* e : selected) ++r.outcomes[static_cast<std::size_t>(e->outcome)];
     for (std::size_t o = 0; o < 3; ++o) {
-      r.wilson[o] = game::WilsonInterval(r.outcomes[o], r.episodes);
+      r.wilson[o] = WilsonInterval(r.outcomes[o], r.episodes);
     }
     for (const MeanSpec& spec : specs) {
       samples.push_back(Values(selected, spec.metric, spec.successesOnly));
@@ -130,13 +128,13 @@ std::vector<PlannerResults> Results(const BenchmarkPlan& plan,
   engine::ForEachIndex(samples.size(), jobs, [&](std::size_t i) {
     const std::size_t p = i / specs.size(), m = i % specs.size();
     if (!samples[i].empty()) {
-      results[p].means[m].interval = game::BootstrapMeanInterval(samples[i], 1000 * (p + 1) + m);
+      results[p].means[m].interval = BootstrapMeanInterval(samples[i], 1000 * (p + 1) + m);
     }
   });
   return results;
 }
 
-nlohmann::ordered_json IntervalJson(const game::Interval& interval) {
+nlohmann::ordered_json IntervalJson(const Interval& interval) {
   return nlohmann::ordered_json::array({interval.lower, interval.upper});
 }
 
@@ -165,7 +163,7 @@ bool Reports(const BenchmarkPlan& plan, bool complete) {
 }
 
 nlohmann::ordered_json SummaryWith(const BenchmarkPlan& plan,
-                                   const std::vector<game::EpisodeRecord>& episodes, bool complete,
+                                   const std::vector<EpisodeRecord>& episodes, bool complete,
                                    const std::vector<PlannerResults>& results) {
   nlohmann::ordered_json json = PlanJson(plan);
   json["episodes_done"] = episodes.size();
@@ -176,14 +174,14 @@ nlohmann::ordered_json SummaryWith(const BenchmarkPlan& plan,
       nlohmann::ordered_json entry;
       entry["episodes"] = r.episodes;
       for (std::size_t o = 0; o < 3; ++o) {
-        entry[game::OutcomeNames()[o]] = {
+        entry[OutcomeNames()[o]] = {
             {"count", r.outcomes[o]},
             {"rate", r.episodes ? static_cast<double>(r.outcomes[o]) / r.episodes : 0.0},
             {"wilson95", IntervalJson(r.wilson[o])}};
       }
       const auto& specs = MeanSpecs();
       for (std::size_t m = 0; m < specs.size(); ++m) {
-        const char* key = game::MetricColumns()[static_cast<std::size_t>(specs[m].metric)].key;
+        const char* key = MetricColumns()[static_cast<std::size_t>(specs[m].metric)].key;
         entry[key] = {{"over", specs[m].successesOnly ? "successes" : "episodes"},
                       {"count", r.means[m].count},
                       {"mean", r.means[m].count ? nlohmann::ordered_json(r.means[m].mean)
@@ -197,7 +195,7 @@ nlohmann::ordered_json SummaryWith(const BenchmarkPlan& plan,
     json["results"] = std::move(planners);
     nlohmann::ordered_json paired = nlohmann::ordered_json::array();
     for (std::size_t p = 1; p < plan.planners.size(); ++p) {
-      const auto c = game::ComparePlanners(episodes, plan.planners[0], plan.planners[p]);
+      const auto c = ComparePlanners(episodes, plan.planners[0], plan.planners[p]);
       paired.push_back({{"a", plan.planners[0]},
                         {"b", plan.planners[p]},
                         {"a_wins", c.wins},
@@ -214,8 +212,7 @@ nlohmann::ordered_json SummaryWith(const BenchmarkPlan& plan,
 }  // namespace
 
 nlohmann::ordered_json SummaryJson(const BenchmarkPlan& plan,
-                                   const std::vector<game::EpisodeRecord>& episodes,
-                                   bool complete) {
+                                   const std::vector<EpisodeRecord>& episodes, bool complete) {
   return SummaryWith(
       plan, episodes, complete,
       Reports(plan, complete) ? Results(plan, episodes, 1) : std::vector<PlannerResults>{});
@@ -234,54 +231,52 @@ std::string MeanCell(const Mean& mean, int digits, double scale) {
 struct Replayed {
   std::vector<engine::Vec2> path;
   std::vector<std::vector<engine::Vec2>> otherPaths;
-  game::SceneState state;
+  SceneState state;
 };
 
-Replayed Replay(const game::Scenario& scenario, const game::EpisodeRecord& worst,
-                double discomfortDistance) {
+Replayed Replay(const Scenario& scenario, const EpisodeRecord& worst, double discomfortDistance) {
   Replayed run;
   run.otherPaths.resize(scenario.otherRobots.size());
-  game::EpisodeOptions options;
+  EpisodeOptions options;
   options.discomfortDistance = discomfortDistance;
-  game::RunEpisode(scenario, worst.planner, worst.seed, options,
-                   [&](game::Simulation& simulation, engine::Entity robot) {
-                     const auto& s = simulation.Robot(robot);
-                     run.path.push_back(s.pose.Position());
-                     run.state.time = simulation.Time();
-                     run.state.robot = s.pose;
-                     run.state.obstacles = simulation.ObstaclePoses();
-                     run.state.others.clear();
-                     for (std::size_t k = 1; k < simulation.Robots().size(); ++k) {
-                       run.state.others.push_back(simulation.Robot(simulation.Robots()[k]).pose);
-                       run.otherPaths[k - 1].push_back(run.state.others.back().Position());
-                     }
-                   });
+  RunEpisode(scenario, worst.planner, worst.seed, options,
+             [&](Simulation& simulation, engine::Entity robot) {
+               const auto& s = simulation.Robot(robot);
+               run.path.push_back(s.pose.Position());
+               run.state.time = simulation.Time();
+               run.state.robot = s.pose;
+               run.state.obstacles = simulation.ObstaclePoses();
+               run.state.others.clear();
+               for (std::size_t k = 1; k < simulation.Robots().size(); ++k) {
+                 run.state.others.push_back(simulation.Robot(simulation.Robots()[k]).pose);
+                 run.otherPaths[k - 1].push_back(run.state.others.back().Position());
+               }
+             });
   return run;
 }
 
-engine::Image WorstPicture(const game::Scenario& scenario, const game::EpisodeRecord& worst,
-                           Replayed& run) {
+engine::Image WorstPicture(const Scenario& scenario, const EpisodeRecord& worst, Replayed& run) {
   run.state.path = run.path;
   for (const auto& other : run.otherPaths) run.state.otherPaths.push_back(other);
-  game::WorldBox box = game::SceneBox(scenario);
+  WorldBox box = SceneBox(scenario);
   for (const engine::Vec2 p : run.path) {
     box.minX = std::min(box.minX, p.x - 0.5);
     box.maxX = std::max(box.maxX, p.x + 0.5);
     box.minY = std::min(box.minY, p.y - 0.5);
     box.maxY = std::max(box.maxY, p.y + 0.5);
   }
-  game::PanelLayout layout = game::LayoutFor(box);
+  PanelLayout layout = LayoutFor(box);
   // A thumbnail: the longer side of the plot at most 360 pixels.
   layout.pixelsPerMetre =
       std::min(layout.pixelsPerMetre, 360.0 / std::max(box.maxX - box.minX, box.maxY - box.minY));
-  const engine::Vec2 size = game::PanelSize(layout);
+  const engine::Vec2 size = PanelSize(layout);
   engine::Canvas canvas(static_cast<int>(std::ceil(size.x)), static_cast<int>(std::ceil(size.y)));
-  canvas.Clear(game::palette::kBackground);
-  game::DrawPanel(canvas, {0, 0}, scenario, run.state,
-                  worst.planner + ", seed " + std::to_string(worst.seed) + ": " +
-                      game::OutcomeNames()[static_cast<std::size_t>(worst.outcome)] +
-                      " (t = " + Fixed(run.state.time, 2) + " s)",
-                  layout);
+  canvas.Clear(palette::kBackground);
+  DrawPanel(canvas, {0, 0}, scenario, run.state,
+            worst.planner + ", seed " + std::to_string(worst.seed) + ": " +
+                OutcomeNames()[static_cast<std::size_t>(worst.outcome)] +
+                " (t = " + Fixed(run.state.time, 2) + " s)",
+            layout);
   return canvas.Snapshot();
 }
 
@@ -304,10 +299,10 @@ void AddPng(engine::OutputBatch& batch, const fs::path& path, const engine::Imag
 
 }  // namespace
 
-std::string WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, const game::Suite& suite,
-                           const std::vector<game::Scenario>& scenes,
-                           const std::vector<game::EpisodeRecord>& episodes, int jobs) {
-  std::vector<game::EpisodeRecord> sorted = episodes;
+BenchmarkTexts WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, const Suite& suite,
+                              const std::vector<Scenario>& scenes,
+                              const std::vector<EpisodeRecord>& episodes, int jobs) {
+  std::vector<EpisodeRecord> sorted = episodes;
   std::sort(sorted.begin(), sorted.end(),
             [](const auto& a, const auto& b) { return a.episode < b.episode; });
   const std::vector<PlannerResults> results = Results(plan, sorted, jobs);
@@ -380,7 +375,7 @@ std::string WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, const
        << "| Planner | " << plan.planners[0] << " wins | Planner wins | Ties | Sign test p |\n"
        << "|---|---|---|---|---|\n";
     for (std::size_t p = 1; p < plan.planners.size(); ++p) {
-      const auto c = game::ComparePlanners(sorted, plan.planners[0], plan.planners[p]);
+      const auto c = ComparePlanners(sorted, plan.planners[0], plan.planners[p]);
       md << "| " << plan.planners[p] << " | " << c.wins << " | " << c.losses << " | " << c.ties
          << " | " << engine::SignificantDigits(c.pValue, 3) << " |\n";
     }
@@ -396,7 +391,7 @@ std::string WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, const
   // shared).
   std::vector<std::size_t> worst, worstScene;
   for (const std::string& planner : plan.planners) {
-    if (const auto w = game::WorstEpisode(sorted, planner)) {
+    if (const auto w = WorstEpisode(sorted, planner)) {
       worst.push_back(*w);
       const auto at = std::find(plan.scenes.begin(), plan.scenes.end(), sorted[*w].scene);
       worstScene.push_back(static_cast<std::size_t>(at - plan.scenes.begin()));
@@ -409,7 +404,7 @@ std::string WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, const
   std::string settings;
   for (const std::string& setting : plan.settings) settings += " --set " + setting;
   for (std::size_t i = 0; i < worst.size(); ++i) {
-    const game::EpisodeRecord& e = sorted[worst[i]];
+    const EpisodeRecord& e = sorted[worst[i]];
     const std::size_t scene = worstScene[i];
     const std::string picture = "figures/worst_" + FileNamePart(e.planner) + ".png";
     AddPng(batch, out / picture, WorstPicture(scenes[scene], e, replays[i]));
@@ -426,7 +421,7 @@ std::string WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, const
       link = fs::relative(fs::absolute(file), fs::absolute(out), error).generic_string();
       if (error || link.empty()) link = fs::absolute(file).string();
     }
-    md << "### " << e.planner << ": " << game::OutcomeNames()[static_cast<std::size_t>(e.outcome)]
+    md << "### " << e.planner << ": " << OutcomeNames()[static_cast<std::size_t>(e.outcome)]
        << " on " << e.scene << ", seed " << e.seed << "\n\n![" << e.planner << "](" << picture
        << ")\n\nScene [" << link << "](" << link << "): open it with `dbugsim edit " << file
        << "`, run it again with `dbugsim run " << file << " --planner " << e.planner << " --seed "
@@ -454,10 +449,11 @@ std::string WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, const
   AddPng(batch, out / "figures/planner_cpu.png",
          engine::BoxPlot("Planner CPU per tick, episode means", "µs", cpu, true));
   batch.Add(out / "episodes.csv", EpisodesCsv(sorted));
-  batch.Add(out / "summary.json", SummaryWith(plan, sorted, true, results).dump(2) + "\n");
-  batch.Add(out / "report.md", md.str());
+  BenchmarkTexts texts{md.str(), SummaryWith(plan, sorted, true, results).dump(2) + "\n"};
+  batch.Add(out / "summary.json", texts.summary);
+  batch.Add(out / "report.md", texts.report);
   batch.Commit();
-  return md.str();
+  return texts;
 }
 
-}  // namespace cli
+}  // namespace game
