@@ -48,9 +48,9 @@ target_include_directories(dbugsim_tests PRIVATE game)
 gtest_discover_tests(dbugsim_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
 # docs/extending.md's recipes followed in files of the test tree's own: a scene generator and an
-# agent behaviour, each its own file and a line here.
+# agent behaviour and an episode metric, each its own file and a line here.
 add_executable(dbugsim_extension_tests extensions/extensions_test.cpp extensions/drift_agent.cpp
-               extensions/posts_generator.cpp)
+               extensions/posts_generator.cpp extensions/goal_distance_metric.cpp)
 target_link_libraries(dbugsim_extension_tests PRIVATE game_all GTest::gtest_main)
 gtest_discover_tests(dbugsim_extension_tests WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 

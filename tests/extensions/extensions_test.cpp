@@ -1,14 +1,20 @@
-// docs/extending.md's recipes, followed: a scene generator and an agent behaviour added in files
-// of their own (posts_generator.cpp, drift_agent.cpp), found by dbugsim as its own are. The
-// planner recipe is tests/planners/straight_planner.cpp's (tests/cli/test_planner_test.cpp).
+// docs/extending.md's recipes, followed: a scene generator, an agent behaviour and an episode
+// metric added in files of their own (posts_generator.cpp, drift_agent.cpp,
+// goal_distance_metric.cpp), found by dbugsim as its own are. The planner recipe is
+// tests/planners/straight_planner.cpp's (tests/cli/test_planner_test.cpp).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "game/agents/agents.h"
+#include "game/eval/benchmark.h"
 #include "game/generators/generator.h"
 #include "game/scenario/scenario.h"
 #include "game/world/simulation.h"
@@ -62,6 +68,51 @@ TEST(Extensions, AnAgentBehaviourInItsOwnFileDrivesItsAgents) {
   EXPECT_NEAR(at[0].y, -0.1, 1e-12);
   EXPECT_NEAR(at[1].x, 0.5, 1e-12);
   EXPECT_NEAR(at[1].y, 5.0, 1e-12);
+}
+
+TEST(Extensions, AnEpisodeMetricInItsOwnFileIsMeasuredStoredAndReported) {
+  const auto& columns = game::MetricColumns();
+  const auto at = std::find_if(columns.begin(), columns.end(), [](const auto& column) {
+    return std::string(column.key) == "goal_distance_m";
+  });
+  ASSERT_NE(at, columns.end());
+  // Among the columns that compare between machines: before every timing one.
+  EXPECT_TRUE(std::none_of(columns.begin(), at, [](const auto& c) { return c.timing; }));
+  EXPECT_TRUE(std::all_of(at + 1, columns.end(), [](const auto& c) { return c.timing; }));
+
+  // The robot starts facing its goal 10 m along x with nothing in the way: Bug0 drives the
+  // straight line, so what is left is 10 m less the path driven and the goal's 0.5 m tolerance.
+  const std::string text =
+      "name: line\ndt: 0.1\nduration: 2.0\nrobot: {start: {x: 0, y: 0, theta: 0}}\n"
+      "goal: {x: 10, y: 0, tolerance: 0.5}\nobstacles: []\n";
+  const game::Scenario line = game::ParseScenario(text, "line.yaml");
+  const game::EpisodeRecord episode = game::RunEpisode(line, "bug0+", 1);
+  const double driven = *episode[game::Metric::PathLength];
+  ASSERT_GT(driven, 0.1);
+  ASSERT_LT(driven, 9.0);
+  const std::optional<double> left = episode[at->metric];
+  ASSERT_TRUE(left.has_value());
+  EXPECT_NEAR(*left, 10.0 - driven - 0.5, 1e-9);
+
+  // Stored in episodes.csv and read back, and summed up in the report.
+  const std::string row = game::EpisodeCsvRow(episode);
+  const auto back = game::ParseEpisodeCsv(game::EpisodeCsvHeader() + row, "episodes.csv");
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0][at->metric], left);
+  namespace fs = std::filesystem;
+  const fs::path folder =
+      fs::temp_directory_path() / ("dbugsim_metric_" + std::to_string(getpid()));
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  std::ofstream(folder / "line.yaml") << text;
+  game::BenchmarkRequest request;
+  request.suite = (folder / "line.yaml").string();
+  request.planners = {"bug0+"};
+  request.out = (folder / "out").string();
+  const game::BenchmarkResult result = game::RunBenchmark(request);
+  EXPECT_NE(result.report.find("| Left to goal (m) |"), std::string::npos) << result.report;
+  EXPECT_NE(result.summary.find("\"goal_distance_m\": {"), std::string::npos);
+  fs::remove_all(folder);
 }
 
 }  // namespace

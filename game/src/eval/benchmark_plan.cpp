@@ -130,8 +130,14 @@ std::optional<std::string> PlanDifference(const BenchmarkPlan& a, const std::str
   }
   if (a.settings != b.settings || a.unlimitedWork != b.unlimitedWork ||
       a.discomfortDistance != b.discomfortDistance) {
-    return differs("settings", "[" + Joined(a.settings, " ") + "]",
-                   "[" + Joined(b.settings, " ") + "]");
+    // Appended, not "[" + ...: GCC 12 warns falsely of overlap (-Wrestrict) on that.
+    const auto bracketed = [](const std::vector<std::string>& settings) {
+      std::string text = "[";
+      text += Joined(settings, " ");
+      text += "]";
+      return text;
+    };
+    return differs("settings", bracketed(a.settings), bracketed(b.settings));
   }
   if (a.scenes != b.scenes || a.fingerprint != b.fingerprint) {
     return differs("suite", a.suite + " (" + a.fingerprint + ")",

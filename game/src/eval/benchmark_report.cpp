@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -33,39 +34,23 @@ std::string Fixed(double value, int digits) {
 
 namespace {
 
-// A mean over some episodes with its bootstrap interval.
+// A metric summed up over some episodes: its mean with a bootstrap interval, or its maximum.
 struct Mean {
   std::size_t count = 0;
-  double mean = 0.0;
+  double mean = 0.0;  // or the maximum (Summary::Max)
   Interval interval;
 };
 
-// The metrics whose means the report gives, and over which episodes: time and path over the
-// successes (a collision ends a run early, so over every episode they would reward crashing).
-struct MeanSpec {
-  Metric metric;
-  bool successesOnly;
-  const char* heading;
-  int digits;
-  double scale = 1.0;  // of the value in the tables (seconds shown as microseconds)
-};
-const std::vector<MeanSpec>& MeanSpecs() {
-  static const std::vector<MeanSpec> specs = {
-      {Metric::TimeToGoal, true, "Time to goal (s)¹", 2},
-      {Metric::PathLength, true, "Path length (m)¹", 3},
-      {Metric::Spl, false, "SPL", 3},
-      {Metric::MinClearance, false, "Min. clearance (m)", -3},
-      {Metric::MinClearanceSwept, false, "Min. clearance, swept (m)", -3},
-      {Metric::CollisionTicks, false, "Contact ticks", 1},
-      {Metric::Discomfort, false, "Discomfort", 3},
-      {Metric::AngularAcceleration, false, "Ang. accel. (rad/s²)", 2},
-      {Metric::Jerk, false, "Jerk (m/s³)", 1},
-      {Metric::PlannerCpuMean, false, "CPU/tick mean (µs)", 1, 1e6},
-      {Metric::PlannerCpuP50, false, "CPU/tick p50 (µs)", 1, 1e6},
-      {Metric::PlannerCpuP99, false, "CPU/tick p99 (µs)", 1, 1e6},
-      {Metric::ExecTime, false, "Episode (s)", 4},
-  };
-  return specs;
+// The metrics the report sums up, in MetricColumns' order.
+const std::vector<const MetricColumn*>& Summarised() {
+  static const std::vector<const MetricColumn*> columns = [] {
+    std::vector<const MetricColumn*> summarised;
+    for (const MetricColumn& column : MetricColumns()) {
+      if (column.summary != Summary::None) summarised.push_back(&column);
+    }
+    return summarised;
+  }();
+  return columns;
 }
 
 struct PlannerResults {
@@ -73,8 +58,7 @@ struct PlannerResults {
   std::size_t episodes = 0;
   std::array<std::size_t, 3> outcomes{};
   std::array<Interval, 3> wilson{};
-  std::vector<Mean> means;  // MeanSpecs order
-  std::optional<double> cpuMax;
+  std::vector<Mean> means;  // Summarised() order
 };
 
 std::vector<double> Values(const std::vector<const EpisodeRecord*>& episodes, Metric metric,
@@ -99,8 +83,8 @@ std::vector<const EpisodeRecord*> EpisodesOf(const std::vector<EpisodeRecord>& a
 std::vector<PlannerResults> Results(const BenchmarkPlan& plan,
                                     const std::vector<EpisodeRecord>& episodes, int jobs) {
   std::vector<PlannerResults> results;
-  const auto& specs = MeanSpecs();
-  std::vector<std::vector<double>> samples;  // per planner, then metric
+  const auto& summarised = Summarised();
+  std::vector<std::vector<double>> samples;  // per planner, then metric; none for a maximum
   for (std::size_t p = 0; p < plan.planners.size(); ++p) {
     PlannerResults r;
     r.planner = plan.planners[p];
@@ -110,23 +94,28 @@ std::vector<PlannerResults> Results(const BenchmarkPlan& plan,
     for (std::size_t o = 0; o < 3; ++o) {
       r.wilson[o] = WilsonInterval(r.outcomes[o], r.episodes);
     }
-    for (const MeanSpec& spec : specs) {
-      samples.push_back(Values(selected, spec.metric, spec.successesOnly));
+    for (const MetricColumn* column : summarised) {
+      std::vector<double> values =
+          Values(selected, column->metric, column->summary == Summary::MeanOfSuccesses);
       Mean mean;
-      mean.count = samples.back().size();
-      double sum = 0.0;
-      for (const double v : samples.back()) sum += v;
-      if (mean.count > 0) mean.mean = sum / static_cast<double>(mean.count);
+      mean.count = values.size();
+      if (column->summary == Summary::Max) {
+        if (!values.empty()) mean.mean = *std::max_element(values.begin(), values.end());
+        values.clear();
+      } else {
+        double sum = 0.0;
+        for (const double v : values) sum += v;
+        if (mean.count > 0) mean.mean = sum / static_cast<double>(mean.count);
+      }
+      samples.push_back(std::move(values));
       r.means.push_back(mean);
     }
-    const auto maxima = Values(selected, Metric::PlannerCpuMax, false);
-    if (!maxima.empty()) r.cpuMax = *std::max_element(maxima.begin(), maxima.end());
     results.push_back(std::move(r));
   }
   // The bootstraps are most of a report's time: on the workers, each seeded by its planner's
   // and metric's places, so that a report made again (on any number of workers) is the same.
   engine::ForEachIndex(samples.size(), jobs, [&](std::size_t i) {
-    const std::size_t p = i / specs.size(), m = i % specs.size();
+    const std::size_t p = i / summarised.size(), m = i % summarised.size();
     if (!samples[i].empty()) {
       results[p].means[m].interval = BootstrapMeanInterval(samples[i], 1000 * (p + 1) + m);
     }
@@ -179,17 +168,22 @@ nlohmann::ordered_json SummaryWith(const BenchmarkPlan& plan,
             {"rate", r.episodes ? static_cast<double>(r.outcomes[o]) / r.episodes : 0.0},
             {"wilson95", IntervalJson(r.wilson[o])}};
       }
-      const auto& specs = MeanSpecs();
-      for (std::size_t m = 0; m < specs.size(); ++m) {
-        const char* key = MetricColumns()[static_cast<std::size_t>(specs[m].metric)].key;
-        entry[key] = {{"over", specs[m].successesOnly ? "successes" : "episodes"},
-                      {"count", r.means[m].count},
-                      {"mean", r.means[m].count ? nlohmann::ordered_json(r.means[m].mean)
-                                                : nlohmann::ordered_json(nullptr)},
-                      {"bootstrap95", r.means[m].count ? IntervalJson(r.means[m].interval)
-                                                       : nlohmann::ordered_json(nullptr)}};
+      const auto& summarised = Summarised();
+      for (std::size_t m = 0; m < summarised.size(); ++m) {
+        const MetricColumn& column = *summarised[m];
+        const Mean& mean = r.means[m];
+        if (column.summary == Summary::Max) {
+          entry[column.key] = mean.count ? nlohmann::ordered_json(mean.mean) : nullptr;
+          continue;
+        }
+        entry[column.key] = {
+            {"over", column.summary == Summary::MeanOfSuccesses ? "successes" : "episodes"},
+            {"count", mean.count},
+            {"mean",
+             mean.count ? nlohmann::ordered_json(mean.mean) : nlohmann::ordered_json(nullptr)},
+            {"bootstrap95",
+             mean.count ? IntervalJson(mean.interval) : nlohmann::ordered_json(nullptr)}};
       }
-      entry["planner_cpu_max_s"] = r.cpuMax ? nlohmann::ordered_json(*r.cpuMax) : nullptr;
       planners[r.planner] = std::move(entry);
     }
     json["results"] = std::move(planners);
@@ -220,10 +214,12 @@ nlohmann::ordered_json SummaryJson(const BenchmarkPlan& plan,
 
 namespace {
 
-std::string MeanCell(const Mean& mean, int digits, double scale) {
+std::string MeanCell(const MetricColumn& column, const Mean& mean) {
   if (mean.count == 0) return "-";
-  return Fixed(scale * mean.mean, digits) + " [" + Fixed(scale * mean.interval.lower, digits) +
-         ", " + Fixed(scale * mean.interval.upper, digits) + "]";
+  const std::string value = Fixed(column.scale * mean.mean, column.digits);
+  if (column.summary == Summary::Max) return value;
+  return value + " [" + Fixed(column.scale * mean.interval.lower, column.digits) + ", " +
+         Fixed(column.scale * mean.interval.upper, column.digits) + "]";
 }
 
 // The worst episode of a planner run again for its picture: the robot's whole path and the
@@ -330,43 +326,51 @@ BenchmarkTexts WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, co
   }
   md << "\n![Success rates](figures/success_rate.png)\n\n";
 
-  const auto& specs = MeanSpecs();
-  const auto meansTable = [&](std::size_t from, std::size_t to) {
+  const auto& summarised = Summarised();
+  // One of the report's tables of sums: its metrics' columns, then one a row adds, if any.
+  const auto sumsTable = [&](ReportTable table, const char* extraHeading,
+                             const std::function<std::string(const PlannerResults&)>& extra) {
     md << "| Planner |";
-    for (std::size_t m = from; m < to; ++m) md << " " << specs[m].heading << " |";
-    md << "\n|---|";
-    for (std::size_t m = from; m < to; ++m) md << "---|";
-    md << "\n";
+    std::string rule = "|---|";
+    for (const MetricColumn* column : summarised) {
+      if (column->table != table) continue;
+      md << " " << column->heading << " |";
+      rule += "---|";
+    }
+    if (extraHeading) {
+      md << " " << extraHeading << " |";
+      rule += "---|";
+    }
+    md << "\n" << rule << "\n";
     for (const PlannerResults& r : results) {
       md << "| " << r.planner << " |";
-      for (std::size_t m = from; m < to; ++m) {
-        md << " " << MeanCell(r.means[m], specs[m].digits, specs[m].scale) << " |";
+      for (std::size_t m = 0; m < summarised.size(); ++m) {
+        if (summarised[m]->table == table)
+          md << " " << MeanCell(*summarised[m], r.means[m]) << " |";
       }
+      if (extra) md << extra(r);
       md << "\n";
     }
     md << "\n";
   };
   md << "## Metrics (means, 95 % bootstrap intervals)\n\n";
-  meansTable(0, 5);
-  meansTable(5, 9);
+  sumsTable(ReportTable::Progress, nullptr, {});
+  sumsTable(ReportTable::Safety, nullptr, {});
   md << "¹ Of successful episodes. SPL: success x straight line / max(path, straight line) "
         "(Anderson et al. 2018). Discomfort: share of ticks with an agent nearer than "
      << plan.discomfortDistance << " m (CrowdNav).\n\n"
      << "![Time to goal](figures/time_to_goal.png) ![Path length](figures/path_length.png)\n\n";
 
   md << "## Planner CPU time per tick (means over episodes, 95 % bootstrap intervals)\n\n";
-  md << "| Planner | CPU/tick mean (µs) | CPU/tick p50 (µs) | CPU/tick p99 (µs) | max (µs) | "
-        "Episode (s) | Episodes per second (one core) |\n|---|---|---|---|---|---|---|\n";
-  for (const PlannerResults& r : results) {
-    md << "| " << r.planner;
-    for (std::size_t m = 9; m < 13; ++m) {
-      md << " | " << MeanCell(r.means[m], specs[m].digits, specs[m].scale);
-      if (m == 11) md << " | " << (r.cpuMax ? Fixed(1e6 * *r.cpuMax, 1) : "-");
-    }
-    const Mean& exec = r.means[12];
-    md << " | " << (exec.count && exec.mean > 0 ? Fixed(1.0 / exec.mean, 1) : "-") << " |\n";
-  }
-  md << "\nThese depend on the machine; every other number above does not.\n\n"
+  const auto execTime = std::find_if(summarised.begin(), summarised.end(), [](const auto* column) {
+    return column->metric == Metric::ExecTime;
+  });
+  sumsTable(ReportTable::Cost, "Episodes per second (one core)", [&](const PlannerResults& r) {
+    const Mean& exec = r.means[static_cast<std::size_t>(execTime - summarised.begin())];
+    return " " + (exec.count && exec.mean > 0 ? Fixed(1.0 / exec.mean, 1) : std::string("-")) +
+           " |";
+  });
+  md << "These depend on the machine; every other number above does not.\n\n"
      << "![Planner CPU time per tick](figures/planner_cpu.png)\n\n";
 
   if (plan.planners.size() > 1) {

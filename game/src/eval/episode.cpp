@@ -8,38 +8,134 @@
 #include <cmath>
 #include <memory>
 
+#include "engine/assert.h"
 #include "game/eval/comparison.h"
 
 namespace game {
 
+namespace {
+
+struct AddedRegistry {
+  std::vector<EpisodeMetricSpec> specs;  // by key
+  bool read = false;                     // MetricColumns() has been built from them
+};
+AddedRegistry& Added() {
+  static AddedRegistry registry;
+  return registry;
+}
+
+const RunMetricColumn* RunColumn(std::string_view key) {
+  for (const RunMetricColumn& column : RunMetricColumns()) {
+    if (key == column.key) return &column;
+  }
+  ENGINE_ASSERT(false && "no run metric of that key");
+  return nullptr;
+}
+
+}  // namespace
+
+bool RegisterEpisodeMetric(EpisodeMetricSpec spec) {
+  AddedRegistry& registry = Added();
+  ENGINE_ASSERT(!registry.read && spec.make);
+  const auto at = std::lower_bound(
+      registry.specs.begin(), registry.specs.end(), spec.key,
+      [](const EpisodeMetricSpec& a, const std::string& key) { return a.key < key; });
+  ENGINE_ASSERT(at == registry.specs.end() || at->key != spec.key);
+  registry.specs.insert(at, std::move(spec));
+  return true;
+}
+
+const std::vector<EpisodeMetricSpec>& AddedEpisodeMetrics() { return Added().specs; }
+
 const std::vector<MetricColumn>& MetricColumns() {
   using K = MetricColumn::Kind;
-  static const std::vector<MetricColumn> columns = {
-      {Metric::Reached, "reached", "Reached", K::Flag, false},
-      {Metric::TimeToGoal, "time_to_goal_s", "Time to goal (s)", K::Real, false},
-      {Metric::PathLength, "path_length_m", "Path length (m)", K::Real, false},
-      {Metric::StraightLine, "straight_line_m", "Straight line (m)", K::Real, false},
-      {Metric::Spl, "spl", "SPL", K::Real, false},
-      {Metric::MinClearance, "min_clearance_m", "Min. clearance (m)", K::Real, false},
-      {Metric::MinClearanceSwept, "min_clearance_swept_m", "Min. clearance, swept (m)", K::Real,
-       false},
-      {Metric::CollisionTicks, "collision_ticks", "Contact ticks", K::Count, false},
-      {Metric::CollisionEvents, "collision_events", "Contact events", K::Count, false},
-      {Metric::SweptContactEvents, "swept_contact_events", "Contacts between ticks", K::Count,
-       false},
-      {Metric::Discomfort, "discomfort_frequency", "Discomfort frequency", K::Real, false},
-      {Metric::AngularAcceleration, "angular_acceleration_radps2", "Mean abs. ang. accel. (rad/s²)",
-       K::Real, false},
-      {Metric::Jerk, "jerk_mps3", "Mean abs. jerk (m/s³)", K::Real, false},
-      {Metric::Ticks, "ticks", "Ticks", K::Count, false},
-      {Metric::Optimisations, "optimisations", "Optimisations", K::Count, false},
-      {Metric::ExecTime, "exec_time_s", "Execution time (s)", K::Real, true},
-      {Metric::PlannerCpuMean, "planner_cpu_mean_s", "Planner CPU per tick, mean (s)", K::Real,
-       true},
-      {Metric::PlannerCpuP50, "planner_cpu_p50_s", "Planner CPU per tick, p50 (s)", K::Real, true},
-      {Metric::PlannerCpuP99, "planner_cpu_p99_s", "Planner CPU per tick, p99 (s)", K::Real, true},
-      {Metric::PlannerCpuMax, "planner_cpu_max_s", "Planner CPU per tick, max (s)", K::Real, true},
+  using S = Summary;
+  using T = ReportTable;
+  // A run metric's row: its kind is the run metric's.
+  const auto run = [](Metric metric, const char* key, const char* runKey, S summary, T table,
+                      const char* heading, int digits) {
+    const RunMetricColumn* column = RunColumn(runKey);
+    const K kind = column->kind == RunMetricColumn::Kind::Flag    ? K::Flag
+                   : column->kind == RunMetricColumn::Kind::Count ? K::Count
+                                                                  : K::Real;
+    return MetricColumn{metric,
+                        key,
+                        kind,
+                        false,
+                        column,
+                        summary,
+                        table,
+                        heading,
+                        digits,
+                        1.0,
+                        MetricColumn::kBuiltIn};
   };
+  const auto own = [](Metric metric, const char* key, K kind, bool timing, S summary, T table,
+                      const char* heading, int digits, double scale = 1.0) {
+    return MetricColumn{metric,
+                        key,
+                        kind,
+                        timing,
+                        nullptr,
+                        summary,
+                        table,
+                        heading,
+                        digits,
+                        scale,
+                        MetricColumn::kBuiltIn};
+  };
+  static const std::vector<MetricColumn> builtIn = {
+      run(Metric::Reached, "reached", "reached", S::None, T::None, nullptr, 0),
+      run(Metric::TimeToGoal, "time_to_goal_s", "arrival_time_s", S::MeanOfSuccesses, T::Progress,
+          "Time to goal (s)¹", 2),
+      run(Metric::PathLength, "path_length_m", "path_length_m", S::MeanOfSuccesses, T::Progress,
+          "Path length (m)¹", 3),
+      own(Metric::StraightLine, "straight_line_m", K::Real, false, S::None, T::None, nullptr, 0),
+      own(Metric::Spl, "spl", K::Real, false, S::Mean, T::Progress, "SPL", 3),
+      run(Metric::MinClearance, "min_clearance_m", "min_clearance_m", S::Mean, T::Progress,
+          "Min. clearance (m)", -3),
+      run(Metric::MinClearanceSwept, "min_clearance_swept_m", "min_clearance_swept_m", S::Mean,
+          T::Progress, "Min. clearance, swept (m)", -3),
+      run(Metric::CollisionTicks, "collision_ticks", "collision_ticks", S::Mean, T::Safety,
+          "Contact ticks", 1),
+      run(Metric::CollisionEvents, "collision_events", "collision_events", S::None, T::None,
+          nullptr, 0),
+      run(Metric::SweptContactEvents, "swept_contact_events", "swept_contact_events", S::None,
+          T::None, nullptr, 0),
+      own(Metric::Discomfort, "discomfort_frequency", K::Real, false, S::Mean, T::Safety,
+          "Discomfort", 3),
+      own(Metric::AngularAcceleration, "angular_acceleration_radps2", K::Real, false, S::Mean,
+          T::Safety, "Ang. accel. (rad/s²)", 2),
+      own(Metric::Jerk, "jerk_mps3", K::Real, false, S::Mean, T::Safety, "Jerk (m/s³)", 1),
+      run(Metric::Ticks, "ticks", "ticks", S::None, T::None, nullptr, 0),
+      run(Metric::Optimisations, "optimisations", "optimisations", S::None, T::None, nullptr, 0),
+      own(Metric::ExecTime, "exec_time_s", K::Real, true, S::Mean, T::Cost, "Episode (s)", 4),
+      own(Metric::PlannerCpuMean, "planner_cpu_mean_s", K::Real, true, S::Mean, T::Cost,
+          "CPU/tick mean (µs)", 1, 1e6),
+      own(Metric::PlannerCpuP50, "planner_cpu_p50_s", K::Real, true, S::Mean, T::Cost,
+          "CPU/tick p50 (µs)", 1, 1e6),
+      own(Metric::PlannerCpuP99, "planner_cpu_p99_s", K::Real, true, S::Mean, T::Cost,
+          "CPU/tick p99 (µs)", 1, 1e6),
+      own(Metric::PlannerCpuMax, "planner_cpu_max_s", K::Real, true, S::Max, T::Cost, "max (µs)", 1,
+          1e6),
+  };
+  static const std::vector<MetricColumn> columns = [] {
+    std::vector<MetricColumn> all;
+    for (const MetricColumn& column : builtIn) {
+      if (!column.timing) all.push_back(column);
+    }
+    AddedRegistry& registry = Added();
+    registry.read = true;
+    for (std::size_t i = 0; i < registry.specs.size(); ++i) {
+      const EpisodeMetricSpec& spec = registry.specs[i];
+      all.push_back({static_cast<Metric>(kMetricCount + i), spec.key.c_str(), spec.kind, false,
+                     nullptr, spec.summary, spec.table, spec.heading.c_str(), spec.digits, 1.0, i});
+    }
+    for (const MetricColumn& column : builtIn) {
+      if (column.timing) all.push_back(column);
+    }
+    return all;
+  }();
   return columns;
 }
 
@@ -48,6 +144,12 @@ EpisodeMeter::EpisodeMeter(const Scenario& scenario, EpisodeOptions options)
   for (std::size_t k = 0; k < scenario.obstacles.size(); ++k) {
     if (scenario.obstacles[k].agent) m_agents.push_back(k);
   }
+  for (const EpisodeMetricSpec& spec : AddedEpisodeMetrics())
+    m_added.push_back(spec.make(scenario));
+}
+
+void EpisodeMeter::ObserveAdded(const EpisodeTick& tick) {
+  for (const auto& measure : m_added) measure->Observe(tick);
 }
 
 void EpisodeMeter::Observe(const std::vector<engine::Pose2>& obstacles, engine::Pose2 robot,
@@ -72,20 +174,21 @@ EpisodeRecord EpisodeMeter::Finish(const RunMetrics& m, double execTime) {
     record.values[static_cast<std::size_t>(metric)] = value;
   };
   record.outcome = m.Result();
-  set(Metric::Reached, m.reached ? 1.0 : 0.0);
-  set(Metric::TimeToGoal, m.arrivalTime);
-  set(Metric::PathLength, m.pathLength);
+  for (const MetricColumn& column : MetricColumns()) {
+    if (column.run == nullptr) continue;
+    const RunMetricValue value = column.run->value(m);
+    if (const auto* flag = std::get_if<bool>(&value)) set(column.metric, *flag ? 1.0 : 0.0);
+    if (const auto* count = std::get_if<std::uint64_t>(&value)) {
+      set(column.metric, static_cast<double>(*count));
+    }
+    if (const auto* real = std::get_if<double>(&value)) set(column.metric, *real);
+  }
   const double line = std::max(
       0.0, engine::Distance(m_scenario->robot.start.Position(), m_scenario->goal.position) -
                m_scenario->goal.tolerance);
   set(Metric::StraightLine, line);
   const double longer = std::max(m.pathLength, line);
   set(Metric::Spl, record.outcome != Outcome::Success ? 0.0 : longer > 0.0 ? line / longer : 1.0);
-  set(Metric::MinClearance, m.minClearance);
-  set(Metric::MinClearanceSwept, m.minClearanceSwept);
-  set(Metric::CollisionTicks, static_cast<double>(m.collisionTicks));
-  set(Metric::CollisionEvents, static_cast<double>(m.collisionEvents));
-  set(Metric::SweptContactEvents, static_cast<double>(m.sweptContactEvents));
   if (!m_agents.empty() && m_driven > 0) {
     set(Metric::Discomfort, static_cast<double>(m_uncomfortable) / static_cast<double>(m_driven));
   }
@@ -104,8 +207,9 @@ EpisodeRecord EpisodeMeter::Finish(const RunMetrics& m, double execTime) {
     set(Metric::AngularAcceleration, angular / n);
     set(Metric::Jerk, jerk / n);
   }
-  set(Metric::Ticks, static_cast<double>(m.ticks));
-  set(Metric::Optimisations, static_cast<double>(m.optimisations));
+  for (std::size_t i = 0; i < m_added.size(); ++i) {
+    set(static_cast<Metric>(kMetricCount + i), m_added[i]->Value(m));
+  }
   set(Metric::ExecTime, execTime);
   if (!m_cpu.empty()) {
     double sum = 0.0;
@@ -167,6 +271,7 @@ MeasuredEpisode MeasureEpisode(const Scenario& scenario, const std::string& plan
         static const std::vector<engine::Pose2> kNone;
         meter.Observe(meter.NeedsObstacles() ? simulation.ObstaclePoses() : kNone, state.pose,
                       ticks > driven, state.applied, scenario.dt);
+        meter.ObserveAdded({scenario, simulation, robot, ticks > driven});
         driven = ticks;
         if (observe) observe(simulation, robot);
       });

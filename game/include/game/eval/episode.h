@@ -3,6 +3,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,15 +42,78 @@ enum class Metric {
 };
 inline constexpr std::size_t kMetricCount = static_cast<std::size_t>(Metric::PlannerCpuMax) + 1;
 
-/// How a metric is written and read.
+/// How the report sums a metric up over a planner's episodes (and summary.json holds it).
+enum class Summary {
+  None,             ///< not at all
+  Mean,             ///< mean with a bootstrap interval, over every episode that defines it
+  MeanOfSuccesses,  ///< the same over successes (a collision ends a run early: time and path
+                    ///< over every episode would reward crashing)
+  Max,              ///< the largest value
+};
+
+/// The report's tables of sums; a metric is in at most one.
+enum class ReportTable { None, Progress, Safety, Cost };
+
+/// One metric of an episode: its column of episodes.csv, where its value comes from, and how the
+/// report shows it. Every episode metric is one row of MetricColumns.
 struct MetricColumn {
   Metric metric;
-  const char* key;      ///< its column in episodes.csv
-  const char* heading;  ///< in the report
+  const char* key;  ///< its column in episodes.csv, and its key in summary.json
   enum class Kind { Flag, Count, Real } kind;
   bool timing;  ///< depends on the machine (the last columns)
+  /// The run metric it is (a row of RunMetricColumns, by key), read from the run's RunMetrics;
+  /// nullptr for a metric measured over the episode (by EpisodeMeter, or by an added metric's
+  /// EpisodeMeasure).
+  const RunMetricColumn* run;
+  Summary summary;
+  ReportTable table;
+  const char* heading;  ///< in its report table
+  int digits;           ///< there; negative: that many significant digits
+  double scale;         ///< of the value there (seconds shown as microseconds)
+  std::size_t added;    ///< an added metric's place in AddedEpisodeMetrics(), or kBuiltIn
+  static constexpr std::size_t kBuiltIn = SIZE_MAX;
 };
+/// Every episode metric, in the order of episodes.csv's columns: the built-in ones that do not
+/// depend on the machine, the added ones (by key), then the timing ones. An added metric's
+/// Metric is kMetricCount + its place among the added.
 const std::vector<MetricColumn>& MetricColumns();
+
+/// What a metric of an episode sees of the state after each tick (and of the initial state).
+struct EpisodeTick {
+  const Scenario& scenario;
+  Simulation& simulation;
+  engine::Entity robot;
+  bool driven;  ///< the robot was driven on the tick that led here (false for the initial state)
+};
+
+/// Measures one added metric over one episode; made afresh for each.
+class EpisodeMeasure {
+ public:
+  virtual ~EpisodeMeasure() = default;
+  virtual void Observe(const EpisodeTick& tick) = 0;
+  /// The value at the episode's end, or none where the metric is not defined for it.
+  virtual std::optional<double> Value(const RunMetrics& metrics) const = 0;
+};
+
+/// An episode metric added beside the built-in ones, in a file of its own (docs/extending.md):
+/// its column, how the report sums it up, and what measures it.
+struct EpisodeMetricSpec {
+  std::string key;  ///< its column in episodes.csv, and its key in summary.json
+  MetricColumn::Kind kind = MetricColumn::Kind::Real;
+  Summary summary = Summary::None;
+  ReportTable table = ReportTable::None;
+  std::string heading;  ///< in its report table
+  int digits = 3;
+  std::function<std::unique_ptr<EpisodeMeasure>(const Scenario&)> make;
+};
+
+/// Adds a metric (at static initialisation, next to its measure). Returns true so that it can
+/// initialise a static. A key that is taken, or a call after MetricColumns() was first read, is
+/// a programming error.
+bool RegisterEpisodeMetric(EpisodeMetricSpec spec);
+
+/// The added metrics, ordered by key.
+const std::vector<EpisodeMetricSpec>& AddedEpisodeMetrics();
 
 /// What one episode measured: its identity and each metric (empty where it is not defined: the
 /// time to goal of a failure, the discomfort of a scene without agents).
@@ -58,7 +123,8 @@ struct EpisodeRecord {
   std::string planner;  ///< name
   std::uint64_t seed = 0;
   Outcome outcome = Outcome::Timeout;
-  std::vector<std::optional<double>> values = std::vector<std::optional<double>>(kMetricCount);
+  std::vector<std::optional<double>> values =
+      std::vector<std::optional<double>>(MetricColumns().size());
 
   std::optional<double> operator[](Metric metric) const {
     return values[static_cast<std::size_t>(metric)];
@@ -86,6 +152,8 @@ class EpisodeMeter {
   /// and, if so, the twist it applied; obstacles may be empty when NeedsObstacles() is false.
   void Observe(const std::vector<engine::Pose2>& obstacles, engine::Pose2 robot, bool driven,
                const Twist& applied, double dt);
+  /// Shows the added metrics' measures the same state.
+  void ObserveAdded(const EpisodeTick& tick);
   /// Counts one decision's CPU time, s.
   void CountDecision(double seconds) { m_cpu.push_back(seconds); }
   /// The record of the run that ended with metrics, execTime s of wall clock.
@@ -98,6 +166,7 @@ class EpisodeMeter {
   std::uint64_t m_driven = 0, m_uncomfortable = 0;
   std::vector<double> m_v, m_omega;  // applied twist per driven tick, from rest
   std::vector<double> m_cpu;
+  std::vector<std::unique_ptr<EpisodeMeasure>> m_added;  // AddedEpisodeMetrics() order
 };
 
 /// One run measured: what the simulation measured of every robot (RunScenario's result) and the
