@@ -19,6 +19,7 @@ add_library(game STATIC
   src/io/recorder.cpp
   src/planners/planner.cpp
   src/planners/planner_settings.cpp
+  src/render/scene_drawing.cpp
   src/render/scene_figures.cpp
   src/robot/kinematics.cpp
   src/robot/orca_solver.cpp

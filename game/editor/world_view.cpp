@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "editor.h"
+#include "game/render/scene_drawing.h"
 #include "game/render/scene_figures.h"
 #include "game/robot/brain.h"
 #include "imgui_helpers.h"
@@ -15,27 +16,49 @@ namespace editor {
 
 namespace {
 
-// Where a brain draws its internals: ImGui's background list, in the world view's metres.
-class WorldCanvas final : public game::BrainCanvas {
+// The scene renderer's canvas in the editor (and where a brain draws its internals): ImGui's
+// background list, in the world view's metres.
+class WorldCanvas final : public game::SceneCanvas {
  public:
   WorldCanvas(ImDrawList* draw, const WorldView& view) : m_draw(draw), m_view(view) {}
 
+  void FillCircle(engine::Vec2 centre, double radius, engine::Colour colour) override {
+    m_draw->AddCircleFilled(Im(m_view.ToScreen(centre)), Pixels(radius), Colour(colour, colour.a),
+                            32);
+  }
+  void FillConvex(std::span<const engine::Vec2> vertices, engine::Colour colour) override {
+    const std::vector<ImVec2> pixels = Screen(vertices);
+    // ImGui fills clockwise on screen: world counter-clockwise is that with y flipped.
+    m_draw->AddConvexPolyFilled(pixels.data(), static_cast<int>(pixels.size()),
+                                Colour(colour, colour.a));
+  }
+  void Line(engine::Vec2 from, engine::Vec2 to, double widthPixels,
+            engine::Colour colour) override {
+    m_draw->AddLine(Im(m_view.ToScreen(from)), Im(m_view.ToScreen(to)), Colour(colour, colour.a),
+                    static_cast<float>(widthPixels));
+  }
   void Path(std::span<const engine::Vec2> points, engine::Colour colour,
             double widthPixels) override {
-    std::vector<ImVec2> pixels;
-    for (const engine::Vec2 p : points) pixels.push_back(Im(m_view.ToScreen(p)));
+    const std::vector<ImVec2> pixels = Screen(points);
     m_draw->AddPolyline(pixels.data(), static_cast<int>(pixels.size()), Colour(colour, colour.a), 0,
                         static_cast<float>(widthPixels));
   }
-
   void Circle(engine::Vec2 centre, double radius, engine::Colour colour,
               double widthPixels) override {
-    m_draw->AddCircle(Im(m_view.ToScreen(centre)),
-                      static_cast<float>(radius * m_view.pixelsPerMetre), Colour(colour, colour.a),
-                      48, static_cast<float>(widthPixels));
+    m_draw->AddCircle(Im(m_view.ToScreen(centre)), Pixels(radius), Colour(colour, colour.a), 48,
+                      static_cast<float>(widthPixels));
   }
+  engine::Vec2 ToPixel(engine::Vec2 metres) const override { return m_view.ToScreen(metres); }
+  double PixelsPerMetre() const override { return m_view.pixelsPerMetre; }
 
  private:
+  float Pixels(double metres) const { return static_cast<float>(metres * m_view.pixelsPerMetre); }
+  std::vector<ImVec2> Screen(std::span<const engine::Vec2> points) const {
+    std::vector<ImVec2> pixels;
+    pixels.reserve(points.size());
+    for (const engine::Vec2 p : points) pixels.push_back(Im(m_view.ToScreen(p)));
+    return pixels;
+  }
   ImDrawList* m_draw;
   const WorldView& m_view;
 };
@@ -291,164 +314,110 @@ void Editor::DrawWorld() {
     draw->AddText({static_cast<float>(lo.x) + 3, py - 16}, IM_COL32(90, 90, 90, 255), label);
   }
 
-  const float ppm = static_cast<float>(v.pixelsPerMetre);
-  const float robotRadius = static_cast<float>(scenario.robot.radius) * ppm;
-  // The map, behind everything else: its merged rectangles of occupied cells.
-  if (scenario.map) {
-    for (const auto& part :
-         game::WorldParts(game::MapShape(*scenario.map), scenario.map->loaded.origin)) {
-      std::vector<ImVec2> pixels;
-      for (const engine::Vec2 p : part) pixels.push_back(Im(v.ToScreen(p)));
-      draw->AddConvexPolyFilled(pixels.data(), static_cast<int>(pixels.size()),
-                                Colour(game::palette::kWall));
-    }
-  }
-  // Each obstacle's trajectory over the whole scenario, faint.
-  for (std::size_t k = 0; k < scenario.obstacles.size(); ++k) {
-    const auto& motion = scenario.obstacles[k].motion;
-    if (!motion.Moves()) continue;
-    const engine::Vec2 shift =
-        (m_drag == DragTarget::Obstacle && m_selected == k) ? m_dragOffset : engine::Vec2{};
-    std::vector<ImVec2> points;
-    for (double t = 0.0; t <= scenario.duration + 1e-9; t += 0.05) {
-      points.push_back(Im(v.ToScreen(motion.At(t) + shift)));
-    }
-    draw->AddPolyline(points.data(), static_cast<int>(points.size()),
-                      Colour(game::palette::kObstacle, 60), 0, 1.0f);
-  }
-
-  const engine::Vec2 startShift = m_drag == DragTarget::Start ? m_dragOffset : engine::Vec2{};
-  const engine::Vec2 goalShift = m_drag == DragTarget::Goal ? m_dragOffset : engine::Vec2{};
-  const engine::Vec2 goal = scenario.goal.position + goalShift;
-  draw->AddCircleFilled(Im(v.ToScreen(goal)), robotRadius, Colour(game::palette::kGoal), 32);
-  draw->AddCircle(Im(v.ToScreen(goal)),
-                  std::max(1.0f, static_cast<float>(scenario.goal.tolerance) * ppm),
-                  IM_COL32(0, 90, 0, 255), 32, 1.0f);
-
-  // The state shown: the live run, or a recording being watched.
+  // The state shown: the live run, or a recording being watched; what is being dragged where
+  // the drag has it.
   const std::vector<engine::Vec2> trail = m_playback.Trail();
-  const std::vector<engine::Pose2> obstacles = m_playback.Obstacles();
-  const engine::Pose2 robot = m_playback.RobotPose();
-  if (const auto& lidar = scenario.robot.lidar) {
-    const std::vector<double> scan = m_playback.Scan();
-    const ImVec2 from = Im(v.ToScreen(robot.Position()));
-    for (std::size_t i = 0; i < scan.size(); ++i) {
-      const game::LidarBeam beam = game::BeamOf(*lidar, robot, static_cast<int>(i), scan[i]);
-      draw->AddLine(from, Im(v.ToScreen(beam.end)),
-                    Colour(beam.hit ? game::palette::kBeam : game::palette::kBeamMiss), 1.0f);
-    }
-  }
-  std::vector<ImVec2> trailPixels;
-  for (const engine::Vec2 p : trail) trailPixels.push_back(Im(v.ToScreen(p)));
-  draw->AddPolyline(trailPixels.data(), static_cast<int>(trailPixels.size()),
-                    Colour(game::palette::kPath), 0, 2.0f);
-  draw->AddCircleFilled(Im(v.ToScreen(scenario.robot.start.Position() + startShift)), robotRadius,
-                        Colour(game::palette::kStart), 32);
-  for (std::size_t k = 0; k < obstacles.size() && k < scenario.obstacles.size(); ++k) {
-    engine::Pose2 pose = obstacles[k];
-    if (m_drag == DragTarget::Obstacle && m_selected == k) {
-      pose.x += m_dragOffset.x;
-      pose.y += m_dragOffset.y;
-    }
-    const engine::Shape& shape = scenario.obstacles[k].shape;
-    const ImU32 colour =
-        Colour(scenario.obstacles[k].agent ? game::palette::kAgent : game::palette::kObstacle);
-    if (std::holds_alternative<engine::CircleShape>(shape)) {
-      const ImVec2 centre = Im(v.ToScreen(pose.Position()));
-      const float radius = static_cast<float>(engine::BoundingRadius(shape)) * ppm;
-      draw->AddCircleFilled(centre, radius, colour, 32);
-      if (m_selected == k) draw->AddCircle(centre, radius + 3, IM_COL32(0, 0, 0, 255), 32, 2.0f);
-      continue;
-    }
-    for (const auto& part : game::WorldParts(shape, pose)) {
-      std::vector<ImVec2> pixels;
-      for (const engine::Vec2 p : part) pixels.push_back(Im(v.ToScreen(p)));
-      // ImGui fills clockwise on screen: world counter-clockwise is that with y flipped.
-      draw->AddConvexPolyFilled(pixels.data(), static_cast<int>(pixels.size()), colour);
-    }
-    if (m_selected == k) {
-      std::vector<ImVec2> outline;
-      for (const engine::Vec2 p : std::get<engine::PolygonShape>(shape).outline) {
-        outline.push_back(Im(v.ToScreen(engine::ToWorld(p, pose))));
-      }
-      draw->AddPolyline(outline.data(), static_cast<int>(outline.size()), IM_COL32(0, 0, 0, 255),
-                        ImDrawFlags_Closed, 2.0f);
-    }
-  }
-
-  // The polygon being drawn, and the selected polygon's vertices as handles.
-  if (m_polygonDraft && !m_polygonDraft->empty()) {
-    std::vector<ImVec2> points;
-    for (const engine::Vec2 p : *m_polygonDraft) points.push_back(Im(v.ToScreen(p)));
-    points.push_back(Im(Vec(ImGui::GetIO().MousePos)));
-    draw->AddPolyline(points.data(), static_cast<int>(points.size()), IM_COL32(0, 0, 0, 255), 0,
-                      1.5f);
-  }
-  if (m_selected && *m_selected < scenario.obstacles.size()) {
-    // The selected obstacle's waypoints: the path through them and a handle at each.
-    if (const auto& path = scenario.obstacles[*m_selected].motion.Path()) {
-      std::vector<ImVec2> points;
-      for (std::size_t i = 0; i < path->points.size(); ++i) {
-        engine::Vec2 p = path->points[i];
-        if (m_drag == DragTarget::Waypoint && m_vertex == i) p = p + m_dragOffset;
-        if (m_drag == DragTarget::Obstacle) p = p + m_dragOffset;
-        points.push_back(Im(v.ToScreen(p)));
-      }
-      const ImU32 dark = Colour(game::palette::kObstacle, 200);
-      draw->AddPolyline(points.data(), static_cast<int>(points.size()), dark,
-                        path->mode == game::WaypointPath::Mode::Loop ? ImDrawFlags_Closed : 0,
-                        1.5f);
-      for (const ImVec2 p : points) draw->AddCircle(p, 5.0f, dark, 12, 2.0f);
-    }
-    if (const auto* polygon =
-            std::get_if<game::PolygonSpec>(&scenario.obstacles[*m_selected].description)) {
-      for (std::size_t i = 0; i < polygon->points.size(); ++i) {
-        engine::Vec2 p = engine::ToWorld(polygon->points[i], obstacles[*m_selected]);
-        if (m_drag == DragTarget::Vertex && m_vertex == i) p = p + m_dragOffset;
-        draw->AddCircleFilled(Im(v.ToScreen(p)), 4.0f, IM_COL32(0, 0, 0, 255), 12);
-      }
-    }
-  }
-
-  // What the planner thought at its last decision (D-Bug0: the rollouts of its last
-  // optimisation), drawn by its brain.
-  if (!m_playback.Watching()) {
-    WorldCanvas canvas(draw, v);
-    m_playback.Simulation().BrainOf(m_playback.Robot()).Draw(canvas, robot);
-  }
-
-  // A robot and its heading, a white line from its centre to its rim.
-  const auto drawRobot = [&](const engine::Pose2& pose, float radius, engine::Colour colour) {
-    const ImVec2 centre = Im(v.ToScreen(pose.Position()));
-    draw->AddCircleFilled(centre, radius, Colour(colour), 32);
-    const ImVec2 nose{centre.x + radius * static_cast<float>(std::cos(pose.theta)),
-                      centre.y - radius * static_cast<float>(std::sin(pose.theta))};
-    draw->AddLine(centre, nose, IM_COL32(255, 255, 255, 255), std::max(1.5f, radius / 4));
-  };
-  // The other robots: goal, start, path so far and where each is, in their own colour.
-  const std::vector<engine::Pose2> others = m_playback.OtherRobots();
+  const std::vector<double> scan = m_playback.Scan();
   const std::vector<std::vector<engine::Vec2>> otherTrails = m_playback.OtherTrails();
-  for (std::size_t k = 0; k < scenario.otherRobots.size(); ++k) {
-    const game::OtherRobot& other = scenario.otherRobots[k];
-    const float radius = static_cast<float>(other.robot.radius) * ppm;
-    const auto shift = [&](DragTarget target) {
-      return m_drag == target && m_vertex == k ? m_dragOffset : engine::Vec2{};
-    };
-    draw->AddCircleFilled(Im(v.ToScreen(other.goal.position + shift(DragTarget::OtherGoal))),
-                          radius, Colour(game::palette::kGoal), 32);
-    draw->AddCircleFilled(
-        Im(v.ToScreen(other.robot.start.Position() + shift(DragTarget::OtherStart))), radius,
-        Colour(game::palette::kStart), 32);
-    if (k < otherTrails.size()) {
-      std::vector<ImVec2> pixels;
-      for (const engine::Vec2 p : otherTrails[k]) pixels.push_back(Im(v.ToScreen(p)));
-      draw->AddPolyline(pixels.data(), static_cast<int>(pixels.size()),
-                        Colour(game::palette::kPath), 0, 2.0f);
-    }
-    if (k < others.size()) drawRobot(others[k], radius, game::palette::kOtherRobot);
+  game::SceneState state;
+  state.time = m_playback.Time();
+  state.robot = m_playback.RobotPose();
+  state.path = trail;
+  state.obstacles = m_playback.Obstacles();
+  state.scan = scan;
+  state.others = m_playback.OtherRobots();
+  for (const auto& path : otherTrails) state.otherPaths.emplace_back(path);
+  if (m_drag == DragTarget::Obstacle && m_selected && *m_selected < state.obstacles.size()) {
+    state.obstacles[*m_selected].x += m_dragOffset.x;
+    state.obstacles[*m_selected].y += m_dragOffset.y;
+  }
+  game::SceneMarks marks = game::MarksOf(scenario);
+  if (m_drag == DragTarget::Start) marks.start = marks.start + m_dragOffset;
+  if (m_drag == DragTarget::Goal) marks.goal = marks.goal + m_dragOffset;
+  if (m_drag == DragTarget::OtherStart && m_vertex < marks.otherStarts.size()) {
+    marks.otherStarts[m_vertex] = marks.otherStarts[m_vertex] + m_dragOffset;
+  }
+  if (m_drag == DragTarget::OtherGoal && m_vertex < marks.otherGoals.size()) {
+    marks.otherGoals[m_vertex] = marks.otherGoals[m_vertex] + m_dragOffset;
   }
 
-  drawRobot(robot, robotRadius, game::palette::kRobot);
+  constexpr engine::Colour kHandle{0, 0, 0};
+  game::SceneLayers layers;
+  layers.underObstacles = [&](game::SceneCanvas& canvas) {
+    // Each obstacle's trajectory over the whole scenario, faint.
+    for (std::size_t k = 0; k < scenario.obstacles.size(); ++k) {
+      const auto& motion = scenario.obstacles[k].motion;
+      if (!motion.Moves()) continue;
+      const engine::Vec2 shift =
+          (m_drag == DragTarget::Obstacle && m_selected == k) ? m_dragOffset : engine::Vec2{};
+      std::vector<engine::Vec2> points;
+      for (double t = 0.0; t <= scenario.duration + 1e-9; t += 0.05) {
+        points.push_back(motion.At(t) + shift);
+      }
+      engine::Colour faint = game::palette::kObstacle;
+      faint.a = 60;
+      canvas.Path(points, faint, 1.0);
+    }
+    // The goal's tolerance, at least a pixel.
+    canvas.Circle(marks.goal, std::max(1.0 / v.pixelsPerMetre, scenario.goal.tolerance), {0, 90, 0},
+                  1.0);
+  };
+  layers.underRobots = [&](game::SceneCanvas& canvas) {
+    const double pixel = 1.0 / v.pixelsPerMetre;
+    // The selected obstacle's outline, its waypoints (the path through them and a handle at
+    // each) and its polygon's vertices as handles.
+    if (m_selected && *m_selected < scenario.obstacles.size() &&
+        *m_selected < state.obstacles.size()) {
+      const game::ObstacleSpec& obstacle = scenario.obstacles[*m_selected];
+      const engine::Pose2 pose = state.obstacles[*m_selected];
+      if (std::holds_alternative<engine::CircleShape>(obstacle.shape)) {
+        canvas.Circle(pose.Position(), engine::BoundingRadius(obstacle.shape) + 3 * pixel, kHandle,
+                      2.0);
+      } else if (const auto* shape = std::get_if<engine::PolygonShape>(&obstacle.shape)) {
+        std::vector<engine::Vec2> outline;
+        for (const engine::Vec2 p : shape->outline) outline.push_back(engine::ToWorld(p, pose));
+        if (!outline.empty()) outline.push_back(outline.front());
+        canvas.Path(outline, kHandle, 2.0);
+      }
+      if (const auto& path = obstacle.motion.Path()) {
+        std::vector<engine::Vec2> points;
+        for (std::size_t i = 0; i < path->points.size(); ++i) {
+          engine::Vec2 p = path->points[i];
+          if (m_drag == DragTarget::Waypoint && m_vertex == i) p = p + m_dragOffset;
+          if (m_drag == DragTarget::Obstacle) p = p + m_dragOffset;
+          points.push_back(p);
+        }
+        engine::Colour dark = game::palette::kObstacle;
+        dark.a = 200;
+        for (const engine::Vec2 p : points) canvas.Circle(p, 5 * pixel, dark, 2.0);
+        if (path->mode == game::WaypointPath::Mode::Loop && !points.empty()) {
+          points.push_back(points.front());
+        }
+        canvas.Path(points, dark, 1.5);
+      }
+      if (const auto* polygon = std::get_if<game::PolygonSpec>(&obstacle.description)) {
+        const engine::Pose2 standing = m_playback.Obstacles()[*m_selected];
+        for (std::size_t i = 0; i < polygon->points.size(); ++i) {
+          engine::Vec2 p = engine::ToWorld(polygon->points[i], standing);
+          if (m_drag == DragTarget::Vertex && m_vertex == i) p = p + m_dragOffset;
+          canvas.FillCircle(p, 4 * pixel, kHandle);
+        }
+      }
+    }
+    // The polygon being drawn, to the mouse.
+    if (m_polygonDraft && !m_polygonDraft->empty()) {
+      std::vector<engine::Vec2> points = *m_polygonDraft;
+      points.push_back(v.ToWorld(Vec(ImGui::GetIO().MousePos)));
+      canvas.Path(points, kHandle, 1.5);
+    }
+    // What the planner thought at its last decision (D-Bug0: the rollouts of its last
+    // optimisation), drawn by its brain.
+    if (!m_playback.Watching()) {
+      m_playback.Simulation().BrainOf(m_playback.Robot()).Draw(canvas, state.robot);
+    }
+  };
+  WorldCanvas canvas(draw, v);
+  game::DrawScene(canvas, scenario, marks, state, layers);
   draw->PopClipRect();
 }
 

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 #include <stdexcept>
 
 #include "engine/input_error.h"
@@ -13,7 +14,48 @@ namespace game {
 
 namespace {
 
-double RadiusOf(const engine::Shape& shape) { return engine::BoundingRadius(shape); }
+// The scene renderer's canvas on a panel: metres through the panel's map onto the picture.
+class PanelCanvas final : public SceneCanvas {
+ public:
+  PanelCanvas(engine::Canvas& canvas, const PanelMap& map) : m_canvas(canvas), m_map(map) {}
+  void FillCircle(engine::Vec2 centre, double radius, engine::Colour colour) override {
+    m_canvas.FillCircle(m_map.ToPixel(centre), radius * m_map.PixelsPerMetre(), colour);
+  }
+  void FillConvex(std::span<const engine::Vec2> vertices, engine::Colour colour) override {
+    m_canvas.FillConvex(Pixels(vertices), colour);
+  }
+  void Line(engine::Vec2 from, engine::Vec2 to, double widthPixels,
+            engine::Colour colour) override {
+    m_canvas.Line(m_map.ToPixel(from), m_map.ToPixel(to), widthPixels, colour);
+  }
+  void Path(std::span<const engine::Vec2> points, engine::Colour colour,
+            double widthPixels) override {
+    m_canvas.Polyline(Pixels(points), widthPixels, colour);
+  }
+  void Circle(engine::Vec2 centre, double radius, engine::Colour colour,
+              double widthPixels) override {
+    // A closed polyline of 64 sides: under a tenth of a pixel from the circle below 80 px radius.
+    std::vector<engine::Vec2> rim;
+    for (int i = 0; i <= 64; ++i) {
+      const double angle = 2.0 * std::numbers::pi * i / 64;
+      rim.push_back(
+          m_map.ToPixel(centre + radius * engine::Vec2{std::cos(angle), std::sin(angle)}));
+    }
+    m_canvas.Polyline(rim, widthPixels, colour);
+  }
+  engine::Vec2 ToPixel(engine::Vec2 metres) const override { return m_map.ToPixel(metres); }
+  double PixelsPerMetre() const override { return m_map.PixelsPerMetre(); }
+
+ private:
+  std::vector<engine::Vec2> Pixels(std::span<const engine::Vec2> points) const {
+    std::vector<engine::Vec2> pixels;
+    pixels.reserve(points.size());
+    for (const engine::Vec2 p : points) pixels.push_back(m_map.ToPixel(p));
+    return pixels;
+  }
+  engine::Canvas& m_canvas;
+  const PanelMap& m_map;
+};
 
 // A tick step of 1, 2 or 5 times a power of ten giving about `count` ticks over span.
 double TickStep(double span, int count) {
@@ -107,7 +149,7 @@ void IncludeScripts(const Scenario& scenario, std::uint64_t first, BoxBuilder& b
   for (std::uint64_t tick = first; tick <= last; tick += stride) {
     for (const auto& obstacle : scenario.obstacles) {
       box.Include(obstacle.motion.At(static_cast<double>(tick) * scenario.dt),
-                  RadiusOf(obstacle.shape));
+                  engine::BoundingRadius(obstacle.shape));
     }
   }
   // An agent that reacts has no script: where it is going.
@@ -233,7 +275,8 @@ WorldBox RecordedRun::Box() const {
   BoxBuilder obstacles;
   const std::size_t count = m_scenario->obstacles.size();
   for (std::size_t i = 0; i < m_obstacles.size(); ++i) {
-    obstacles.Include(m_obstacles[i].Position(), RadiusOf(m_scenario->obstacles[i % count].shape));
+    obstacles.Include(m_obstacles[i].Position(),
+                      engine::BoundingRadius(m_scenario->obstacles[i % count].shape));
   }
   IncludeScripts(*m_scenario, m_poses.size(), obstacles);
   IncludeMap(*m_scenario, obstacles);
@@ -296,100 +339,14 @@ PanelMap DrawPanel(engine::Canvas& canvas, engine::Vec2 origin, const Scenario& 
   canvas.Text("x (m)", {far.x, far.y + 20}, kLabel, kText, engine::TextAlign::Right);
   canvas.Text("y (m)", {corner.x + 4, corner.y + 2}, kLabel, kText);
 
-  const double ppm = map.PixelsPerMetre();
-  const double robotRadius = scenario.robot.radius * ppm;
   // The world within the plot only: walls, beams and obstacles may reach past its edges.
   canvas.Clip(corner, far);
-  if (scenario.map) {
-    for (auto& part : WorldParts(MapShape(*scenario.map), scenario.map->loaded.origin)) {
-      for (engine::Vec2& p : part) p = map.ToPixel(p);
-      canvas.FillConvex(part, kWall);
-    }
-  }
-  canvas.FillCircle(map.ToPixel(scenario.goal.position), robotRadius, kGoal);
-  // Points less than a quarter pixel from the last one drawn add nothing but cost.
-  std::vector<engine::Vec2> path;
-  for (std::size_t i = 0; i < state.path.size(); ++i) {
-    const engine::Vec2 p = map.ToPixel(state.path[i]);
-    if (path.empty() || i + 1 == state.path.size() || engine::Distance(path.back(), p) >= 0.25) {
-      path.push_back(p);
-    }
-  }
-  canvas.Polyline(path, 2.0, kPath);
-  canvas.FillCircle(map.ToPixel(scenario.robot.start.Position()), robotRadius, kStart);
-  // The other robots: goal, path, start, as the first's, and the robot in its own colour.
-  for (std::size_t k = 0; k < scenario.otherRobots.size(); ++k) {
-    const OtherRobot& other = scenario.otherRobots[k];
-    const double radius = other.robot.radius * ppm;
-    canvas.FillCircle(map.ToPixel(other.goal.position), radius, kGoal);
-    if (k < state.otherPaths.size()) {
-      std::vector<engine::Vec2> pixels;
-      for (const engine::Vec2 p : state.otherPaths[k]) pixels.push_back(map.ToPixel(p));
-      canvas.Polyline(pixels, 2.0, kPath);
-    }
-    canvas.FillCircle(map.ToPixel(other.robot.start.Position()), radius, kStart);
-  }
-  for (std::size_t k = 0; k < state.obstacles.size(); ++k) {
-    const engine::Shape& shape = scenario.obstacles[k].shape;
-    if (std::holds_alternative<engine::CircleShape>(shape)) {
-      canvas.FillCircle(map.ToPixel(state.obstacles[k].Position()), RadiusOf(shape) * ppm,
-                        scenario.obstacles[k].agent ? kAgent : kObstacle);
-      continue;
-    }
-    for (auto& part : WorldParts(shape, state.obstacles[k])) {
-      for (engine::Vec2& p : part) p = map.ToPixel(p);
-      canvas.FillConvex(part, kObstacle);
-    }
-  }
-  const engine::Vec2 robot = map.ToPixel(state.robot.Position());
-  if (const auto& lidar = scenario.robot.lidar; lidar && !state.scan.empty()) {
-    for (std::size_t i = 0; i < state.scan.size(); ++i) {
-      const LidarBeam beam = BeamOf(*lidar, state.robot, static_cast<int>(i), state.scan[i]);
-      canvas.Line(robot, map.ToPixel(beam.end), 1.0, beam.hit ? kBeam : kBeamMiss);
-    }
-  }
-  // A robot, with its heading as a white tick from the centre to the rim (y flips from metres
-  // to pixels).
-  const auto drawRobot = [&](engine::Vec2 centre, double radius, double theta,
-                             engine::Colour colour) {
-    canvas.FillCircle(centre, radius, colour);
-    canvas.Line(centre, centre + radius * engine::Vec2{std::cos(theta), -std::sin(theta)},
-                std::max(1.5, radius / 4), kBackground);
-  };
-  for (std::size_t k = 0; k < state.others.size() && k < scenario.otherRobots.size(); ++k) {
-    drawRobot(map.ToPixel(state.others[k].Position()), scenario.otherRobots[k].robot.radius * ppm,
-              state.others[k].theta, kOtherRobot);
-  }
-  drawRobot(robot, robotRadius, state.robot.theta, kRobot);
+  PanelCanvas scene(canvas, map);
+  DrawScene(scene, scenario, MarksOf(scenario), state);
   canvas.Unclip();
 
   canvas.Text(caption, {(corner.x + far.x) / 2, far.y + 34}, 13, kText, engine::TextAlign::Centre);
   return map;
-}
-
-LidarBeam BeamOf(const LidarSpec& lidar, const engine::Pose2& robot, int i, double range) {
-  const double angle = robot.theta + lidar.Angle(i);
-  const bool hit = std::isfinite(range);
-  const double reach = hit ? range : lidar.range;
-  return {robot.Position() + reach * engine::Vec2{std::cos(angle), std::sin(angle)}, hit};
-}
-
-std::vector<std::vector<engine::Vec2>> WorldParts(const engine::Shape& shape,
-                                                  const engine::Pose2& pose) {
-  std::vector<std::vector<engine::Vec2>> parts;
-  if (const auto* polygon = std::get_if<engine::PolygonShape>(&shape)) {
-    for (const auto& part : polygon->parts) {
-      auto& world = parts.emplace_back();
-      for (const engine::Vec2 p : part) world.push_back(engine::ToWorld(p, pose));
-    }
-  } else if (const auto* grid = std::get_if<engine::GridShape>(&shape)) {
-    for (const engine::Rect& r : grid->grid->Rectangles()) {
-      parts.push_back(
-          {engine::ToWorld({r.minX, r.minY}, pose), engine::ToWorld({r.maxX, r.minY}, pose),
-           engine::ToWorld({r.maxX, r.maxY}, pose), engine::ToWorld({r.minX, r.maxY}, pose)});
-    }
-  }
-  return parts;
 }
 
 std::size_t SampleCount(double every, double end) {

@@ -1,6 +1,5 @@
-// Pictures of runs in the style of the paper's Figures 2-4: the plane in metres with labelled
-// axes, obstacles red, agents orange, goal green, robot black, the start of the path blue, the path
-// so far.
+// Pictures of runs in the style of the paper's Figures 2-4: panels of the plane in metres with
+// labelled axes, the scene drawn in them by the one scene renderer (scene_drawing.h).
 #pragma once
 
 #include <span>
@@ -9,27 +8,10 @@
 
 #include "engine/canvas.h"
 #include "engine/recording.h"
+#include "game/render/scene_drawing.h"
 #include "game/scenario/scenario.h"
 
 namespace game {
-
-/// Colours of the pictures (method §5, Figures 2-4).
-namespace palette {
-inline constexpr engine::Colour kBackground{255, 255, 255};
-inline constexpr engine::Colour kObstacle{214, 39, 40};
-inline constexpr engine::Colour kAgent{255, 127, 14};      ///< a pedestrian (`agents:`)
-inline constexpr engine::Colour kWall{90, 90, 90};         ///< a map's occupied cells
-inline constexpr engine::Colour kBeam{120, 170, 255};      ///< a lidar beam to its hit
-inline constexpr engine::Colour kBeamMiss{215, 230, 255};  ///< a beam that met nothing
-inline constexpr engine::Colour kGoal{44, 160, 44};
-inline constexpr engine::Colour kRobot{0, 0, 0};
-inline constexpr engine::Colour kOtherRobot{110, 50, 170};  ///< robots after the first
-inline constexpr engine::Colour kStart{31, 90, 220};
-inline constexpr engine::Colour kPath{110, 110, 110};
-inline constexpr engine::Colour kAxis{60, 60, 60};
-inline constexpr engine::Colour kGrid{225, 225, 225};
-inline constexpr engine::Colour kText{20, 20, 20};
-}  // namespace palette
 
 /// A rectangle of the plane, in metres.
 struct WorldBox {
@@ -63,17 +45,6 @@ class PanelMap {
   engine::Vec2 m_size;
   double m_scale;
   engine::Vec2 m_offset;
-};
-
-/// One moment of a run.
-struct SceneState {
-  double time = 0.0;
-  engine::Pose2 robot;
-  std::span<const engine::Vec2> path;    ///< the robot's positions from the start to now
-  std::vector<engine::Pose2> obstacles;  ///< scenario order
-  std::span<const double> scan;          ///< the lidar's ranges by beam, if it has one
-  std::vector<engine::Pose2> others;     ///< the other robots (scenario.otherRobots order)
-  std::vector<std::span<const engine::Vec2>> otherPaths;  ///< theirs, from the start to now
 };
 
 /// A recorded run read once for drawing: the robot's path and the obstacles' positions, row by
@@ -143,17 +114,6 @@ std::size_t SampleCount(double every, double end);
 
 /// The times 0, every, 2 every, ... that are before end (to within a microsecond).
 std::vector<double> SampleTimes(double every, double end);
-
-/// The convex pieces of a shape at pose, in world coordinates, for drawing (a circle has none).
-/// Where lidar beam i of a robot at pose ends: at its hit, or at the lidar's range if none.
-struct LidarBeam {
-  engine::Vec2 end;
-  bool hit = false;
-};
-LidarBeam BeamOf(const LidarSpec& lidar, const engine::Pose2& robot, int i, double range);
-
-std::vector<std::vector<engine::Vec2>> WorldParts(const engine::Shape& shape,
-                                                  const engine::Pose2& pose);
 
 /// text cut to at most maxCharacters (at a UTF-8 boundary) with "..." when it was longer.
 std::string Shortened(const std::string& text, std::size_t maxCharacters);
