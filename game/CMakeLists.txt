@@ -26,7 +26,8 @@ add_library(game STATIC
   src/robot/prediction.cpp
   src/scenario/agents_reader.cpp
   src/scenario/map_file.cpp
-  src/scenario/motion_reader.cpp
+  src/scenario/motions.cpp
+  src/scenario/obstacles_reader.cpp
   src/scenario/scenario.cpp
   src/scenario/scenario_writer.cpp
   src/scenario/settings_reader.cpp

@@ -324,32 +324,33 @@ void Editor::DrawInspector() {
           pose.theta = engine::WrapAngle(pose.theta);
           obstacle.motion = game::Trajectory(pose);
         }
-      } else if (auto path = obstacle.motion.Path()) {
+      } else if (const game::WaypointPath* shown = obstacle.motion.Path()) {
         // A path: its speed, mode and wait here; its waypoints are dragged in the view.
-        const game::WaypointPath was = *path;
-        number("speed", path->speed, game::kMinSize, game::kMaxPathSpeed);
-        number("wait", path->wait, 0.0, 1e6);
-        if (ImGui::BeginCombo("mode", game::ModeName(path->mode))) {
+        const game::WaypointPath was = *shown;
+        game::WaypointPath path = was;
+        number("speed", path.speed, game::kMinSize, game::kMaxPathSpeed);
+        number("wait", path.wait, 0.0, 1e6);
+        if (ImGui::BeginCombo("mode", game::ModeName(path.mode))) {
           for (const auto mode : {game::WaypointPath::Mode::Once, game::WaypointPath::Mode::Loop,
                                   game::WaypointPath::Mode::PingPong}) {
-            if (ImGui::Selectable(game::ModeName(mode), mode == path->mode)) path->mode = mode;
+            if (ImGui::Selectable(game::ModeName(mode), mode == path.mode)) path.mode = mode;
           }
           ImGui::EndCombo();
         }
         RememberWidget("mode");
-        ImGui::Text("%zu waypoints (drag them in the view)", path->points.size());
+        ImGui::Text("%zu waypoints (drag them in the view)", path.points.size());
         // A new waypoint a metre on from the last, in the last leg's direction.
         if (ImGui::Button("add waypoint")) {
-          const engine::Vec2 last = path->points.back();
-          const engine::Vec2 leg = last - path->points[path->points.size() - 2];
-          path->points.push_back(last + (1.0 / engine::Length(leg)) * leg);
+          const engine::Vec2 last = path.points.back();
+          const engine::Vec2 leg = last - path.points[path.points.size() - 2];
+          path.points.push_back(last + (1.0 / engine::Length(leg)) * leg);
         }
         RememberWidget("add waypoint");
         ImGui::SameLine();
-        if (ImGui::Button("remove waypoint") && path->points.size() > 2) path->points.pop_back();
+        if (ImGui::Button("remove waypoint") && path.points.size() > 2) path.points.pop_back();
         RememberWidget("remove waypoint");
-        if (*path != was && game::WaypointProblem(*path).empty()) {
-          obstacle.motion = game::Trajectory(std::move(*path));
+        if (path != was && game::WaypointProblem(path).empty()) {
+          obstacle.motion = game::Trajectory(std::move(path));
           changed = true;
         }
       } else {

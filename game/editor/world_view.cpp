@@ -248,10 +248,11 @@ void Editor::CommitDrag() {
       pose.x += m_dragOffset.x;
       pose.y += m_dragOffset.y;
       obstacle.motion = game::Trajectory(pose);
-    } else if (auto path = obstacle.motion.Path()) {
+    } else if (const game::WaypointPath* shown = obstacle.motion.Path()) {
       // A path moves with all its waypoints.
-      for (engine::Vec2& p : path->points) p = p + m_dragOffset;
-      obstacle.motion = game::Trajectory(std::move(*path));
+      game::WaypointPath path = *shown;
+      for (engine::Vec2& p : path.points) p = p + m_dragOffset;
+      obstacle.motion = game::Trajectory(std::move(path));
     } else {
       // The drag adds to the constant terms of both expressions.
       try {

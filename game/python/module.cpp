@@ -290,7 +290,9 @@ PYBIND11_MODULE(dbugsim, m) {
           py::arg("text"), py::arg("path") = "<string>",
           "Parses scenario YAML; problems raise dbugsim.InputError('path:line:col: problem'). "
           "A map is found relative to path's folder.")
-      .def("to_yaml", &game::ScenarioToYaml, "The scenario as YAML that loads back to it exactly.")
+      .def(
+          "to_yaml", [](const game::Scenario& s) { return game::ScenarioToYaml(s); },
+          "The scenario as YAML that loads back to it exactly.")
       .def_readonly("name", &game::Scenario::name)
       .def_readonly("path", &game::Scenario::path)
       .def_readonly("dt", &game::Scenario::dt, "The tick, s.")

@@ -342,7 +342,7 @@ TEST_F(EditorTest, AnObstacleFollowsWaypointsThatAreDraggedAddedAndUndone) {
   const game::Scenario original = game::LoadScenario(kPaper);
   const engine::Vec2 at = Screen(original.obstacles[0].motion.At(0.0));
   Play("click " + Text(at.x, at.y) + "\nclick_widget follow waypoints\nframes 2\n");
-  const auto& made = m_editor->Scenario().obstacles[0].motion.Path();
+  const game::WaypointPath* made = m_editor->Scenario().obstacles[0].motion.Path();
   ASSERT_TRUE(made) << m_editor->Status();
   ASSERT_EQ(made->points.size(), 2u);
   const engine::Vec2 first = made->points[0], second = made->points[1];

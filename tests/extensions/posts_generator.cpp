@@ -1,9 +1,6 @@
 // A scene generator that lives only in the test tree, made as docs/extending.md says: its own
 // file with a parameter table and a registration. Its scenes are a row of posts across the
 // robot's way, each at a height drawn from the scene's engine.
-#include <sstream>
-
-#include "engine/decimal.h"
 #include "game/core/settings_table.h"
 #include "game/generators/generator.h"
 
@@ -19,17 +16,15 @@ const game::ParameterTable<Posts> kParameters({
     game::bind::Real<Posts>("gap", &Posts::gap, 0.5, 5.0, "between posts along x, m"),
 });
 
-std::string Make(const game::ParameterValues& parameters, game::Random& random, int index) {
+game::Scenario Make(const game::ParameterValues& parameters, game::Random& random, int index) {
   const Posts p = kParameters.Read(parameters);
-  std::ostringstream yaml;
-  yaml << game::LimitedRobotScene("posts-" + std::to_string(index + 1), 20.0, {0.0, 0.0},
-                                  {(p.posts + 1) * p.gap, 0.0});
-  if (p.posts == 0) yaml << "  []\n";
+  game::Scenario scene = game::LimitedRobotScene("posts-" + std::to_string(index + 1), 20.0,
+                                                 {0.0, 0.0}, {(p.posts + 1) * p.gap, 0.0});
   for (int k = 1; k <= p.posts; ++k) {
-    yaml << "  - {shape: circle, radius: 0.1, pose: {x: " << engine::ShortestDecimal(k * p.gap)
-         << ", y: " << engine::ShortestDecimal(random.Uniform(-1.0, 1.0)) << "}}\n";
+    const engine::Pose2 at{k * p.gap, random.Uniform(-1.0, 1.0), 0.0};
+    scene.obstacles.push_back(game::ObstacleOf(game::CircleSpec{0.1}, game::Trajectory(at)));
   }
-  return yaml.str();
+  return scene;
 }
 
 [[maybe_unused]] const bool kRegistered = game::RegisterGenerator({

@@ -1,8 +1,6 @@
 // `corridor`: a straight corridor between two walls, the robot going from one end to the
 // other among pedestrians walking their lanes both ways, back and forth. They follow
 // waypoints and do not react (reactive agents are another issue).
-#include <sstream>
-
 #include "engine/decimal.h"
 #include "engine/math.h"
 #include "game/core/settings_table.h"
@@ -31,7 +29,7 @@ const ParameterTable<C> kParameters({
     bind::Real<C>("duration", &C::duration, 1.0, 600.0, "the scenario's duration, s"),
 });
 
-std::string Make(const ParameterValues& parameters, Random& random, int index) {
+Scenario Make(const ParameterValues& parameters, Random& random, int index) {
   const Corridor p = kParameters.Read(parameters);
   const double length = p.length, width = p.width;
   const double radius = p.radius;
@@ -47,14 +45,13 @@ std::string Make(const ParameterValues& parameters, Random& random, int index) {
                          " m do not fit a corridor " + engine::ShortestDecimal(width) + " m wide");
   }
   const engine::Vec2 start{0.5, 0.0};
-  std::ostringstream yaml;
-  yaml << LimitedRobotScene("corridor-" + std::to_string(index + 1), p.duration, start,
-                            {length - 0.5, 0.0});
+  Scenario scene = LimitedRobotScene("corridor-" + std::to_string(index + 1), p.duration, start,
+                                     {length - 0.5, 0.0});
   // The walls, their inner faces at +-width / 2.
   for (const double side : {1.0, -1.0}) {
-    const std::string y = engine::ShortestDecimal(side * (half + 0.05));
-    yaml << "  - {shape: wall, from: [0, " << y << "], to: [" << engine::ShortestDecimal(length)
-         << ", " << y << "], thickness: 0.1}\n";
+    const double y = side * (half + 0.05);
+    scene.obstacles.push_back(
+        ObstacleOf(WallSpec{{0.0, y}, {length, y}, 0.1}, Trajectory(engine::Pose2{})));
   }
   // Pedestrians where none touches another or the robot at the start; each is drawn again
   // until it fits (the ends of the corridor keep them off the robot's start).
@@ -71,17 +68,17 @@ std::string Make(const ParameterValues& parameters, Random& random, int index) {
       }
       if (!fits) continue;
       placed.push_back(at);
-      const std::string y = engine::ShortestDecimal(at.y);
-      const std::string near = engine::ShortestDecimal(rightward ? length - 0.3 : 0.3);
-      const std::string far = engine::ShortestDecimal(rightward ? 0.3 : length - 0.3);
-      yaml << "  - {shape: circle, radius: " << engine::ShortestDecimal(radius)
-           << ", motion: {waypoints: [[" << engine::ShortestDecimal(at.x) << ", " << y << "], ["
-           << near << ", " << y << "], [" << far << ", " << y
-           << "]], speed: " << engine::ShortestDecimal(speed) << ", mode: loop}}\n";
+      const double near = rightward ? length - 0.3 : 0.3;
+      const double far = rightward ? 0.3 : length - 0.3;
+      WaypointPath path;
+      path.points = {at, {near, at.y}, {far, at.y}};
+      path.speed = speed;
+      path.mode = WaypointPath::Mode::Loop;
+      scene.obstacles.push_back(ObstacleOf(CircleSpec{radius}, Trajectory(std::move(path))));
       break;
     }
   }
-  return yaml.str();
+  return scene;
 }
 
 [[maybe_unused]] const bool kRegistered = RegisterGenerator({

@@ -6,7 +6,6 @@
 // radius), at the first contact, or at the time limit.
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -109,36 +108,39 @@ struct Crossing {
 
 constexpr int kMaxDraws = 10000;
 
-std::string Scene(const std::string& name, const Crossing& crossing) {
+Scenario Scene(const std::string& name, const Crossing& crossing) {
   const CrossingParameters& p = crossing.p;
   const double r = p.robotDistance;
-  std::ostringstream yaml;
-  yaml << "name: " << name << "\ndt: " << ShortestDecimal(p.dt)
-       << "\nduration: " << ShortestDecimal(p.timeLimit)
-       << "\nrobot:\n  start: {x: 0, y: " << ShortestDecimal(-r)
-       << ", theta: " << ShortestDecimal(std::numbers::pi / 2)
-       << "}\n  radius: " << ShortestDecimal(p.robotRadius)
-       << "\n  limits: {v_max: " << ShortestDecimal(p.robotSpeed)
-       << ", omega_max: " << ShortestDecimal(p.robotOmegaMax)
-       << "}\ngoal: {x: 0, y: " << ShortestDecimal(r)
-       << ", tolerance: " << ShortestDecimal(p.robotRadius)
-       << "}\nepisode: {on_collision: end}\nplanner: {d_min: " << ShortestDecimal(p.dMin)
-       << "}\nobstacles: []\nagents:\n";
-  const std::string common = "radius: " + ShortestDecimal(p.humanRadius) +
-                             ", preferred_speed: " + ShortestDecimal(p.humanSpeed) +
-                             ", behaviour: " + p.behaviour + ", sees_robot: " + p.robotVisible;
+  Scenario scene;
+  scene.name = name;
+  scene.dt = p.dt;
+  scene.duration = p.timeLimit;
+  scene.robot.start = {0.0, -r, std::numbers::pi / 2};
+  scene.robot.radius = p.robotRadius;
+  scene.robot.limits.vMax = p.robotSpeed;
+  scene.robot.limits.omegaMax = p.robotOmegaMax;
+  scene.goal = {{0.0, r}, p.robotRadius};
+  scene.episode.onCollision = EpisodeSpec::OnCollision::End;
+  scene.planner.Set("planner.d_min", p.dMin);
+  const AgentBehaviourDescriptor& behaviour = *FindAgentBehaviour(p.behaviour);
   for (std::size_t k = 1; k < crossing.placed.size(); ++k) {
     const Placed& human = crossing.placed[k];
-    yaml << "  - {start: [" << ShortestDecimal(human.position.x) << ", "
-         << ShortestDecimal(human.position.y) << "], goal: [" << ShortestDecimal(human.goal.x)
-         << ", " << ShortestDecimal(human.goal.y) << "], " << common << "}\n";
+    AgentSpec agent;
+    agent.start = human.position;
+    agent.goals = {human.goal};
+    agent.radius = p.humanRadius;
+    agent.preferredSpeed = p.humanSpeed;
+    agent.behaviour = p.behaviour;
+    agent.seesRobot = p.robotVisible == "true";
+    agent.parameters = ParameterValues(behaviour.parameters);
+    scene.obstacles.push_back(AgentObstacleSpec(std::move(agent)));
   }
-  return yaml.str();
+  return scene;
 }
 
 // generate_circle_crossing_human: on the circle at a uniform angle, each coordinate jittered by
 // up to half the preferred speed, the goal straight across the centre.
-std::string Circle(const ParameterValues& parameters, Random& random, int index) {
+Scenario Circle(const ParameterValues& parameters, Random& random, int index) {
   const CircleParameters p = kCircleParameters.Read(parameters);
   Crossing crossing(p);
   const double radius = p.size;
@@ -163,7 +165,7 @@ std::string Circle(const ParameterValues& parameters, Random& random, int index)
 
 // generate_square_crossing_human: a start in one half of the square (left or right at random),
 // the goal anywhere in the other half, each drawn again while too close to the others'.
-std::string Square(const ParameterValues& parameters, Random& random, int index) {
+Scenario Square(const ParameterValues& parameters, Random& random, int index) {
   const SquareParameters p = kSquareParameters.Read(parameters);
   Crossing crossing(p);
   const double width = p.size;

@@ -7,6 +7,7 @@
 #include "engine/geometry.h"
 #include "game/core/named_registry.h"
 #include "game/scenario/scenario.h"
+#include "game/scenario/scenario_writer.h"
 
 namespace game {
 
@@ -68,23 +69,35 @@ void CheckScene(const std::string& text, const std::string& path, const std::str
 std::string GenerateScene(const GeneratorDescriptor& family, const ParameterValues& parameters,
                           std::uint64_t seed, int index, int count, const std::string& path) {
   Random random(SceneSeed(seed, index));
-  const std::string text = "# dbugsim generate " + family.name + " --seed " + std::to_string(seed) +
-                           ": scene " + std::to_string(index + 1) + " of " + std::to_string(count) +
-                           ", " + parameters.Describe() + "\n" +
-                           family.make(parameters, random, index);
+  const std::string text =
+      "# dbugsim generate " + family.name + " --seed " + std::to_string(seed) + ": scene " +
+      std::to_string(index + 1) + " of " + std::to_string(count) + ", " + parameters.Describe() +
+      "\n" + ScenarioToYaml(family.make(parameters, random, index), PlannerSection::Changed);
   CheckScene(text, path, family.name);
   return text;
 }
 
-std::string LimitedRobotScene(const std::string& name, double duration, engine::Vec2 start,
-                              engine::Vec2 goal) {
-  using engine::ShortestDecimal;
-  return "name: " + name + "\ndt: 0.03\nduration: " + ShortestDecimal(duration) +
-         "\nrobot:\n  start: {x: " + ShortestDecimal(start.x) + ", y: " + ShortestDecimal(start.y) +
-         ", theta: 0.0}\n  limits: {v_max: 0.8, omega_max: 3.0, accel_max: 1.5, alpha_max: 10.0}\n"
-         "goal: {x: " +
-         ShortestDecimal(goal.x) + ", y: " + ShortestDecimal(goal.y) +
-         ", tolerance: 0.05}\nobstacles:\n";
+Scenario LimitedRobotScene(const std::string& name, double duration, engine::Vec2 start,
+                           engine::Vec2 goal) {
+  Scenario scene;
+  scene.name = name;
+  scene.dt = 0.03;
+  scene.duration = duration;
+  scene.robot.start = {start.x, start.y, 0.0};
+  scene.robot.limits.vMax = 0.8;
+  scene.robot.limits.omegaMax = 3.0;
+  scene.robot.limits.accelMax = 1.5;
+  scene.robot.limits.alphaMax = 10.0;
+  scene.goal = {goal, 0.05};
+  return scene;
+}
+
+ObstacleSpec ObstacleOf(const ShapeSpec& shape, Trajectory motion) {
+  auto made = MakeShape(shape);
+  if (const auto* problem = std::get_if<std::string>(&made)) {
+    throw std::logic_error("a generator made a shape that is not one (a bug): " + *problem);
+  }
+  return {shape, std::get<engine::Shape>(std::move(made)), std::move(motion), std::nullopt};
 }
 
 }  // namespace game

@@ -2,7 +2,6 @@
 // phase drawn anew: amplitude a (1 + u f) and phase u' f 2 pi, u and u' uniform in [-1, 1],
 // one pair per obstacle, so a circling obstacle still circles. f = 0 is the paper's scene.
 #include <numbers>
-#include <sstream>
 
 #include "engine/decimal.h"
 #include "game/core/settings_table.h"
@@ -28,7 +27,7 @@ constexpr TableRow kTableI[] = {
     {{2.0, 2.0, "cos", 2.0}, {-0.5}},
 };
 
-std::string Expression(const Term& term, double scale, double phase) {
+std::string ExpressionText(const Term& term, double scale, double phase) {
   if (term.wave == nullptr) return engine::ShortestDecimal(term.constant);
   return engine::ShortestDecimal(term.constant) + " + " +
          engine::ShortestDecimal(term.amplitude * scale) + "*" + term.wave + "(" +
@@ -43,19 +42,21 @@ const ParameterTable<Perturbation> kParameters({bind::Real<Perturbation>(
     "fraction", &Perturbation::fraction, 0.0, 1.0,
     "how far amplitudes (a fraction of each) and phases (of a period) are moved")});
 
-std::string Make(const ParameterValues& parameters, Random& random, int index) {
+Scenario Make(const ParameterValues& parameters, Random& random, int index) {
   const double fraction = kParameters.Read(parameters).fraction;
-  std::ostringstream yaml;
-  yaml << "name: paper_perturbed-" << index + 1 << "\ndt: 0.03\nduration: 15.0\n"
-       << "robot: {start: {x: 0.0, y: 0.0, theta: 0.0}}\n"
-       << "goal: {x: 4.0, y: 0.0, tolerance: 0.01}\nobstacles:\n";
+  Scenario scene;
+  scene.name = "paper_perturbed-" + std::to_string(index + 1);
+  scene.dt = 0.03;
+  scene.duration = 15.0;
+  scene.goal = {{4.0, 0.0}, 0.01};
   for (const TableRow& row : kTableI) {
     const double scale = 1.0 + fraction * random.Uniform(-1.0, 1.0);
     const double phase = fraction * random.Uniform(-1.0, 1.0) * 2.0 * std::numbers::pi;
-    yaml << "  - {shape: circle, radius: 0.075, motion: {x: \"" << Expression(row.x, scale, phase)
-         << "\", y: \"" << Expression(row.y, scale, phase) << "\"}}\n";
+    scene.obstacles.push_back(
+        ObstacleOf(CircleSpec{0.075}, Trajectory(Expression(ExpressionText(row.x, scale, phase)),
+                                                 Expression(ExpressionText(row.y, scale, phase)))));
   }
-  return yaml.str();
+  return scene;
 }
 
 [[maybe_unused]] const bool kRegistered = RegisterGenerator({

@@ -6,7 +6,6 @@
 #include <algorithm>
 #include <deque>
 #include <numbers>
-#include <sstream>
 
 #include "engine/decimal.h"
 #include "engine/geometry.h"
@@ -111,16 +110,6 @@ class Field {
   std::size_t m_start, m_goal;
 };
 
-// "[x, y]", appended piece by piece (GCC 12 warns falsely of "literal" + std::string&&).
-std::string Point(engine::Vec2 p) {
-  std::string text = "[";
-  text.append(engine::ShortestDecimal(p.x))
-      .append(", ")
-      .append(engine::ShortestDecimal(p.y))
-      .append("]");
-  return text;
-}
-
 struct RandomField {
   double width = 8.0, height = 6.0;  ///< m
   double density = 0.08;             ///< fraction of the field covered
@@ -139,14 +128,15 @@ const ParameterTable<F> kParameters({
     bind::Real<F>("duration", &F::duration, 1.0, 300.0, "the scenario's duration, s"),
 });
 
-std::string Make(const ParameterValues& parameters, Random& random, int index) {
+Scenario Make(const ParameterValues& parameters, Random& random, int index) {
   const RandomField p = kParameters.Read(parameters);
   const double width = p.width, height = p.height;
   const double density = p.density, moving = p.moving;
   const double speedMax = p.speedMax;
   const engine::Vec2 start{0.5, height / 2}, goal{width - 0.5, height / 2};
   Field field(width, height, start, goal);
-  std::ostringstream obstacles;
+  Scenario scene =
+      LimitedRobotScene("random_field-" + std::to_string(index + 1), p.duration, start, goal);
   double covered = 0.0;
   int placed = 0;
   for (int draw = 0; draw < kMaxDraws && placed < kMaxPlaced && covered < density * width * height;
@@ -155,30 +145,26 @@ std::string Make(const ParameterValues& parameters, Random& random, int index) {
     const engine::Vec2 at{random.Uniform(0.0, width), random.Uniform(0.0, height)};
     const double theta = random.Uniform(-std::numbers::pi, std::numbers::pi);
     ShapeSpec spec;
-    std::string shapeText;
     double area = 0.0;
     engine::Pose2 pose{at.x, at.y, 0.0};
     if (kind == 0) {
       const double r = random.Uniform(0.1, 0.35);
       spec = CircleSpec{r};
-      shapeText = "shape: circle, radius: " + engine::ShortestDecimal(r);
       area = std::numbers::pi * r * r;
     } else if (kind == 1) {
       const double w = random.Uniform(0.2, 0.8), h = random.Uniform(0.2, 0.8);
       spec = BoxSpec{w, h};
-      shapeText = "shape: box, width: " + engine::ShortestDecimal(w) +
-                  ", height: " + engine::ShortestDecimal(h);
       area = w * h;
       pose.theta = theta;
     } else {
       const double length = random.Uniform(0.5, 2.0);
       const engine::Vec2 to = at + length * engine::Vec2{std::cos(theta), std::sin(theta)};
       spec = WallSpec{at, to, 0.1};
-      shapeText = "shape: wall, from: " + Point(at) + ", to: " + Point(to) + ", thickness: 0.1";
       area = length * 0.1;
       pose = {};  // a wall is given in world coordinates
     }
-    const engine::Shape shape = std::get<engine::Shape>(MakeShape(spec));
+    ObstacleSpec obstacle = ObstacleOf(spec, Trajectory(pose));
+    const engine::Shape& shape = obstacle.shape;
     // Walls stand; a circle or a box walks with probability `moving`, to and fro.
     const bool walks = kind != 2 && random.Uniform01() < moving;
     const double keep = kRobotRadius + 0.1;  // from the start (and, standing, the goal)
@@ -189,10 +175,11 @@ std::string Make(const ParameterValues& parameters, Random& random, int index) {
       const double heading = random.Uniform(-std::numbers::pi, std::numbers::pi);
       const engine::Vec2 to =
           at + random.Uniform(0.5, 2.0) * engine::Vec2{std::cos(heading), std::sin(heading)};
-      const double speed = random.Uniform(0.2, speedMax);
-      obstacles << "  - {" << shapeText << ", motion: {waypoints: [" << Point(at) << ", "
-                << Point(to) << "], speed: " << engine::ShortestDecimal(speed)
-                << ", mode: pingpong}}\n";
+      WaypointPath path;
+      path.points = {at, to};
+      path.speed = random.Uniform(0.2, speedMax);
+      path.mode = WaypointPath::Mode::PingPong;
+      obstacle.motion = Trajectory(std::move(path));
     } else {
       if (engine::ShapeDistance(goal, keep, shape, pose, engine::DistanceMode::Surface) < 0.0) {
         continue;
@@ -203,22 +190,12 @@ std::string Make(const ParameterValues& parameters, Random& random, int index) {
         field.Free(cells);
         continue;
       }
-      obstacles << "  - {" << shapeText;
-      if (kind != 2) {
-        obstacles << ", pose: {x: " << engine::ShortestDecimal(pose.x)
-                  << ", y: " << engine::ShortestDecimal(pose.y)
-                  << ", theta: " << engine::ShortestDecimal(pose.theta) << "}";
-      }
-      obstacles << "}\n";
     }
+    scene.obstacles.push_back(std::move(obstacle));
     covered += area;
     ++placed;
   }
-  std::ostringstream yaml;
-  yaml << LimitedRobotScene("random_field-" + std::to_string(index + 1), p.duration, start, goal)
-       << obstacles.str();
-  if (obstacles.str().empty()) yaml << "  []\n";
-  return yaml.str();
+  return scene;
 }
 
 [[maybe_unused]] const bool kRegistered = RegisterGenerator({

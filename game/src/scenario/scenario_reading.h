@@ -1,6 +1,7 @@
 // What the scenario loader's parts share (game/src only): scenario.cpp reads the file and its
-// robots; motion_reader.cpp the obstacles and their motion; settings_reader.cpp the planner
-// section; agents_reader.cpp the agents.
+// robots; obstacles_reader.cpp the obstacles (their shapes by shapes.cpp's codecs, their
+// motions by motions.cpp's); settings_reader.cpp the planner section; agents_reader.cpp the
+// agents.
 #pragma once
 
 #include <yaml-cpp/yaml.h>

@@ -3,11 +3,13 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <variant>
 
 #include "engine/decimal.h"
 #include "engine/file_output.h"
+#include "scenario/motion_codec.h"
 #include "scenario/shape_codec.h"
 #include "scenario/yaml_writer.h"
 
@@ -110,18 +112,33 @@ void WriteAgent(YAML::Emitter& out, const AgentSpec& agent) {
   out << YAML::EndMap;
 }
 
+// Whether a node of the planner section has anything to write.
+bool Written(const SettingsNode& node, const PlannerSettings& settings, PlannerSection section) {
+  if (node.Leaf()) {
+    return section == PlannerSection::Every ||
+           settings.Value(node.fullKey) != node.spec->defaultValue;
+  }
+  return std::any_of(node.children.begin(), node.children.end(),
+                     [&](const SettingsNode& child) { return Written(child, settings, section); });
+}
+
 // A mapping of a few values fits on one line; one holding mappings does not.
-void WriteSettings(YAML::Emitter& out, const SettingsNode& node, const PlannerSettings& settings) {
-  bool flat = node.children.size() <= 3;
-  for (const auto& child : node.children) flat = flat && child.Leaf();
+void WriteSettings(YAML::Emitter& out, const SettingsNode& node, const PlannerSettings& settings,
+                   PlannerSection section) {
+  std::vector<const SettingsNode*> children;
+  for (const auto& child : node.children) {
+    if (Written(child, settings, section)) children.push_back(&child);
+  }
+  bool flat = children.size() <= 3;
+  for (const SettingsNode* child : children) flat = flat && child->Leaf();
   if (flat) out << YAML::Flow;
   out << YAML::BeginMap;
-  for (const auto& child : node.children) {
-    out << YAML::Key << child.name << YAML::Value;
-    if (child.Leaf()) {
-      WriteSetting(out, *child.spec, settings.Value(child.fullKey));
+  for (const SettingsNode* child : children) {
+    out << YAML::Key << child->name << YAML::Value;
+    if (child->Leaf()) {
+      WriteSetting(out, *child->spec, settings.Value(child->fullKey));
     } else {
-      WriteSettings(out, child, settings);
+      WriteSettings(out, *child, settings, section);
     }
   }
   out << YAML::EndMap;
@@ -171,7 +188,7 @@ void WriteGoalKeys(YAML::Emitter& out, const GoalSpec& goal) {
 
 }  // namespace
 
-std::string ScenarioToYaml(const Scenario& s) {
+std::string ScenarioToYaml(const Scenario& s, PlannerSection section) {
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "name" << YAML::Value << YAML::DoubleQuoted << s.name;
@@ -207,33 +224,7 @@ std::string ScenarioToYaml(const Scenario& s) {
     if (obstacle.agent) continue;
     out << YAML::Flow << YAML::BeginMap;
     WriteShape(out, obstacle.description);
-    const Trajectory& motion = obstacle.motion;
-    if (const auto& path = motion.Path()) {
-      out << YAML::Key << "motion" << YAML::Value << YAML::Flow << YAML::BeginMap;
-      out << YAML::Key << "waypoints" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-      for (const engine::Vec2 p : path->points) {
-        out << YAML::Flow << YAML::BeginSeq << Number(p.x) << Number(p.y) << YAML::EndSeq;
-      }
-      out << YAML::EndSeq;
-      Pair(out, "speed", path->speed);
-      out << YAML::Key << "mode" << YAML::Value << ModeName(path->mode);
-      Pair(out, "wait", path->wait);
-      out << YAML::EndMap;
-    } else if (motion.Moves()) {
-      out << YAML::Key << "motion" << YAML::Value << YAML::Flow << YAML::BeginMap;
-      out << YAML::Key << "x" << YAML::Value << YAML::DoubleQuoted << motion.X().Text();
-      out << YAML::Key << "y" << YAML::Value << YAML::DoubleQuoted << motion.Y().Text();
-      if (motion.Theta()) {
-        out << YAML::Key << "theta" << YAML::Value << YAML::DoubleQuoted << motion.Theta()->Text();
-      }
-      out << YAML::EndMap;
-    } else {
-      out << YAML::Key << "pose" << YAML::Value << YAML::Flow << YAML::BeginMap;
-      Pair(out, "x", motion.Fixed().x);
-      Pair(out, "y", motion.Fixed().y);
-      Pair(out, "theta", motion.Fixed().theta);
-      out << YAML::EndMap;
-    }
+    WriteMotion(out, obstacle.motion);
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
@@ -264,8 +255,10 @@ std::string ScenarioToYaml(const Scenario& s) {
     out << YAML::EndMap;
   }
 
-  out << YAML::Key << "planner" << YAML::Value;
-  WriteSettings(out, SettingsTree(), s.planner);
+  if (const SettingsNode tree = SettingsTree(); Written(tree, s.planner, section)) {
+    out << YAML::Key << "planner" << YAML::Value;
+    WriteSettings(out, tree, s.planner, section);
+  }
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

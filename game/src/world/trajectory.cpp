@@ -41,8 +41,8 @@ engine::Vec2 WaypointPath::At(double t) const {
 double Trajectory::TravelBound(double from, double to, double dt) const {
   // Rounded up a little: the times, the steps and the positions all round.
   const auto bound = [&](double speed) { return speed * (to - from) * (1.0 + 1e-6) + 1e-9; };
-  if (m_path) return bound(m_path->speed);
-  if (!m_x) return 0.0;
+  if (const WaypointPath* path = Path()) return bound(path->speed);
+  if (!Scripted()) return 0.0;
   if (!m_sampled || m_sampled->dt != dt || !(to <= m_sampled->until)) return INFINITY;
   return bound(m_sampled->speed);
 }

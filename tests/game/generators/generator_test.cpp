@@ -10,6 +10,7 @@
 
 #include "engine/geometry.h"
 #include "game/scenario/scenario.h"
+#include "game/scenario/scenario_writer.h"
 
 namespace {
 
@@ -19,7 +20,8 @@ std::string Scene(const std::string& family, std::uint64_t seed, int index,
   game::ParameterValues parameters(generator.parameters);
   for (const auto& [key, value] : sets) EXPECT_FALSE(parameters.Set(key, value)) << key;
   game::Random random(game::SceneSeed(seed, index));
-  return generator.make(parameters, random, index);
+  return game::ScenarioToYaml(generator.make(parameters, random, index),
+                              game::PlannerSection::Changed);
 }
 
 TEST(Generators, TheSameSeedGivesTheSameSceneAndAnotherSeedAnother) {

@@ -57,12 +57,13 @@ TEST(Waypoints, AreReadWrittenAndFollowedByTheSimulation) {
       " [3, 3]], speed: 0.5, mode: pingpong, wait: 1}}\n",
       "paths.yaml");
   ASSERT_EQ(scenario.obstacles.size(), 1u);
-  const auto& path = scenario.obstacles[0].motion.Path();
+  const game::WaypointPath* path = scenario.obstacles[0].motion.Path();
   ASSERT_TRUE(path);
   EXPECT_EQ(*path, (game::WaypointPath{{{1, 2}, {3, 2}, {3, 3}}, 0.5, Mode::PingPong, 1.0}));
   // The writer's YAML loads back to the same path.
   const game::Scenario again = game::ParseScenario(game::ScenarioToYaml(scenario), "again.yaml");
-  EXPECT_EQ(again.obstacles[0].motion.Path(), path);
+  ASSERT_TRUE(again.obstacles[0].motion.Path());
+  EXPECT_EQ(*again.obstacles[0].motion.Path(), *path);
   // Each tick the body stands where the path puts it at t = k dt (heading 0).
   std::vector<game::RobotSetup> robots;
   robots.push_back(

@@ -1,6 +1,7 @@
-// Scene generators: families of scenarios drawn from a seeded engine, each written as a
-// standalone scenario file that `run`, `experiment` and the editor load. A family registers
-// itself next to its code (RegisterGenerator), with its parameters as a settings table.
+// Scene generators: families of scenarios drawn from a seeded engine, each built as a Scenario
+// and written by the one scenario writer as a standalone file that `run`, `experiment` and the
+// editor load. A family registers itself next to its code (RegisterGenerator), with its
+// parameters as a settings table.
 #pragma once
 
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include "engine/math.h"
 #include "game/core/random.h"
 #include "game/core/settings.h"
+#include "game/scenario/scenario.h"
 
 namespace game {
 
@@ -30,9 +32,10 @@ struct GeneratorDescriptor {
   std::string name;
   std::string summary;  ///< one line for --help
   std::vector<SettingSpec> parameters;
-  /// The YAML of scene `index` (0-based; numbers in it by engine::ShortestDecimal), its randomness
-  /// all from random. It must load. Throws GeneratorError for parameters that do not go together.
-  std::function<std::string(const ParameterValues&, Random& random, int index)> make;
+  /// Scene `index` (0-based), its randomness all from random; its planner settings are the
+  /// defaults but where the family sets them. Throws GeneratorError for parameters that do not
+  /// go together.
+  std::function<Scenario(const ParameterValues&, Random& random, int index)> make;
   /// The most work one scene can take, in elementary steps (grid cells visited, say); empty
   /// for a family whose scenes are cheap whatever the parameters.
   std::function<double(const ParameterValues&)> work = {};
@@ -56,17 +59,21 @@ const GeneratorDescriptor& GeneratorOf(std::string_view name);
 std::uint64_t SceneSeed(std::uint64_t seed, int index);
 
 /// Scene index (0-based) of count drawn by family with parameters and seed, as `dbugsim generate`
-/// writes it: a comment line saying how it was made, then the family's YAML (randomness from an
+/// writes it: a comment line saying how it was made, then the family's scene as ScenarioToYaml
+/// writes it with the planner settings that differ from their defaults (randomness from an
 /// engine seeded with SceneSeed). path names it in messages. Throws GeneratorError for parameters
 /// that do not go together, std::logic_error if the family made a scene that does not load or
 /// starts the robot inside an obstacle (a bug in the family).
 std::string GenerateScene(const GeneratorDescriptor& family, const ParameterValues& parameters,
                           std::uint64_t seed, int index, int count, const std::string& path);
 
-/// The head of a generated scene, up to `obstacles:`: its name, dt 0.03 s, its duration and a
-/// robot limited to 0.8 m/s (the shipped maps' limits) from start, heading along x, to goal
-/// (tolerance 0.05 m).
-std::string LimitedRobotScene(const std::string& name, double duration, engine::Vec2 start,
-                              engine::Vec2 goal);
+/// A generated scene without obstacles: its name, dt 0.03 s, its duration and a robot limited
+/// to 0.8 m/s (the shipped maps' limits) from start, heading along x, to goal (tolerance 0.05 m).
+Scenario LimitedRobotScene(const std::string& name, double duration, engine::Vec2 start,
+                           engine::Vec2 goal);
+
+/// An obstacle of a family's: shape, moving as motion says. A shape that does not make one
+/// (MakeShape's problem) is a bug in the family: std::logic_error.
+ObstacleSpec ObstacleOf(const ShapeSpec& shape, Trajectory motion);
 
 }  // namespace game

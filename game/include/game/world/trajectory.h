@@ -4,6 +4,7 @@
 
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "engine/math.h"
@@ -44,31 +45,57 @@ struct SampledSpeed {
   double speed = INFINITY;
 };
 
-/// Where an obstacle is over time: scripted by x(t), y(t) and optionally a heading theta(t)
-/// (method §4, Table I), following waypoints, or standing still at a fixed pose.
+/// Standing still at a pose.
+struct StandingMotion {
+  engine::Pose2 pose;
+};
+
+/// Scripted by x(t), y(t) and optionally a heading theta(t) (method §4, Table I); without
+/// theta the heading stays 0.
+struct ScriptedMotion {
+  Expression x, y;
+  std::optional<Expression> theta;
+};
+
+/// The kinds of motion a scenario describes, a closed set: each has one codec in the scenario
+/// schema (game/src/scenario/motions.cpp), and a kind without one does not compile. A path of
+/// waypoints keeps its heading at 0.
+using Motion = std::variant<StandingMotion, WaypointPath, ScriptedMotion>;
+
+/// Where an obstacle is over time: one of the Motion kinds.
 class Trajectory {
  public:
   /// A scripted path; without theta the heading stays 0.
   Trajectory(Expression x, Expression y, std::optional<Expression> theta = std::nullopt)
-      : m_x(std::move(x)), m_y(std::move(y)), m_theta(std::move(theta)) {}
+      : m_motion(ScriptedMotion{std::move(x), std::move(y), std::move(theta)}) {}
   /// Waypoints (WaypointProblem must be empty); the heading stays 0.
-  explicit Trajectory(WaypointPath path) : m_path(std::move(path)) {}
+  explicit Trajectory(WaypointPath path) : m_motion(std::move(path)) {}
   /// A fixed pose.
-  explicit Trajectory(const engine::Pose2& fixed) : m_fixed(fixed) {}
+  explicit Trajectory(const engine::Pose2& fixed) : m_motion(StandingMotion{fixed}) {}
+
+  /// Which kind it is, and its description.
+  const Motion& Kind() const { return m_motion; }
 
   /// True if it moves (expressions or waypoints), false if fixed.
-  bool Moves() const { return m_x.has_value() || m_path.has_value(); }
+  bool Moves() const { return !std::holds_alternative<StandingMotion>(m_motion); }
   /// True for x(t), y(t) expressions.
-  bool Scripted() const { return m_x.has_value(); }
+  bool Scripted() const { return std::holds_alternative<ScriptedMotion>(m_motion); }
 
   /// The position at time t.
   engine::Vec2 At(double t) const {
-    if (m_x) return {m_x->Evaluate(t), m_y->Evaluate(t)};
-    return m_path ? m_path->At(t) : m_fixed.Position();
+    if (const auto* script = std::get_if<ScriptedMotion>(&m_motion)) {
+      return {script->x.Evaluate(t), script->y.Evaluate(t)};
+    }
+    if (const auto* path = std::get_if<WaypointPath>(&m_motion)) return path->At(t);
+    return std::get<StandingMotion>(m_motion).pose.Position();
   }
   /// The heading at time t, rad, wrapped to (-pi, pi].
   double Heading(double t) const {
-    return m_theta ? engine::WrapAngle(m_theta->Evaluate(t)) : Moves() ? 0.0 : m_fixed.theta;
+    if (const auto* script = std::get_if<ScriptedMotion>(&m_motion)) {
+      return script->theta ? engine::WrapAngle(script->theta->Evaluate(t)) : 0.0;
+    }
+    if (const auto* standing = std::get_if<StandingMotion>(&m_motion)) return standing->pose.theta;
+    return 0.0;
   }
   /// The pose at time t.
   engine::Pose2 PoseAt(double t) const {
@@ -84,18 +111,18 @@ class Trajectory {
   double TravelBound(double from, double to, double dt) const;
 
   /// The expressions of a scripted path (Scripted() must be true).
-  const Expression& X() const { return *m_x; }
-  const Expression& Y() const { return *m_y; }
-  const std::optional<Expression>& Theta() const { return m_theta; }
-  /// The waypoints, if it follows them.
-  const std::optional<WaypointPath>& Path() const { return m_path; }
+  const Expression& X() const { return std::get<ScriptedMotion>(m_motion).x; }
+  const Expression& Y() const { return std::get<ScriptedMotion>(m_motion).y; }
+  const std::optional<Expression>& Theta() const {
+    return std::get<ScriptedMotion>(m_motion).theta;
+  }
+  /// The waypoints, if it follows them; nullptr otherwise.
+  const WaypointPath* Path() const { return std::get_if<WaypointPath>(&m_motion); }
   /// The pose of a fixed one (Moves() must be false).
-  const engine::Pose2& Fixed() const { return m_fixed; }
+  const engine::Pose2& Fixed() const { return std::get<StandingMotion>(m_motion).pose; }
 
  private:
-  std::optional<Expression> m_x, m_y, m_theta;
-  std::optional<WaypointPath> m_path;
-  engine::Pose2 m_fixed;
+  Motion m_motion;
   std::optional<SampledSpeed> m_sampled;
 };
 
