@@ -11,6 +11,7 @@
 
 #include "engine/input_error.h"
 #include "game/scenario/limits.h"
+#include "scenario/kinds.h"
 #include "scenario/motion_codec.h"
 #include "scenario/scenario_reading.h"
 #include "scenario/yaml_reader.h"
@@ -232,14 +233,10 @@ struct Codec<ScriptedMotion> {
   }
 };
 
-// f(Codec<Kind>{}) for each kind of Motion, in its order, until f returns true.
-template <class F, std::size_t... I>
-bool AnyKind(F&& f, std::index_sequence<I...>) {
-  return (f(Codec<std::variant_alternative_t<I, Motion>>{}) || ...);
-}
+// f(Codec<Kind>{}) for each kind, in order, until f returns true.
 template <class F>
 bool AnyKind(F&& f) {
-  return AnyKind(std::forward<F>(f), std::make_index_sequence<std::variant_size_v<Motion>>{});
+  return AnyKindOf<Codec, Motion>(std::forward<F>(f));
 }
 
 template <class Kind>

@@ -6,6 +6,7 @@
 
 #include "engine/assert.h"
 #include "game/scenario/limits.h"
+#include "scenario/kinds.h"
 #include "scenario/shape_codec.h"
 #include "scenario/yaml_writer.h"
 
@@ -102,14 +103,10 @@ struct Codec<WallSpec> {
   }
 };
 
-// f(Codec<Kind>{}) for each kind of ShapeSpec, in its order, until f returns true.
-template <class F, std::size_t... I>
-bool AnyKind(F&& f, std::index_sequence<I...>) {
-  return (f(Codec<std::variant_alternative_t<I, ShapeSpec>>{}) || ...);
-}
+// f(Codec<Kind>{}) for each kind, in order, until f returns true.
 template <class F>
 bool AnyKind(F&& f) {
-  return AnyKind(std::forward<F>(f), std::make_index_sequence<std::variant_size_v<ShapeSpec>>{});
+  return AnyKindOf<Codec, ShapeSpec>(std::forward<F>(f));
 }
 
 template <class Spec>
