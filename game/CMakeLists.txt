@@ -104,6 +104,7 @@ add_library(dbugsim_cli OBJECT
   cli/benchmark_command.cpp
   cli/experiment_command.cpp
   cli/generate_command.cpp
+  cli/outputs.cpp
   cli/overrides.cpp
   cli/progress.cpp
   cli/replay_command.cpp

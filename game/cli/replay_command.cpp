@@ -19,6 +19,7 @@
 #include "game/planners/planner.h"
 #include "game/render/scene_figures.h"
 #include "game/world/work_budget.h"
+#include "outputs.h"
 #include "progress.h"
 #include "usage_error.h"
 
@@ -284,6 +285,12 @@ int Replay(const ReplayOptions& options) {
         "replay",
         "nothing to do; give --verify, --info, --csv, --frames, --sheet, --gif or --mcap");
   }
+  CheckDistinctFiles({{"RECORDING", options.recording, false},
+                      {"--csv", options.csv},
+                      {"--frames", options.frames},
+                      {"--sheet", options.sheet},
+                      {"--gif", options.gif},
+                      {"--mcap", options.mcap}});
   const engine::RecordingRead read = game::ReadRunRecording(options.recording);
   const engine::Recording& recording = read.recording;
   if (read.problem && !(read.truncated && options.partial)) {

@@ -10,6 +10,7 @@
 #include "game/io/recorder.h"
 #include "game/planners/planner.h"
 #include "game/world/simulation.h"
+#include "outputs.h"
 #include "progress.h"
 #include "report.h"
 
@@ -53,6 +54,9 @@ CLI::App* AddRunCommand(CLI::App& app, RunOptions& options) {
 }
 
 int Run(const RunOptions& options) {
+  CheckDistinctFiles({{"SCENARIO", options.scenario, false},
+                      {"--record", options.record},
+                      {"--record-mcap", options.recordMcap}});
   const std::optional<std::uint64_t> chosenSeed =
       options.seed ? std::optional(ParseSeed("--seed", *options.seed)) : std::nullopt;
   const game::Scenario scenario = LoadWithOverrides(options.scenario, options.settings);

@@ -251,6 +251,54 @@ TEST(Benchmark, DamagedOutputsAreNamedAndLeftAlone) {
       << broken.err;
 }
 
+TEST(Benchmark, MergeRefusesShardsWhoseEpisodesChangedOrRepeatDifferently) {
+  const Scratch scratch("benchmark_tampered");
+  const std::string paper = DBUGSIM_SOURCE_DIR "/scenarios/paper.yaml";
+  for (const char* k : {"1", "2"}) {
+    const auto shard = Dbugsim("benchmark " + paper + " --planners bug0+ --seeds 4 --shard " + k +
+                               "/2 --out " + (scratch / ("s" + std::string(k))));
+    ASSERT_EQ(shard.status, 0) << shard.err;
+  }
+  const std::string shards = (scratch / "s1") + " " + (scratch / "s2");
+  const std::string csv = Slurp(scratch / "s1/episodes.csv");
+  // Its first episode's row again with another outcome: two different rows for one episode.
+  const std::size_t first = csv.find('\n') + 1;
+  std::string row = csv.substr(first, csv.find('\n', first) + 1 - first);
+  const std::size_t outcome = row.find(",collision,");
+  ASSERT_NE(outcome, std::string::npos) << row;  // Bug0 grazes an obstacle of the paper's scene
+  row.replace(outcome, 11, ",timeout,");
+  std::ofstream(scratch / "s1/episodes.csv") << csv + row;
+  const auto twice = Dbugsim("merge " + shards + " --out " + (scratch / "m1"));
+  EXPECT_EQ(twice.status, 2);
+  EXPECT_NE(twice.err.find(scratch / "s1/episodes.csv" + ": episode 0 is here twice with different "
+                                                         "values"),
+            std::string::npos)
+      << twice.err;
+  // The same row twice is the same episode, but the file is not what the shard finished with.
+  std::ofstream(scratch / "s1/episodes.csv") << csv + csv.substr(first);
+  const auto repeated = Dbugsim("merge " + shards + " --out " + (scratch / "m2"));
+  EXPECT_EQ(repeated.status, 2);
+  EXPECT_NE(
+      repeated.err.find(scratch / "s1/episodes.csv" + ": not the episodes the shard finished with"),
+      std::string::npos)
+      << repeated.err;
+  // A value edited into another valid one is found by the summary's fingerprint too.
+  std::string edited = csv;
+  const std::size_t path = edited.find(",4.");
+  ASSERT_NE(path, std::string::npos);
+  edited.replace(path, 3, ",5.");
+  std::ofstream(scratch / "s1/episodes.csv") << edited;
+  const auto changed = Dbugsim("merge " + shards + " --out " + (scratch / "m3"));
+  EXPECT_EQ(changed.status, 2);
+  EXPECT_NE(changed.err.find("changed since"), std::string::npos) << changed.err;
+  EXPECT_FALSE(fs::exists(scratch / "m1/episodes.csv") || fs::exists(scratch / "m2/episodes.csv") ||
+               fs::exists(scratch / "m3/episodes.csv"));
+  // Put back, the shards merge.
+  std::ofstream(scratch / "s1/episodes.csv") << csv;
+  const auto merged = Dbugsim("merge " + shards + " --out " + (scratch / "m4"));
+  EXPECT_EQ(merged.status, 0) << merged.err;
+}
+
 // Starts dbugsim in the background; its output goes to files in folder.
 pid_t Start(const std::vector<std::string>& arguments, const std::string& folder) {
   std::vector<char*> argv{const_cast<char*>(DBUGSIM_BINARY)};

@@ -527,6 +527,40 @@ TEST(Cli, RecordingsVerifyExportAndDescribeThemselves) {
   }
 }
 
+TEST(Cli, OneFileIsNeverTwoOutputsNorAnOutputAndItsInput) {
+  const Scratch scratch("same_file");
+  const std::string rec = scratch / "run.rec";
+  // The same file however spelled: the second output is refused before anything is written.
+  const Outcome both = Dbugsim("run scenarios/paper.yaml --planner bug0- --record '" + rec +
+                               "' --record-mcap '" + (scratch / "./run.rec") + "'");
+  EXPECT_EQ(both.status, 2);
+  EXPECT_NE(both.err.find("dbugsim: --record-mcap: " + (scratch / "./run.rec") +
+                          " is the file --record writes; give each output a file of its own"),
+            std::string::npos)
+      << both.err;
+  EXPECT_FALSE(fs::exists(rec));
+  const Outcome scenario = Dbugsim(
+      "run scenarios/paper.yaml --planner bug0- --record "
+      "scenarios/../scenarios/paper.yaml");
+  EXPECT_EQ(scenario.status, 2);
+  EXPECT_NE(scenario.err.find("--record: scenarios/../scenarios/paper.yaml is the file SCENARIO "
+                              "reads"),
+            std::string::npos)
+      << scenario.err;
+  ASSERT_EQ(Dbugsim("run scenarios/paper.yaml --planner bug0- --record '" + rec + "'").status, 0);
+  const std::string recorded = Slurp(rec);
+  const Outcome replay = Dbugsim("replay '" + rec + "' --csv '" + rec + "'");
+  EXPECT_EQ(replay.status, 2);
+  EXPECT_NE(replay.err.find("--csv: " + rec + " is the file RECORDING reads"), std::string::npos)
+      << replay.err;
+  const Outcome pictures = Dbugsim("replay '" + rec + "' --sheet '" + (scratch / "a.png") +
+                                   "' --gif '" + (scratch / "a.png") + "'");
+  EXPECT_EQ(pictures.status, 2);
+  EXPECT_NE(pictures.err.find("--gif: "), std::string::npos) << pictures.err;
+  EXPECT_EQ(Slurp(rec), recorded);
+  EXPECT_FALSE(fs::exists(scratch / "a.png"));
+}
+
 TEST(Cli, DamagedRecordingsGiveAClearMessageAndStatusTwo) {
   const Scratch scratch("damaged");
   const std::string rec = scratch / "run.rec";

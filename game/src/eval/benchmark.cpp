@@ -2,6 +2,7 @@
 #include "game/eval/benchmark.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -41,12 +42,17 @@ struct Folder {
   }
 };
 
-// Checks records read back from a folder against the plan: each is an episode of the list, in
-// the slice, with that episode's scene, planner and seed. Adds them to done (the first of two
-// copies of one episode wins: a journal repeats what episodes.csv holds).
+// Episodes read back from a folder's files, with the file each came from.
+struct Adopted {
+  std::map<std::size_t, EpisodeRecord> records;
+  std::map<std::size_t, std::string> files;
+};
+
+// Checks records read back from file against the plan: each is an episode of the list, in the
+// slice, with that episode's scene, planner and seed. Adds them to done. A second copy of an
+// episode (a journal repeats what episodes.csv holds) must be the same to the last digit.
 void Adopt(const std::vector<EpisodeRecord>& records, const std::string& file,
-           const BenchmarkPlan& plan, const std::vector<Episode>& list,
-           std::map<std::size_t, EpisodeRecord>& done) {
+           const BenchmarkPlan& plan, const std::vector<Episode>& list, Adopted& done) {
   for (const EpisodeRecord& record : records) {
     const std::string what = "episode " + std::to_string(record.episode);
     if (record.episode >= list.size()) {
@@ -65,9 +71,51 @@ void Adopt(const std::vector<EpisodeRecord>& records, const std::string& file,
                                    plan.scenes[e.scene] + " / " + plan.planners[e.planner] +
                                    " / seed " + std::to_string(e.seed));
     }
-    done.emplace(record.episode, record);
+    if (const auto known = done.records.find(record.episode); known != done.records.end()) {
+      if (EpisodeCsvRow(known->second) != EpisodeCsvRow(record)) {
+        throw engine::InputError(file, 0, 0,
+                                 what +
+                                     " is here twice with different values, or differs from "
+                                     "its row in " +
+                                     done.files[record.episode]);
+      }
+      continue;
+    }
+    done.records.emplace(record.episode, record);
+    done.files.emplace(record.episode, file);
   }
 }
+
+// Holds a folder for one benchmark or merge at a time (an advisory lock on the folder itself,
+// released when the process ends however it ends), so that two started together on one folder
+// do not write into each other's files.
+class FolderLock {
+ public:
+  explicit FolderLock(const fs::path& folder) {
+    m_fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (m_fd < 0) {
+      throw engine::OutputError(folder.string() +
+                                ": cannot open the folder: " + std::strerror(errno));
+    }
+    if (::flock(m_fd, LOCK_EX | LOCK_NB) != 0) {
+      const int error = errno;
+      ::close(m_fd);
+      if (error == EWOULDBLOCK) {
+        throw RequestError("out", folder.string() +
+                                      " is being written by another benchmark or merge; wait for "
+                                      "it to end, or choose another folder");
+      }
+      throw engine::OutputError(folder.string() +
+                                ": cannot lock the folder: " + std::strerror(error));
+    }
+  }
+  ~FolderLock() { ::close(m_fd); }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int m_fd = -1;
+};
 
 std::vector<EpisodeRecord> ReadEpisodes(const fs::path& file, bool tornTail) {
   return ParseEpisodeCsv(engine::ReadFileBounded(file, kMaxCsvBytes, "episodes file"),
@@ -208,9 +256,11 @@ BenchmarkResult RunBenchmark(const BenchmarkRequest& request, const BenchmarkHoo
     }
   }
 
+  engine::CreateFolder(out);
+  const FolderLock lock(out);
   const Folder folder(out);
   const std::vector<Episode> list = plan.EpisodeList();
-  std::map<std::size_t, EpisodeRecord> done;
+  Adopted adopted;
   if (folder.Used()) {
     if (!request.resume) {
       throw RequestError("out", request.out +
@@ -231,14 +281,13 @@ BenchmarkResult RunBenchmark(const BenchmarkRequest& request, const BenchmarkHoo
                                        ", this command runs " + plan.ShardName());
     }
     if (fs::exists(folder.episodes)) {
-      Adopt(ReadEpisodes(folder.episodes, false), folder.episodes.string(), plan, list, done);
+      Adopt(ReadEpisodes(folder.episodes, false), folder.episodes.string(), plan, list, adopted);
     }
     if (fs::exists(folder.journal)) {
-      Adopt(ReadEpisodes(folder.journal, true), folder.journal.string(), plan, list, done);
+      Adopt(ReadEpisodes(folder.journal, true), folder.journal.string(), plan, list, adopted);
     }
-  } else {
-    engine::CreateFolder(out);
   }
+  std::map<std::size_t, EpisodeRecord>& done = adopted.records;
 
   std::vector<Episode> todo;
   std::size_t inShard = 0;
@@ -359,18 +408,33 @@ BenchmarkResult MergeBenchmark(const MergeRequest& request) {
   std::map<std::size_t, EpisodeRecord> done;
   for (std::size_t i = 0; i < shards.size(); ++i) {
     const fs::path file = fs::path(request.shards[i]) / "episodes.csv";
-    std::map<std::size_t, EpisodeRecord> mine;
-    Adopt(ReadEpisodes(file, false), file.string(), shards[i].plan, list, mine);
+    // The episodes as the shard finished them: read, checked against the plan, then against the
+    // fingerprint its summary holds.
+    const std::string text = engine::ReadFileBounded(file, kMaxCsvBytes, "episodes file");
+    const std::vector<EpisodeRecord> records = ParseEpisodeCsv(text, file.string());
+    Adopted mine;
+    Adopt(records, file.string(), shards[i].plan, list, mine);
+    if (!shards[i].episodesFingerprint) {
+      throw engine::InputError((fs::path(request.shards[i]) / "summary.json").string(), 0, 0,
+                               "no fingerprint of the shard's episodes (episodes_fingerprint)");
+    }
+    if (EpisodesFingerprint(text) != *shards[i].episodesFingerprint) {
+      throw engine::InputError(file.string(), 0, 0,
+                               "not the episodes the shard finished with (its summary.json's "
+                               "episodes_fingerprint is " +
+                                   *shards[i].episodesFingerprint + ", these give " +
+                                   EpisodesFingerprint(text) + "): changed since");
+    }
     const Shard shard = sliceOf(shards[i].plan);
     for (const Episode& e : list) {
-      if (shard.Holds(e.index) && !mine.contains(e.index)) {
+      if (shard.Holds(e.index) && !mine.records.contains(e.index)) {
         throw engine::InputError(file.string(), 0, 0,
                                  "episode " + std::to_string(e.index) + " (" +
                                      plan.scenes[e.scene] + ", " + plan.planners[e.planner] +
                                      ", seed " + std::to_string(e.seed) + ") is missing");
       }
     }
-    done.merge(mine);
+    done.merge(mine.records);
   }
 
   const std::string suitePath = request.suite.value_or(plan.suitePath);
@@ -385,6 +449,11 @@ BenchmarkResult MergeBenchmark(const MergeRequest& request) {
                            (request.suite ? "" : "; give the one they ran with --suite"));
   }
   engine::CreateFolder(out);
+  const FolderLock lock(out);
+  if (Folder(out).Used()) {
+    throw RequestError("out",
+                       request.out + " holds a benchmark already; merge into another folder");
+  }
   std::vector<EpisodeRecord> all;
   for (auto& [index, record] : done) all.push_back(std::move(record));
   BenchmarkResult result;

@@ -106,6 +106,9 @@ StoredPlan ReadSummary(const fs::path& file) {
     plan.scenes = json.at("scenes").get<std::vector<std::string>>();
     stored.complete = json.at("complete").get<bool>();
     stored.done = json.at("episodes_done").get<std::size_t>();
+    if (json.contains("episodes_fingerprint")) {
+      stored.episodesFingerprint = json.at("episodes_fingerprint").get<std::string>();
+    }
   } catch (const nlohmann::json::exception& error) {
     throw engine::InputError(name, 0, 0, std::string("not a benchmark summary: ") + error.what());
   }
@@ -144,6 +147,12 @@ std::optional<std::string> PlanDifference(const BenchmarkPlan& a, const std::str
                    b.suite + " (" + b.fingerprint + ")");
   }
   return std::nullopt;
+}
+
+std::string EpisodesFingerprint(const std::string& csv) {
+  Fingerprint fingerprint;
+  fingerprint.Add(csv);
+  return fingerprint.Hex();
 }
 
 std::string EpisodesCsv(const std::vector<EpisodeRecord>& episodes) {

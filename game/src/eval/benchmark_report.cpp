@@ -157,6 +157,7 @@ nlohmann::ordered_json SummaryWith(const BenchmarkPlan& plan,
   nlohmann::ordered_json json = PlanJson(plan);
   json["episodes_done"] = episodes.size();
   json["complete"] = complete;
+  if (complete) json["episodes_fingerprint"] = EpisodesFingerprint(EpisodesCsv(episodes));
   if (Reports(plan, complete)) {
     nlohmann::ordered_json planners = nlohmann::ordered_json::object();
     for (const PlannerResults& r : results) {

@@ -1,7 +1,9 @@
 // The benchmark's episodes: metrics, storage, comparisons and suites, on cases worked out by hand.
 #include "game/eval/benchmark.h"
 
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -9,6 +11,7 @@
 #include <set>
 
 #include "engine/input_error.h"
+#include "game/core/request_error.h"
 #include "game/generators/generator.h"
 #include "game/world/simulation.h"
 
@@ -237,6 +240,36 @@ TEST(Benchmark, ShardsParseOnlyKOverNInRange) {
                           "1/2/3", "18446744073709551616/1"}) {
     EXPECT_FALSE(game::ParseShard(bad).has_value()) << bad;
   }
+}
+
+TEST(Benchmark, AFolderAnotherBenchmarkIsWritingIsRefusedAndLeftAlone) {
+  const fs::path folder = fs::temp_directory_path() / ("dbugsim_lock_" + std::to_string(getpid()));
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  // Another benchmark holds the folder (an open file description of it locked, as RunBenchmark
+  // holds it while it writes).
+  const int held = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY);
+  ASSERT_GE(held, 0);
+  ASSERT_EQ(::flock(held, LOCK_EX | LOCK_NB), 0);
+  game::BenchmarkRequest request;
+  request.suite = DBUGSIM_SOURCE_DIR "/scenarios/paper.yaml";
+  request.planners = {"bug0+"};
+  request.out = folder.string();
+  try {
+    game::RunBenchmark(request);
+    ADD_FAILURE() << "a locked folder was written";
+  } catch (const game::RequestError& error) {
+    EXPECT_EQ(error.Parameter(), "out");
+    EXPECT_NE(std::string(error.what()).find("is being written by another benchmark or merge"),
+              std::string::npos)
+        << error.what();
+  }
+  EXPECT_TRUE(fs::is_empty(folder));
+  // Once it is released, the benchmark runs.
+  ::close(held);
+  EXPECT_EQ(game::RunBenchmark(request).status, game::BenchmarkResult::Status::Complete);
+  EXPECT_TRUE(fs::exists(folder / "episodes.csv"));
+  fs::remove_all(folder);
 }
 
 TEST(Benchmark, FingerprintsSeparateTheirParts) {

@@ -69,12 +69,18 @@ struct StoredPlan {
   BenchmarkPlan plan;
   bool complete = false;
   std::size_t done = 0;
+  /// EpisodesFingerprint of its episodes.csv, for a complete one.
+  std::optional<std::string> episodesFingerprint;
 };
 /// Reads summary.json; throws engine::InputError naming file for anything missing or malformed.
 StoredPlan ReadSummary(const std::filesystem::path& file);
 
 /// episodes.csv of episodes, which are in episode order.
 std::string EpisodesCsv(const std::vector<EpisodeRecord>& episodes);
+
+/// The fingerprint of episodes.csv's text, which a complete benchmark's or shard's summary.json
+/// holds (episodes_fingerprint), so that merge finds a shard's episodes edited since.
+std::string EpisodesFingerprint(const std::string& csv);
 
 /// What to benchmark.
 struct BenchmarkRequest {
