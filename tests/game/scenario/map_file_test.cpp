@@ -8,13 +8,19 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
+#include <utility>
+#include <vector>
 
+#include "engine/input_error.h"
 #include "game/scenario/scenario.h"
 #include "game/world/simulation.h"
 
 namespace {
 
 namespace fs = std::filesystem;
+using namespace std::string_literals;
 
 class MapFileTest : public ::testing::Test {
  protected:
@@ -80,6 +86,74 @@ TEST_F(MapFileTest, PngColoursAreAveragedAndTheChecksumSeesEveryByte) {
   const unsigned char changed[] = {0, 0, 255, 255, 255, 0, 255, 255, 254};
   ASSERT_NE(stbi_write_png((m_dir / "map.png").c_str(), 3, 1, 3, changed, 9), 0);
   EXPECT_NE(game::LoadMap(Yaml("map.png")).crc32, before);
+}
+
+// What the image holds, as bytes after a header of its own.
+void Write(const fs::path& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+// The message LoadMap gives, or "" if it loads.
+std::string Refusal(const std::string& yaml) {
+  try {
+    game::LoadMap(yaml);
+  } catch (const engine::InputError& error) {
+    return error.what();
+  }
+  return "";
+}
+
+TEST_F(MapFileTest, SixteenBitSamplesAreMostSignificantFirstAndEverySampleIsOverMaxval) {
+  // 16 bits a sample: ff 00 is 65280 of 65535, nearly white (free); 00 ff nearly black.
+  Write(m_dir / "map.pgm", std::string("P5\n2 1\n65535\n") + "\xff\x00"s + "\x00\xff"s);
+  const game::LoadedMap wide = game::LoadMap(Yaml("map.pgm"));
+  EXPECT_FALSE(wide.grid->Occupied(0, 0));
+  EXPECT_TRUE(wide.grid->Occupied(1, 0));
+  // maxval 15: 15 is white, 0 black, 9 is occupancy (15 - 9) / 15 = 0.4: unknown (occupied by
+  // default, free when unknown is free); 14 is 0.067: free.
+  Write(m_dir / "map.pgm", std::string("P5\n4 1\n15\n") + "\x0f\x00\x09\x0e"s);
+  const game::LoadedMap scaled = game::LoadMap(Yaml("map.pgm"));
+  EXPECT_FALSE(scaled.grid->Occupied(0, 0));
+  EXPECT_TRUE(scaled.grid->Occupied(1, 0));
+  EXPECT_TRUE(scaled.grid->Occupied(2, 0));
+  EXPECT_FALSE(scaled.grid->Occupied(3, 0));
+  EXPECT_FALSE(game::LoadMap(Yaml("map.pgm"), game::UnknownCells::Free).grid->Occupied(2, 0));
+  // Comments in the header are skipped.
+  Write(m_dir / "map.pgm",
+        std::string("P5 # made by hand\n4 # wide\n1\n15\n") + "\x0f\x00\x09\x0e"s);
+  EXPECT_TRUE(game::LoadMap(Yaml("map.pgm")).grid->Occupied(1, 0));
+}
+
+TEST_F(MapFileTest, AnImageTheFormatForbidsOrThatIsCutOffIsRefusedSayingWhy) {
+  const std::string yaml = Yaml("map.pgm");
+  const std::string at = yaml + ":1:8: image 'map.pgm' ";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"P5\n40 20\n255\n", at + "ends after 0 of the 800 bytes of samples its header gives "
+                                "(40 x 20, maxval 255)"},
+      {"P5\n4 1\n65535\n\xff\x00\xff"s, at + "ends after 3 of the 8 bytes"},
+      {"P5\n4294967297 1\n255\n\x00"s, at + "is 4294967297 x 1 cells, more than the limit"},
+      {"P5\n4 1\n0\n\x00\x00\x00\x00"s, at + "is not a valid binary PGM: its maxval is 0"},
+      {"P5\n0 1\n255\n", at + "is not a valid binary PGM: its width is 0"},
+      {"P5\n4 1\n65536\n", at + "is not a valid binary PGM: its maxval is more than 65535"},
+      {"P5\n4\n", at + "is not a valid binary PGM: its header has no height"},
+      {"P54 1 255\n", at + "is not a valid binary PGM: its header needs whitespace before the "
+                           "width"},
+      {"P5\n4 1\n255", at + "is not a valid binary PGM: its header must end in one whitespace"},
+  };
+  for (const auto& [bytes, message] : cases) {
+    Write(m_dir / "map.pgm", bytes);
+    const std::string refusal = Refusal(yaml);
+    EXPECT_EQ(refusal.rfind(message, 0), 0u) << refusal << "\nexpected " << message;
+  }
+  // A PNG cut off in its data.
+  std::vector<unsigned char> grey(64 * 64);
+  for (std::size_t k = 0; k < grey.size(); ++k) grey[k] = static_cast<unsigned char>(k * 37);
+  ASSERT_NE(stbi_write_png((m_dir / "whole.png").c_str(), 64, 64, 1, grey.data(), 64), 0);
+  std::ifstream in(m_dir / "whole.png", std::ios::binary);
+  const std::string png((std::istreambuf_iterator<char>(in)), {});
+  Write(m_dir / "map.png", png.substr(0, png.size() / 2));
+  const std::string cut = Refusal(Yaml("map.png"));
+  EXPECT_NE(cut.find("image 'map.png' cannot be read"), std::string::npos) << cut;
 }
 
 // The shipped office: its outer wall is solid, and a robot driven into it touches the map.
