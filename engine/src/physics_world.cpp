@@ -366,13 +366,8 @@ std::optional<RayHit> PhysicsWorld::CastRay(const RayQuery& query) const {
     }
   } collector;
   collector.mask = query.mask;
-  // Box2D in float: a little past the range, so that no candidate is lost to its rounding.
-  const double reach = std::min(query.range, 1e7) + 1e-3;
-  const Vec2 end = query.origin + reach * query.direction;
-  m_impl->SyncNear(query.origin, reach);  // Box2D's copies are a cache: const to the caller
-  if (reach > 0.0) m_impl->world.RayCast(&collector, ToB2(query.origin), ToB2(end));
-  // A ray that starts inside a shape meets it at once, which Box2D does not report.
-  struct Inside final : b2QueryCallback {
+  // Every fixture of the mask in a box, as candidates too.
+  struct Gather final : b2QueryCallback {
     std::vector<std::uint32_t>* candidates;
     std::uint16_t mask = 0;
     bool ReportFixture(b2Fixture* fixture) override {
@@ -381,13 +376,31 @@ std::optional<RayHit> PhysicsWorld::CastRay(const RayQuery& query) const {
       }
       return true;
     }
-  } inside;
-  inside.candidates = &collector.candidates;
-  inside.mask = query.mask;
+  } gather;
+  gather.candidates = &collector.candidates;
+  gather.mask = query.mask;
+  // Box2D in float: a little past the range, so that no candidate is lost to its rounding.
+  const double reach = std::min(query.range, 1e7) + 1e-3;
+  const Vec2 end = query.origin + reach * query.direction;
+  m_impl->SyncNear(query.origin, reach);  // Box2D's copies are a cache: const to the caller
+  const b2Vec2 from = ToB2(query.origin), to = ToB2(end);
+  if ((to - from).LengthSquared() > 0.0f) {
+    m_impl->world.RayCast(&collector, from, to);
+  } else {
+    // A ray shorter than a float's spacing where it is: its ends round to one point, which
+    // Box2D's ray cast refuses (it asserts). Every fixture near the segment is a candidate.
+    b2AABB box;
+    box.lowerBound = ToB2(Vec2{std::min(query.origin.x, end.x), std::min(query.origin.y, end.y)} -
+                          Vec2{1e-3, 1e-3});
+    box.upperBound = ToB2(Vec2{std::max(query.origin.x, end.x), std::max(query.origin.y, end.y)} +
+                          Vec2{1e-3, 1e-3});
+    m_impl->world.QueryAABB(&gather, box);
+  }
+  // A ray that starts inside a shape meets it at once, which Box2D does not report.
   b2AABB around;
   around.lowerBound = ToB2(query.origin - Vec2{1e-3, 1e-3});
   around.upperBound = ToB2(query.origin + Vec2{1e-3, 1e-3});
-  m_impl->world.QueryAABB(&inside, around);
+  m_impl->world.QueryAABB(&gather, around);
   std::sort(collector.candidates.begin(), collector.candidates.end());
   collector.candidates.erase(std::unique(collector.candidates.begin(), collector.candidates.end()),
                              collector.candidates.end());

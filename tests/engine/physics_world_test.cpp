@@ -260,6 +260,26 @@ TEST(PhysicsWorld, RaysStopAtTheFirstShapeAtItsExactRange) {
   EXPECT_EQ(world.CastRay(ray)->distance, 0.0);
 }
 
+// Far out, a float's spacing (6 cm at 9e5 m) is more than a short ray: its ends round to one
+// point, which Box2D's ray cast asserts on. The ray is still answered, exactly.
+TEST(PhysicsWorld, ARayShorterThanAFloatsSpacingIsAnsweredExactly) {
+  engine::PhysicsWorld world;
+  const engine::BodyId wall = AddBox(world, {900000.0 + 0.006 + 0.5, 0.5, 0.0}, 1.0, 1.0);
+  engine::RayQuery ray;
+  ray.origin = {900000.0, 0.5};
+  ray.direction = {1.0, 0.0};
+  ray.range = 0.01;
+  const auto hit = world.CastRay(ray);
+  ASSERT_TRUE(hit);
+  EXPECT_EQ(hit->body, wall);
+  EXPECT_NEAR(hit->distance, 0.006, 1e-9);
+  ray.range = 0.005;  // short of the face
+  EXPECT_FALSE(world.CastRay(ray));
+  ray.origin = {50000.0, 3.0};  // nothing there
+  ray.range = 0.001;
+  EXPECT_FALSE(world.CastRay(ray));
+}
+
 TEST(PhysicsWorld, NearestPolygonIsMeasuredToItsOutlineWithTheBearingOfItsClosestPoint) {
   engine::PhysicsWorld world;
   AddBox(world, {2.0, 1.0, 0.0}, 1.0, 1.0);  // corner (1.5, 0.5) nearest the origin
