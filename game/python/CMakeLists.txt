@@ -4,7 +4,7 @@
 set(PYBIND11_FINDPYTHON ON)
 set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python the module is built for")
 find_package(pybind11 2.10 CONFIG REQUIRED)
-pybind11_add_module(dbugsim_python MODULE NO_EXTRAS module.cpp)
+pybind11_add_module(dbugsim_python MODULE NO_EXTRAS module.cpp env.cpp support.cpp)
 set_target_properties(dbugsim_python PROPERTIES OUTPUT_NAME dbugsim
                       LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 target_link_libraries(dbugsim_python PRIVATE dbugsim_cli)

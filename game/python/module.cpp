@@ -1,12 +1,11 @@
 // The Python module `dbugsim`: scenarios, runs with their per-tick states as numpy arrays,
-// experiments as rows for pandas, recordings, and a stepping environment in the style of
-// Gymnasium whose robot a planner written in Python can drive. The same code as the CLI runs
-// underneath: a run here and `dbugsim run` give the same states bit for bit.
+// experiments as rows for pandas, benchmarks, recordings, and (env.cpp) a stepping environment
+// in the style of Gymnasium whose robot a planner written in Python can drive. The same code as
+// the CLI runs underneath: a run here and `dbugsim run` give the same states bit for bit.
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
-#include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
 
@@ -22,57 +21,13 @@
 #include "game/world/simulation.h"
 #include "overrides.h"
 #include "report.h"
+#include "support.h"
 #include "usage_error.h"
 
 namespace py = pybind11;
+using namespace dbugsim_python;
 
 namespace {
-
-// JSON values (the CLI's --json objects) as Python values.
-py::object FromJson(const nlohmann::ordered_json& json) {
-  if (json.is_null()) return py::none();
-  if (json.is_boolean()) return py::bool_(json.get<bool>());
-  if (json.is_number_unsigned()) return py::int_(json.get<std::uint64_t>());
-  if (json.is_number_integer()) return py::int_(json.get<std::int64_t>());
-  if (json.is_number()) return py::float_(json.get<double>());
-  if (json.is_string()) return py::str(json.get<std::string>());
-  if (json.is_array()) {
-    py::list list;
-    for (const auto& item : json) list.append(FromJson(item));
-    return list;
-  }
-  py::dict dict;
-  for (const auto& [key, value] : json.items()) dict[py::str(key)] = FromJson(value);
-  return dict;
-}
-
-// A settings dict ({"planner.dbug0.population": 30}) as the CLI's --set assignments.
-std::vector<std::string> Assignments(const py::dict& settings) {
-  std::vector<std::string> assignments;
-  for (const auto& [key, value] : settings) {
-    std::string text;
-    if (py::isinstance<py::bool_>(value)) {
-      text = value.cast<bool>() ? "true" : "false";
-    } else if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
-      for (const auto& item : value) {
-        if (!text.empty()) text += ',';
-        text += py::str(item).cast<std::string>();
-      }
-    } else {
-      text = py::str(value).cast<std::string>();
-    }
-    assignments.push_back(py::str(key).cast<std::string>() + "=" + text);
-  }
-  return assignments;
-}
-
-game::Scenario WithSettings(game::Scenario scenario, const py::dict& settings) {
-  game::ApplyAssignments(Assignments(settings), scenario.planner);
-  if (const auto problem = game::OracleProblem(scenario, scenario.planner)) {
-    throw game::RequestError("settings", problem->message);
-  }
-  return scenario;
-}
 
 // What RunBenchmark and MergeBenchmark left, for Python: the summary as a dict.
 py::dict ResultDict(const game::BenchmarkResult& result) {
@@ -90,11 +45,6 @@ py::dict ResultDict(const game::BenchmarkResult& result) {
   dict["summary"] = FromJson(nlohmann::ordered_json::parse(result.summary));
   dict["report"] = result.report.empty() ? py::object(py::none()) : py::str(result.report);
   return dict;
-}
-
-std::uint64_t SeedOr(const game::Scenario& scenario, const std::string& planner,
-                     std::optional<std::uint64_t> seed) {
-  return seed.value_or(game::DefaultSeed(planner, scenario.planner));
 }
 
 // Recorded rows as numpy arrays, a column each by the recording's names.
@@ -155,105 +105,6 @@ RunOutput Run(const game::Scenario& given, const std::string& planner,
   return {FromJson(cli::RunJson(planner, seed, result)).cast<py::dict>(),
           Columns(game::RecordingFields(descriptor, scenario), values)};
 }
-
-// A brain that does what Python last said.
-class CommandedBrain final : public game::Brain {
- public:
-  game::BrainDecision Decide(const game::BrainInput&) override {
-    game::BrainDecision decision;
-    decision.twist = command;
-    return decision;
-  }
-  game::Twist command;
-};
-
-// The Gymnasium-style environment: reset(seed) -> (obs, info); step(action) -> (obs, info, done).
-class Env {
- public:
-  Env(game::Scenario scenario, std::optional<std::string> planner, const py::dict& settings)
-      : m_scenario(WithSettings(std::move(scenario), settings)), m_planner(std::move(planner)) {
-    if (m_planner) game::PlannerOf(*m_planner);  // an unknown name fails here
-  }
-
-  py::tuple Reset(std::optional<std::uint64_t> seed) {
-    const std::string planner = m_planner.value_or(game::PaperPlanners().front());
-    std::vector<game::RobotSetup> robots =
-        game::RobotsOf(m_scenario, planner, SeedOr(m_scenario, planner, seed));
-    m_commanded = nullptr;
-    if (!m_planner) {
-      auto brain = std::make_unique<CommandedBrain>();
-      m_commanded = brain.get();
-      robots.front().brain = std::move(brain);
-    }
-    m_simulation.emplace(m_scenario, std::move(robots));
-    return py::make_tuple(Observation(), Info());
-  }
-
-  py::tuple Step(const py::object& action) {
-    if (!m_simulation) throw std::logic_error("call reset() before step()");
-    if (m_commanded) {
-      if (action.is_none())
-        throw py::value_error("this Env's robot is driven from Python: give (v, omega)");
-      const auto twist = action.cast<std::pair<double, double>>();
-      if (!std::isfinite(twist.first) || !std::isfinite(twist.second)) {
-        throw py::value_error("the action (v, omega) must be finite");
-      }
-      m_commanded->command = {twist.first, twist.second};
-    } else if (!action.is_none()) {
-      throw py::value_error("this Env's robot is driven by " + *m_planner + ": give None");
-    }
-    m_simulation->Tick();
-    return py::make_tuple(Observation(), Info(), m_simulation->Done());
-  }
-
- private:
-  py::dict Observation() {
-    game::Simulation& sim = *m_simulation;
-    const engine::Entity robot = sim.Robots().front();
-    const game::BrainInput input = sim.NextBrainInput(robot);
-    py::dict obs;
-    obs["time"] = sim.Time();
-    obs["pose"] = py::make_tuple(input.pose.x, input.pose.y, input.pose.theta);
-    obs["twist"] = py::make_tuple(input.velocity.v, input.velocity.omega);
-    obs["goal"] = py::make_tuple(input.goal.x, input.goal.y);
-    obs["goal_tolerance"] = input.goalTolerance;
-    obs["nearest"] = py::make_tuple(input.nearest.distance, input.nearest.bearing);
-    const std::size_t count = input.obstacles->Count();
-    py::array_t<double> poses({static_cast<py::ssize_t>(count), py::ssize_t{3}});
-    py::array_t<double> velocities({static_cast<py::ssize_t>(count), py::ssize_t{2}});
-    auto p = poses.mutable_unchecked<2>();
-    auto v = velocities.mutable_unchecked<2>();
-    for (std::size_t i = 0; i < count; ++i) {
-      const engine::Pose2 pose = input.obstacles->ObservedPose(i);
-      const engine::Vec2 velocity = input.obstacles->ObservedVelocity(i);
-      p(i, 0) = pose.x, p(i, 1) = pose.y, p(i, 2) = pose.theta;
-      v(i, 0) = velocity.x, v(i, 1) = velocity.y;
-    }
-    obs["obstacles"] = poses;
-    obs["obstacle_velocities"] = velocities;
-    if (input.lidar)
-      obs["lidar"] =
-          py::array_t<double>(static_cast<py::ssize_t>(input.scan.size()), input.scan.data());
-    return obs;
-  }
-
-  py::dict Info() {
-    game::Simulation& sim = *m_simulation;
-    const game::RunMetrics& m = sim.Metrics(sim.Robots().front());
-    game::RunResult result;
-    result.metrics = m;
-    py::dict info =
-        FromJson(cli::RunJson(m_planner.value_or("python"), 0, result)).cast<py::dict>();
-    info.attr("pop")("exec_time_s");
-    info["tick"] = sim.TickCount();
-    return info;
-  }
-
-  game::Scenario m_scenario;
-  std::optional<std::string> m_planner;
-  std::optional<game::Simulation> m_simulation;
-  CommandedBrain* m_commanded = nullptr;
-};
 
 }  // namespace
 
@@ -345,6 +196,7 @@ PYBIND11_MODULE(dbugsim, m) {
          std::optional<std::vector<std::string>> planners, int runs, std::uint64_t seedBase,
          std::optional<int> jobs, const py::dict& settings) {
         if (runs < 1 || runs > 100000) throw py::value_error("runs must be between 1 and 100000");
+        if (scenarios.empty()) throw py::value_error("scenarios: give at least one");
         std::vector<game::Scenario> scenes;
         for (const auto& scenario : scenarios) scenes.push_back(WithSettings(scenario, settings));
         std::vector<const game::Scenario*> pointers;
@@ -464,20 +316,5 @@ PYBIND11_MODULE(dbugsim, m) {
       "Merges the folders of a benchmark's shards (benchmark(..., shard='K/N')) into one "
       "benchmark in out with its report, as `dbugsim merge` does. Returns benchmark()'s dict.");
 
-  py::class_<Env>(m, "Env",
-                  "A stepping environment in the style of Gymnasium. With planner=None the robot "
-                  "is driven from Python: step((v, omega)) commands a twist (m/s, rad/s) for one "
-                  "tick, applied within the robot's limits as any planner's is; with a planner's "
-                  "name it drives itself and step(None) advances a tick.")
-      .def(py::init<game::Scenario, std::optional<std::string>, const py::dict&>(),
-           py::arg("scenario"), py::arg("planner") = py::none(), py::arg("settings") = py::dict())
-      .def("reset", &Env::Reset, py::arg("seed") = py::none(),
-           "Starts a new episode at t = 0; returns (obs, info). obs: time, pose (x, y, theta), "
-           "twist (the applied v, omega), goal, goal_tolerance, nearest (d_obs, theta_obs), "
-           "obstacles (K x 3 poses: obstacles, agents, other robots), obstacle_velocities "
-           "(K x 2) and, with a lidar, lidar (its ranges). info: the metrics so far, as run()'s "
-           "summary, and tick.")
-      .def("step", &Env::Step, py::arg("action") = py::none(),
-           "Advances one tick; returns (obs, info, done). done: the goal is reached, a contact "
-           "ended the episode, or time is up.");
+  AddEnv(m);
 }

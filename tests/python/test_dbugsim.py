@@ -110,6 +110,8 @@ def test_an_env_with_a_planner_is_the_run():
     _, states = dbugsim.run(scenario, "bug0+")
     env = dbugsim.Env(scenario, "bug0+")
     obs, _ = env.reset()
+    with pytest.raises(ValueError, match="driven by bug0"):
+        env.step((1.0, 0.0))
     xs, ys = [obs["pose"][0]], [obs["pose"][1]]
     done = False
     while not done:
@@ -119,8 +121,8 @@ def test_an_env_with_a_planner_is_the_run():
     assert np.array_equal(np.array(xs), states["x_m"])
     assert np.array_equal(np.array(ys), states["y_m"])
     assert info["outcome"] == "collision"
-    with pytest.raises(ValueError):
-        env.step((1.0, 0.0))
+    with pytest.raises(RuntimeError, match="the episode has ended"):
+        env.step()
 
 
 def test_the_example_planner_prints_its_metrics():
@@ -195,3 +197,40 @@ def test_a_bad_benchmark_request_raises_naming_the_parameter(tmp_path):
     dbugsim.benchmark(suite, str(tmp_path / "c"), planners=["bug0+"], shard="1/2")
     with pytest.raises(ValueError, match=r"^shards: shard 2/2 missing$"):
         dbugsim.merge([str(tmp_path / "c")], str(tmp_path / "d"))
+
+
+def test_env_actions_are_two_finite_numbers_and_an_ended_episode_steps_no_more():
+    env = dbugsim.Env(dbugsim.load_scenario(PAPER))
+    env.reset(seed=1)
+    for bad in ["ab", (1.0,), (1.0, 2.0, 3.0), ("a", 0.0), 3.0, {"v": 1}]:
+        with pytest.raises(TypeError, match=r"^the action must be \(v, omega\), two numbers"):
+            env.step(bad)
+    with pytest.raises(ValueError, match="must be finite"):
+        env.step((float("inf"), 0.0))
+    obs, info, done = env.step(np.array([0.5, 0.0]))  # any sequence of two numbers
+    assert not done and obs["pose"][0] == pytest.approx(0.015)
+    # Far beyond the world (the loader's 1e6 m) in one tick: the episode ends, saying so.
+    obs, info, done = env.step((1.7e308, 0.0))
+    assert done and info["outcome"] == "left_world"
+    assert obs["nearest"] == (float("inf"), 0.0) and obs["obstacles"].shape == (0, 3)
+    with pytest.raises(RuntimeError, match="the episode has ended: call reset"):
+        env.step((0.0, 0.0))
+    obs, info = env.reset(seed=1)
+    assert obs["pose"] == (0.0, 0.0, 0.0) and info["outcome"] != "left_world"
+
+
+def test_a_lidar_robot_sent_out_of_the_world_ends_its_episode(tmp_path):
+    scene = tmp_path / "lidar.yaml"
+    scene.write_text("name: far\ndt: 0.03\nduration: 5\n"
+                     "robot: {start: {x: 900000, y: 0.5}, lidar: {beams: 4, range: 0.01}}\n"
+                     "goal: {x: 900001, y: 0.5}\nobstacles: []\n")
+    env = dbugsim.Env(dbugsim.load_scenario(str(scene)))
+    obs, _ = env.reset(seed=1)
+    assert len(obs["lidar"]) == 4
+    obs, info, done = env.step((1e10, 0.0))
+    assert done and info["outcome"] == "left_world" and list(obs["lidar"]) == [float("inf")] * 4
+
+
+def test_an_experiment_needs_a_scenario():
+    with pytest.raises(ValueError, match="scenarios: give at least one"):
+        dbugsim.experiment([])
