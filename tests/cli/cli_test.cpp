@@ -110,7 +110,7 @@ TEST(Cli, UsageErrorsExitWithStatusTwo) {
   EXPECT_EQ(Dbugsim("").status, 2);
   const Outcome missing = Dbugsim("run no/such.yaml --planner bug0+");
   EXPECT_EQ(missing.status, 2);
-  EXPECT_EQ(missing.err, "no/such.yaml: cannot open scenario file\n");
+  EXPECT_EQ(missing.err, "no/such.yaml: does not exist\n");
 }
 
 TEST(Cli, Dbug0RunsAddOptimisationsAndTheirSeedDecides) {
@@ -733,7 +733,7 @@ TEST(Cli, EditRunsTheEditorHeadlessWithAScriptAndWritesAScreenshot) {
   const Outcome missing =
       Dbugsim("edit no/such.yaml --script '" + (scratch / "session.script") + "'");
   EXPECT_EQ(missing.status, 2);
-  EXPECT_EQ(missing.err, "no/such.yaml: cannot open scenario file\n");
+  EXPECT_EQ(missing.err, "no/such.yaml: does not exist\n");
   const Outcome help = Dbugsim("edit --help");
   EXPECT_EQ(help.status, 0);
   EXPECT_NE(help.out.find("--screenshot"), std::string::npos) << help.out;

@@ -327,12 +327,13 @@ TEST(HostileInput, FramesGoOnlyIntoAnEmptyFolderUnlessForced) {
   EXPECT_EQ(Slurp(frames + "/notes.txt"), "mine");
 }
 
-// Item 11: endless inputs cost no more than the limit.
+// Item 11: endless inputs cost no more than the limit (tests/engine/file_input_test.cpp reads
+// an endless pipe); what is not a file is named for what it is.
 TEST(HostileInput, EndlessInputsStopAtTheLimit) {
   ExpectOneLine(Dbugsim("run /dev/zero --planner bug0+"),
-                "/dev/zero: scenario file is more than 1048576 bytes; the limit is 1048576");
+                "/dev/zero: is a character device, not a scenario file");
   ExpectOneLine(Dbugsim("replay /dev/zero --csv x.csv"),
-                "/dev/zero: not a dbugsim recording (wrong magic number)");
+                "/dev/zero: is a character device, not a recording");
   ExpectOneLine(Dbugsim("run scenarios --planner bug0+"),
                 "scenarios: is a folder, not a scenario file");
 }

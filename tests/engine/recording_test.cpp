@@ -159,7 +159,7 @@ TEST_F(RecordingTest, ProblemsAreNamedPlainly) {
   EXPECT_EQ(problemAfter([](auto& b) { b.resize(5); }),
             file + ": not a dbugsim recording (wrong magic number)");
   EXPECT_EQ(engine::ReadRecording(Path("none.rec")).problem->what(),
-            Path("none.rec").string() + ": cannot open recording");
+            Path("none.rec").string() + ": does not exist");
 }
 
 TEST_F(RecordingTest, WriteRecordingWritesWhatReadRecordingReads) {

@@ -10,8 +10,10 @@
 namespace engine {
 
 /// Reads a whole file of at most limit bytes, stopping as soon as there is more, so an endless
-/// stream such as /dev/zero or a pipe costs no more than the limit. Throws InputError naming
-/// path; `what` ("scenario file", "recording") names the kind of file in the messages.
+/// pipe costs no more than the limit. A pipe (process substitution, a named pipe) is read as its
+/// writer writes it; a device, a socket or a folder is refused, as is a pipe nothing wrote to
+/// (it would otherwise wait for ever). Throws InputError naming path and saying what it is;
+/// `what` ("scenario file", "recording") names the kind of file in the messages.
 /// inspect, if given, sees the first bytes (at least 64 KiB, or the whole file if shorter) before
 /// the rest is read and may throw to stop there: a stream that is not what it should be is then
 /// refused without reading it to the limit.

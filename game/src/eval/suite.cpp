@@ -36,12 +36,7 @@ class SuiteReader {
   SuiteReader(const std::string& file, Suite& suite) : m_file(file), m_suite(suite) {}
 
   void Read(const std::string& text) {
-    YAML::Node root;
-    try {
-      root = YAML::Load(text);
-    } catch (const YAML::ParserException& error) {
-      throw engine::InputError(m_file, error.mark.line + 1, error.mark.column + 1, error.msg);
-    }
+    const YAML::Node root = LoadYaml(text, m_file);
     MapReader top(root, m_file, "the suite", {"suite", "scenes"});
     m_suite.name = top.Text(top.Required("suite"), "suite");
     const YAML::Node scenes = top.Required("scenes");

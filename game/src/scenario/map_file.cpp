@@ -122,12 +122,7 @@ std::vector<std::uint8_t> Occupancy(std::size_t w, std::size_t h, int channels, 
 
 LoadedMap LoadMap(const std::string& path, UnknownCells unknown) {
   const std::string text = engine::ReadFileBounded(path, kMaxMapYamlBytes, "map file");
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& error) {
-    throw engine::InputError(path, error.mark.line + 1, error.mark.column + 1, error.msg);
-  }
+  const YAML::Node root = LoadYaml(text, path);
   if (!root.IsMap()) throw engine::InputError(path, 1, 1, "a map file must be a mapping");
   const MapReader map(
       root, path, "the map",

@@ -278,12 +278,7 @@ Scenario ParseScenario(const std::string& text, const std::string& path,
                      "scenario is " + std::to_string(text.size()) + " bytes; the limit is " +
                          std::to_string(kMaxFileBytes));
   }
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::ParserException& error) {
-    throw InputError(path, error.mark.line + 1, error.mark.column + 1, error.msg);
-  }
+  const YAML::Node root = LoadYaml(text, path);
   if (!root.IsMap()) throw InputError(path, 1, 1, "a scenario must be a mapping of settings");
 
   Scenario scenario;

@@ -36,6 +36,23 @@ inline Place PlaceOf(const YAML::Node& node) {
   return {mark.line + 1, mark.column + 1};
 }
 
+// Parses user YAML text, problems as InputError naming file and place. A NUL byte is refused
+// first: YAML forbids it, and yaml-cpp would report what follows it instead.
+inline YAML::Node LoadYaml(const std::string& text, const std::string& file) {
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos) {
+    const std::size_t lineStart = text.rfind('\n', nul);
+    const auto line = static_cast<int>(std::count(text.begin(), text.begin() + nul, '\n') + 1);
+    const auto column =
+        static_cast<int>(lineStart == std::string::npos ? nul + 1 : nul - lineStart);
+    throw engine::InputError(file, line, column, "a NUL byte: this is not a text file");
+  }
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::ParserException& error) {
+    throw engine::InputError(file, error.mark.line + 1, error.mark.column + 1, error.msg);
+  }
+}
+
 // Reads one YAML mapping, remembering which keys were consumed so the rest can be rejected.
 class MapReader {
  public:

@@ -308,7 +308,18 @@ TEST(Scenario, AMissingFileIsNamedInTheMessage) {
     game::LoadScenario("no/such/scenario.yaml");
     ADD_FAILURE() << "loaded a file that does not exist";
   } catch (const engine::InputError& error) {
-    EXPECT_STREQ(error.what(), "no/such/scenario.yaml: cannot open scenario file");
+    EXPECT_STREQ(error.what(), "no/such/scenario.yaml: does not exist");
+  }
+}
+
+// YAML has no NUL; yaml-cpp would name what follows one ("unknown escape character"), not it.
+TEST(Scenario, ANulByteIsNamedWhereItIs) {
+  const std::string text = std::string("name: x\ndt: 0.03\nduration: 1\nrob") + '\0' + "ot: {}\n";
+  try {
+    game::ParseScenario(text, "nul.yaml");
+    ADD_FAILURE() << "loaded a file with a NUL byte";
+  } catch (const engine::InputError& error) {
+    EXPECT_STREQ(error.what(), "nul.yaml:4:4: a NUL byte: this is not a text file");
   }
 }
 
