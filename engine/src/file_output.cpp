@@ -14,6 +14,7 @@
 #include <cstring>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -199,8 +200,8 @@ void TemporaryFile::Fail(const std::string& what, int error) {
 
 void TemporaryFile::Write(std::string_view data) { WriteAll(m_fd, data, m_target); }
 
-void TemporaryFile::Close() {
-  if (::fsync(m_fd) != 0) Fail("fsync", errno);
+void TemporaryFile::Close(bool sync) {
+  if (sync && ::fsync(m_fd) != 0) Fail("fsync", errno);
   const int fd = m_fd;
   m_fd = -1;
   if (::close(fd) != 0) Fail("close", errno);
@@ -249,11 +250,11 @@ void OutputFile::Write(std::string_view data) {
   }
 }
 
-void OutputFile::Close() {
+void OutputFile::Close(bool sync) {
   if (m_impl->closed) return;
   m_impl->closed = true;
   if (m_impl->temporary) {
-    m_impl->temporary->Close();
+    m_impl->temporary->Close(sync);
   } else if (m_impl->ownsFd) {
     const int fd = m_impl->fd;
     m_impl->fd = -1;
@@ -281,15 +282,40 @@ void OutputBatch::Add(const std::filesystem::path& path, std::string_view conten
     staged.content = content;
   } else {
     staged.file->Write(content);
-    staged.file->Close();
+    staged.file->Close(false);
+    staged.folder = ResolveOutputTarget(path).path.parent_path();
+    if (staged.folder.empty()) staged.folder = ".";
   }
   m_staged.push_back(std::move(staged));
 }
 
+namespace {
+
+// Runs f on a descriptor of folder (read-only), failing as the batch's files would.
+template <class F>
+void OnFolder(const std::filesystem::path& folder, const char* what, const F& f) {
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) Fail(folder, "open", errno);
+  const int result = f(fd);
+  const int error = errno;
+  ::close(fd);
+  if (result != 0) Fail(folder, what, error);
+}
+
+}  // namespace
+
 void OutputBatch::Commit() {
+  std::set<std::filesystem::path> folders;
+  for (const Staged& staged : m_staged) {
+    if (!staged.file->InPlace()) folders.insert(staged.folder);
+  }
+  // Every temporary on disk before any is renamed over an earlier file.
+  for (const auto& folder : folders)
+    OnFolder(folder, "syncfs", [](int fd) { return ::syncfs(fd); });
   for (Staged& staged : m_staged) {
     if (!staged.file->InPlace()) staged.file->Commit();
   }
+  for (const auto& folder : folders) OnFolder(folder, "fsync", [](int fd) { return ::fsync(fd); });
   for (Staged& staged : m_staged) {
     if (staged.file->InPlace()) {
       staged.file->Write(staged.content);

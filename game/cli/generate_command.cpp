@@ -11,6 +11,7 @@
 #include "game/generators/generator.h"
 #include "game/scenario/scenario.h"
 #include "overrides.h"
+#include "progress.h"
 #include "usage_error.h"
 
 namespace cli {
@@ -106,12 +107,16 @@ int Generate(const GenerateOptions& options) {
   }
   // Every scene made and checked before anything is written.
   std::vector<std::string> texts;
-  for (int i = 0; i < options.count; ++i) {
-    try {
-      texts.push_back(game::GenerateScene(family, parameters, seed, i, options.count,
-                                          (out / name(i)).string()));
-    } catch (const game::GeneratorError& problem) {
-      throw UsageError("--set", problem.what());
+  {
+    Progress progress("generate", static_cast<std::size_t>(options.count), "scenes");
+    for (int i = 0; i < options.count; ++i) {
+      try {
+        texts.push_back(game::GenerateScene(family, parameters, seed, i, options.count,
+                                            (out / name(i)).string()));
+      } catch (const game::GeneratorError& problem) {
+        throw UsageError("--set", problem.what());
+      }
+      progress.Update(static_cast<std::size_t>(i) + 1);
     }
   }
   engine::CreateFolder(out);

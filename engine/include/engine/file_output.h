@@ -45,7 +45,8 @@ class OutputFile {
   /// Throws OutputError.
   void Commit();
   /// Completes a temporary's writing (sync, close) without renaming it yet; Commit follows.
-  void Close();
+  /// sync false leaves the sync to the caller (an OutputBatch syncs its files at once).
+  void Close(bool sync = true);
   /// True for a stream or device, written as it comes.
   bool InPlace() const;
 
@@ -55,8 +56,10 @@ class OutputFile {
 };
 
 /// Several output files committed together: each is written to its temporary by Add, and
-/// Commit renames them all into place only once every one of them was written, so a failure
-/// leaves all the earlier files as they were. Temporaries not committed are removed.
+/// Commit renames them all into place only once every one of them was written and is on disk,
+/// so a failure leaves all the earlier files as they were. The temporaries are synced by one
+/// syncfs per folder rather than an fsync each (thousands of scenes would take minutes), their
+/// folders after the renames. Temporaries not committed are removed.
 class OutputBatch {
  public:
   OutputBatch() = default;
@@ -72,7 +75,8 @@ class OutputBatch {
  private:
   struct Staged {
     std::unique_ptr<OutputFile> file;
-    std::string content;  // for a stream or device, written at Commit
+    std::string content;           // for a stream or device, written at Commit
+    std::filesystem::path folder;  // of a temporary, synced at Commit
   };
   std::vector<Staged> m_staged;
 };
@@ -93,8 +97,9 @@ class TemporaryFile {
   const std::filesystem::path& Target() const { return m_target; }
   /// Writes all of data. Throws OutputError naming the target.
   void Write(std::string_view data);
-  /// fsync and close; the file is then complete. Throws OutputError.
-  void Close();
+  /// fsync (unless sync is false: the caller syncs) and close; the file is then complete.
+  /// Throws OutputError.
+  void Close(bool sync = true);
   /// Renames the closed temporary to its target. Throws OutputError.
   void Commit();
 
