@@ -70,12 +70,12 @@ double RayEntry(Vec2 o, Vec2 d, double range, const Rect& r) {
 
 // The occupied (or free, with `value` 0) cells merged into rectangles: runs along each row,
 // a run extended upward while the next row has the same run.
-std::vector<Rect> MergeCells(const std::vector<std::uint8_t>& cells, std::size_t width,
-                             std::size_t height, double h, std::uint8_t value) {
-  std::vector<Rect> done;
-  std::map<std::pair<std::size_t, std::size_t>, Rect> open;  // run [i0, i1) -> its rectangle
+// Calls run(j, i0, i1) for each run [i0, i1) of cells equal to value in row j, rows from the
+// bottom, runs from the left.
+template <class Run>
+void ForEachRun(const std::vector<std::uint8_t>& cells, std::size_t width, std::size_t height,
+                std::uint8_t value, const Run& run) {
   for (std::size_t j = 0; j < height; ++j) {
-    std::map<std::pair<std::size_t, std::size_t>, Rect> next;
     for (std::size_t i = 0; i < width;) {
       if ((cells[j * width + i] != 0) != (value != 0)) {
         ++i;
@@ -83,26 +83,61 @@ std::vector<Rect> MergeCells(const std::vector<std::uint8_t>& cells, std::size_t
       }
       std::size_t end = i;
       while (end < width && (cells[j * width + end] != 0) == (value != 0)) ++end;
-      const auto key = std::pair(i, end);
-      if (const auto it = open.find(key); it != open.end()) {
-        Rect grown = it->second;
-        grown.maxY = static_cast<double>(j + 1) * h;
-        next.emplace(key, grown);
-        open.erase(it);
-      } else {
-        next.emplace(key, Rect{static_cast<double>(i) * h, static_cast<double>(j) * h,
-                               static_cast<double>(end) * h, static_cast<double>(j + 1) * h});
-      }
+      run(j, i, end);
       i = end;
     }
+  }
+}
+
+std::vector<Rect> MergeCells(const std::vector<std::uint8_t>& cells, std::size_t width,
+                             std::size_t height, double h, std::uint8_t value) {
+  std::vector<Rect> done;
+  std::map<std::pair<std::size_t, std::size_t>, Rect> open;  // run [i0, i1) -> its rectangle
+  std::map<std::pair<std::size_t, std::size_t>, Rect> next;
+  std::size_t row = 0;
+  const auto endRow = [&] {
     for (const auto& entry : open) done.push_back(entry.second);
     open.swap(next);
-  }
+    next.clear();
+  };
+  ForEachRun(cells, width, height, value, [&](std::size_t j, std::size_t i, std::size_t end) {
+    for (; row < j; ++row) endRow();
+    const auto key = std::pair(i, end);
+    if (const auto it = open.find(key); it != open.end()) {
+      Rect grown = it->second;
+      grown.maxY = static_cast<double>(j + 1) * h;
+      next.emplace(key, grown);
+      open.erase(it);
+    } else {
+      next.emplace(key, Rect{static_cast<double>(i) * h, static_cast<double>(j) * h,
+                             static_cast<double>(end) * h, static_cast<double>(j + 1) * h});
+    }
+  });
+  for (; row < height; ++row) endRow();
   for (const auto& entry : open) done.push_back(entry.second);
   return done;
 }
 
 }  // namespace
+
+std::size_t MergedRectangleCount(const std::vector<std::uint8_t>& cells, std::size_t width,
+                                 std::size_t height, std::uint8_t value) {
+  // A run starts a rectangle unless the row below had the same run; runs come sorted.
+  std::size_t count = 0, row = 0, below = 0;
+  std::vector<std::pair<std::size_t, std::size_t>> previous, current;
+  ForEachRun(cells, width, height, value, [&](std::size_t j, std::size_t i, std::size_t end) {
+    if (j != row) {
+      previous = j == row + 1 ? std::move(current) : decltype(previous){};
+      current.clear();
+      row = j;
+      below = 0;
+    }
+    while (below < previous.size() && previous[below].first < i) ++below;
+    if (below == previous.size() || previous[below] != std::pair(i, end)) ++count;
+    current.emplace_back(i, end);
+  });
+  return count;
+}
 
 double RectDistance(Vec2 point, const Rect& rect, Vec2* closest) {
   const Vec2 nearest{std::clamp(point.x, rect.minX, rect.maxX),

@@ -111,6 +111,27 @@ TEST(OccupancyGrid, MergedRectanglesCoverExactlyTheOccupiedCellsOnce) {
   EXPECT_LT(grid.Rectangles().size() * 3, grid.OccupiedCount());
 }
 
+// The count made before building is the number built, on grids with empty rows between runs
+// and on a checkerboard (every cell its own rectangle), worked out by hand: 4 x 3 cells give
+// 6 occupied and 6 free rectangles.
+TEST(OccupancyGrid, TheRectangleCountIsKnownBeforeTheGridIsBuilt) {
+  for (const std::uint64_t seed : {7u, 8u, 9u}) {
+    RandomGrid g = MakeRandomGrid(seed, 60, 40);
+    for (std::size_t i = 0; i < g.width; ++i) g.cells[5 * g.width + i] = 0;  // an empty row
+    const engine::OccupancyGrid grid(g.width, g.height, kH, g.cells);
+    EXPECT_EQ(engine::MergedRectangleCount(g.cells, g.width, g.height, 1),
+              grid.Rectangles().size());
+  }
+  std::vector<std::uint8_t> board(12);
+  for (std::size_t k = 0; k < board.size(); ++k) board[k] = ((k % 4) + (k / 4)) % 2;
+  EXPECT_EQ(engine::MergedRectangleCount(board, 4, 3, 1), 6u);
+  EXPECT_EQ(engine::MergedRectangleCount(board, 4, 3, 0), 6u);
+  // Full columns merge into one rectangle each across all rows.
+  const std::vector<std::uint8_t> columns = {1, 0, 1, 1, 0, 1, 1, 0, 1};
+  EXPECT_EQ(engine::MergedRectangleCount(columns, 3, 3, 1), 2u);
+  EXPECT_EQ(engine::MergedRectangleCount(columns, 3, 3, 0), 1u);
+}
+
 TEST(OccupancyGrid, SignedDistanceIsBruteForceOverEveryCell) {
   const RandomGrid g = MakeRandomGrid(11, 60, 40);
   const engine::OccupancyGrid grid(g.width, g.height, kH, g.cells);

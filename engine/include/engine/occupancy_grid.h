@@ -23,6 +23,12 @@ double RectDistance(Vec2 point, const Rect& rect, Vec2* closest = nullptr);
 /// Least distance between a segment and a rectangle (0 if they meet).
 double SegmentRectDistance(Vec2 a, Vec2 b, const Rect& rect);
 
+/// How many rectangles the cells equal to value (0 or 1) merge into, as OccupancyGrid merges
+/// them (runs along rows, joined across rows where they line up), counted without building
+/// them: what a grid will cost can be known before it is made.
+std::size_t MergedRectangleCount(const std::vector<std::uint8_t>& cells, std::size_t width,
+                                 std::size_t height, std::uint8_t value);
+
 /// Rectangles in a bounding-volume hierarchy, for nearest queries in O(log n) on the usual
 /// maps (branch and bound: a subtree is skipped once its box is no nearer than the best).
 class RectTree {

@@ -227,6 +227,16 @@ LoadedMap LoadMap(const std::string& path, UnknownCells unknown) {
                          unknown, [&](std::size_t k) { return static_cast<double>(pixels[k]); });
     stbi_image_free(pixels);
   }
+  // What the grid will take is its rectangles' (and their trees' and fixtures'), not its cells':
+  // a checkerboard within the cell limit would exhaust memory.
+  const std::size_t rectangles = engine::MergedRectangleCount(occupied, w, h, 1) +
+                                 engine::MergedRectangleCount(occupied, w, h, 0);
+  if (rectangles > kMaxMapRectangles) {
+    map.Fail(imageNode, "image '" + imageName + "' merges into " + std::to_string(rectangles) +
+                            " rectangles of occupied and free cells, more than the limit of " +
+                            std::to_string(kMaxMapRectangles) +
+                            " (a map this patchy is noise, not walls)");
+  }
   loaded.grid =
       std::make_shared<const engine::OccupancyGrid>(w, h, resolution, std::move(occupied));
   loaded.crc32 = Crc(Crc(0, text), bytes);

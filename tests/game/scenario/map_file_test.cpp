@@ -156,6 +156,23 @@ TEST_F(MapFileTest, AnImageTheFormatForbidsOrThatIsCutOffIsRefusedSayingWhy) {
   EXPECT_NE(cut.find("image 'map.png' cannot be read"), std::string::npos) << cut;
 }
 
+// A checkerboard within the cell limit would take tens of gigabytes in rectangles: refused
+// before any is built, with the count and the limit.
+TEST_F(MapFileTest, AMapOfMoreRectanglesThanTheLimitIsRefusedBeforeItIsBuilt) {
+  const std::size_t side = 1500;  // 1500^2 cells = 2,250,000 rectangles of both kinds
+  std::string pixels(side * side, '\0');
+  for (std::size_t k = 0; k < pixels.size(); ++k) {
+    pixels[k] = ((k % side) + (k / side)) % 2 ? '\xff' : '\0';
+  }
+  Write(m_dir / "map.pgm",
+        "P5\n" + std::to_string(side) + " " + std::to_string(side) + "\n255\n" + pixels);
+  const std::string refusal = Refusal(Yaml("map.pgm"));
+  EXPECT_NE(refusal.find("image 'map.pgm' merges into 2250000 rectangles of occupied and free "
+                         "cells, more than the limit of 1000000"),
+            std::string::npos)
+      << refusal;
+}
+
 // The shipped office: its outer wall is solid, and a robot driven into it touches the map.
 TEST(MapScenario, TheShippedOfficeIsSolidSensedAndTouched) {
   const game::Scenario office =

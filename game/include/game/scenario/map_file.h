@@ -1,6 +1,7 @@
 // Occupancy-grid maps in the ROS map_server format: a YAML file naming a PGM or PNG image.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -12,6 +13,10 @@ namespace game {
 
 /// The largest map, in cells (width x height), checked before the image is decoded.
 inline constexpr double kMaxMapCells = 1e8;
+/// The most rectangles a map's occupied and free cells may merge into, checked before they are
+/// built: each costs about 0.4 kB in its tree and Box2D (a 1000 x 1000 checkerboard, 10^6 of
+/// them, peaks at 418 MB); real maps merge into thousands.
+inline constexpr std::size_t kMaxMapRectangles = 1'000'000;
 
 /// What counts as an obstacle among cells that are neither free nor occupied.
 enum class UnknownCells { Occupied, Free };
