@@ -25,6 +25,7 @@ add_library(game STATIC
   src/robot/orca_solver.cpp
   src/robot/prediction.cpp
   src/scenario/agents_reader.cpp
+  src/scenario/limits.cpp
   src/scenario/map_file.cpp
   src/scenario/motions.cpp
   src/scenario/obstacles_reader.cpp

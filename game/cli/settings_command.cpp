@@ -9,6 +9,7 @@
 #include "game/core/settings.h"
 #include "game/generators/generator.h"
 #include "game/planners/planner.h"
+#include "game/scenario/limits.h"
 
 namespace cli {
 
@@ -53,7 +54,8 @@ std::string Readers(const std::string& path) {
 CLI::App* AddSettingsCommand(CLI::App& app) {
   return app.add_subcommand("settings",
                             "Print every setting (planners', generators' and agent behaviours') "
-                            "with its type, default, allowed values and help, as Markdown");
+                            "with its type, default, allowed values and help, and the limits of a "
+                            "scenario, as Markdown");
 }
 
 int Settings() {
@@ -83,6 +85,12 @@ int Settings() {
       out << "\n";
       Table(out, "", behaviour.parameters, false);
     }
+  }
+  out << "\n## Limits of a scenario\n\nThe loader refuses, naming the file and the place, a "
+         "scenario (or its map) beyond any of these;\na real scene is far below each "
+         "([scenario-format.md](scenario-format.md)).\n\n| what | at most |\n|---|---|\n";
+  for (const game::ScenarioLimit& limit : game::ScenarioLimits()) {
+    out << "| " << Cell(limit.what) << " | " << Cell(limit.limit) << " |\n";
   }
   return out ? 0 : 2;
 }

@@ -20,9 +20,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr std::size_t kMaxMapYamlBytes = 1u << 16;
-constexpr std::size_t kMaxImageBytes = std::size_t{1} << 30;
-
 std::uint32_t Crc(std::uint32_t crc, const std::string& bytes) {
   return static_cast<std::uint32_t>(
       crc32(crc, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size())));
@@ -121,7 +118,7 @@ std::vector<std::uint8_t> Occupancy(std::size_t w, std::size_t h, int channels, 
 }  // namespace
 
 LoadedMap LoadMap(const std::string& path, UnknownCells unknown) {
-  const std::string text = engine::ReadFileBounded(path, kMaxMapYamlBytes, "map file");
+  const std::string text = engine::ReadFileBounded(path, kMaxMapFileBytes, "map file");
   const YAML::Node root = LoadYaml(text, path);
   if (!root.IsMap()) throw engine::InputError(path, 1, 1, "a map file must be a mapping");
   const MapReader map(
@@ -167,7 +164,7 @@ LoadedMap LoadMap(const std::string& path, UnknownCells unknown) {
     map.Fail(imageNode, "image '" + imageName + "' does not exist (looked for " +
                             image.lexically_normal().string() + ")");
   }
-  const std::string bytes = engine::ReadFileBounded(image, kMaxImageBytes, "map image");
+  const std::string bytes = engine::ReadFileBounded(image, kMaxMapImageBytes, "map image");
   if (!IsPng(bytes) && !IsPgm(bytes)) {
     map.Fail(imageNode, "image '" + imageName + "' is not a PNG or a binary PGM (P5) image");
   }

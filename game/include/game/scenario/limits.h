@@ -3,6 +3,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace game {
 
@@ -39,5 +41,15 @@ inline constexpr double kMaxDt = 1.0;
 /// A scripted obstacle faster than this between two ticks is most likely a jump in its script
 /// (1/(t - 5) with t = 5 between ticks): worth a warning, not an error.
 inline constexpr double kSuspiciousSpeed = 100.0;
+
+/// One limit the loader holds a scenario (and its map) to, as the docs list it.
+struct ScenarioLimit {
+  std::string what;   ///< what it bounds
+  std::string limit;  ///< the bound, with its unit
+};
+
+/// Every limit the loader enforces, each with the constant it checks (docs/settings.md, Limits,
+/// is this table; `dbugsim settings` prints it).
+std::vector<ScenarioLimit> ScenarioLimits();
 
 }  // namespace game

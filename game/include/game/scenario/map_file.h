@@ -11,6 +11,9 @@
 
 namespace game {
 
+/// The largest map file and image, in bytes.
+inline constexpr std::size_t kMaxMapFileBytes = std::size_t{1} << 16;
+inline constexpr std::size_t kMaxMapImageBytes = std::size_t{1} << 30;
 /// The largest map, in cells (width x height), checked before the image is decoded.
 inline constexpr double kMaxMapCells = 1e8;
 /// The most rectangles a map's occupied and free cells may merge into, checked before they are
