@@ -177,6 +177,7 @@ while [[ $1 == --* ]]; do
                 for pair in "${pairs[@]}"; do [[ $pair == *=* ]] && export "$pair"; done ;;
     --dependency=afterok:*) echo "${1#--dependency=}" >>"$SBATCH_LOG" ;;
   esac
+  echo "sbatch option $1" >>"$SBATCH_LOG"
   shift
 done
 script=$1; shift
@@ -197,22 +198,38 @@ TEST(Benchmark, TheSlurmScriptRunsAShardPerTaskThenTheMerge) {
   fs::create_directories(scratch / "bin");
   std::ofstream(scratch / "bin/sbatch") << kFakeSbatch;
   fs::permissions(scratch / "bin/sbatch", fs::perms::owner_all);
-  const std::string command = "PATH='" + scratch / "bin" + "':\"$PATH\" SBATCH_LOG='" +
-                              scratch / "log" + "' DBUGSIM='" DBUGSIM_BINARY "' bash '" +
-                              DBUGSIM_SOURCE_DIR "/tools/cluster/benchmark.sbatch' 3 '" + suite +
-                              "' '" + scratch / "out" + "'" + kPlan + " >'" + scratch / "said" +
-                              "' 2>&1";
+  // The binary behind a path with a comma, which --export would split.
+  fs::create_directories(scratch / "dbug,sim");
+  std::ofstream(scratch / "dbug,sim/dbugsim") << "#!/bin/sh\nexec '" DBUGSIM_BINARY "' \"$@\"\n";
+  fs::permissions(scratch / "dbug,sim/dbugsim", fs::perms::owner_all);
+  const std::string command =
+      "PATH='" + scratch / "bin" + "':\"$PATH\" SBATCH_LOG='" + scratch / "log" + "' DBUGSIM='" +
+      scratch / "dbug,sim/dbugsim" +
+      "' DBUGSIM_CPUS=3 bash '" DBUGSIM_SOURCE_DIR "/tools/cluster/benchmark.sbatch' 3 '" + suite +
+      "' '" + scratch / "out" + "'" + kPlan + " >'" + scratch / "said" + "' 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << Slurp(scratch / "log") << Slurp(scratch / "said");
   EXPECT_NE(Slurp(scratch / "said").find("submitted shards as job 41 and the merge as job 42"),
             std::string::npos);
-  EXPECT_NE(Slurp(scratch / "log").find("afterok:41"), std::string::npos);
+  const std::string log = Slurp(scratch / "log");
+  EXPECT_NE(log.find("afterok:41"), std::string::npos);
+  // A cancelled or failed task ends the merge job instead of leaving it waiting for ever; a
+  // requeued task appends to its log; the cores are the ones asked for.
+  EXPECT_NE(log.find("sbatch option --kill-on-invalid-dep=yes"), std::string::npos) << log;
+  EXPECT_NE(log.find("sbatch option --open-mode=append"), std::string::npos) << log;
+  EXPECT_NE(log.find("sbatch option --cpus-per-task=3"), std::string::npos) << log;
   for (const char* shard : {"shard-1", "shard-2", "shard-3"}) {
     EXPECT_TRUE(fs::exists(scratch / ("out/" + std::string(shard) + "/episodes.csv"))) << shard;
   }
   const auto single = Dbugsim("benchmark " + suite + kPlan + " --out " + (scratch / "single"));
   ASSERT_EQ(single.status, 0) << single.err;
-  EXPECT_EQ(WithoutTiming(Slurp(scratch / "out/merged/episodes.csv")),
-            WithoutTiming(Slurp(scratch / "single/episodes.csv")));
+  const std::string merged = Slurp(scratch / "out/merged/episodes.csv");
+  EXPECT_EQ(WithoutTiming(merged), WithoutTiming(Slurp(scratch / "single/episodes.csv")));
+  // The same command again (after a time limit, say) finishes: the shards have nothing left to
+  // run and the merge already done stays as it is.
+  ASSERT_EQ(std::system(command.c_str()), 0) << Slurp(scratch / "log") << Slurp(scratch / "said");
+  EXPECT_NE(Slurp(scratch / "log").find("merged holds the merged benchmark already"),
+            std::string::npos);
+  EXPECT_EQ(Slurp(scratch / "out/merged/episodes.csv"), merged);
 }
 
 TEST(Benchmark, DamagedOutputsAreNamedAndLeftAlone) {
