@@ -277,7 +277,7 @@ void WriteFileAtomically(const std::filesystem::path& path, std::string_view con
 OutputBatch::~OutputBatch() = default;
 
 void OutputBatch::Add(const std::filesystem::path& path, std::string_view content) {
-  Staged staged{std::make_unique<OutputFile>(path), {}};
+  Staged staged{std::make_unique<OutputFile>(path), {}, {}};
   if (staged.file->InPlace()) {
     staged.content = content;
   } else {

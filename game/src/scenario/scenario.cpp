@@ -186,8 +186,8 @@ void ReadRobots(const YAML::Node& list, const MapReader& top, Scenario& scenario
 ObstacleSpec AgentObstacleSpec(AgentSpec agent) {
   const CircleSpec circle{agent.radius};
   if (AgentReacts(agent)) {
-    Trajectory standing(engine::Pose2{agent.start.x, agent.start.y, 0.0});
-    return {circle, engine::CircleShape{agent.radius}, std::move(standing), std::move(agent)};
+    return {circle, engine::CircleShape{agent.radius},
+            Trajectory(engine::Pose2{agent.start.x, agent.start.y, 0.0}), std::move(agent)};
   }
   WaypointPath path;
   path.points.push_back(agent.start);
