@@ -5,17 +5,41 @@
 
 #include <algorithm>
 #include <cfloat>
+#include <cmath>
 #include <map>
 #include <set>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "engine/assert.h"
+#include "engine/decimal.h"
 
 namespace engine {
 
 namespace {
 
 b2Vec2 ToB2(Vec2 v) { return {static_cast<float>(v.x), static_cast<float>(v.y)}; }
+
+// What Box2D's float answers are widened by, m, so that none is lost to rounding: two poses
+// each off by up to a float's half spacing at kExactExtent in both axes, a shape's points
+// rotated by a float angle, and Box2D's own float arithmetic, with room to spare.
+constexpr double kSlack = 0.01;
+static_assert(4.0 * kExactExtent * FLT_EPSILON <= 2.0 * kSlack,
+              "Box2D's float rounding within the extent must stay below the slack");
+
+// Box2D cannot hold a body farther out: refuse it rather than answer inexactly.
+void CheckExtent(const Pose2& pose, double boundingRadius) {
+  const double reach = std::max(std::abs(pose.x), std::abs(pose.y)) + boundingRadius;
+  if (!(reach <= kExactExtent)) {
+    std::string problem = "a body posed at (";
+    problem.append(ShortestDecimal(pose.x)).append(", ").append(ShortestDecimal(pose.y));
+    problem.append(") reaches ").append(ShortestDecimal(reach)).append(" m from the origin, ");
+    problem.append("beyond the ").append(ShortestDecimal(kExactExtent));
+    problem.append(" m within which the physics world is exact");
+    throw std::out_of_range(problem);
+  }
+}
 
 // A convex part as a Box2D polygon. Box2D welds points closer than half its linear slop and
 // asserts on what is left degenerate; a part with such points gets its bounding box instead,
@@ -99,8 +123,8 @@ struct PhysicsWorld::Impl final : b2ContactListener {
   void SyncNearSensors() {
     for (const Record& sensor : records) {
       if (sensor.body == nullptr || sensor.kind != BodyKind::Sensor) continue;
-      // Overlap needs the centres within the radii's sum; a millimetre more for Box2D's floats.
-      SyncNear(sensor.pose.Position(), std::get<CircleShape>(sensor.shape).radius + 1e-3);
+      // Box2D tests the sensor's disc widened by the slack, against copies off by up to it.
+      SyncNear(sensor.pose.Position(), std::get<CircleShape>(sensor.shape).radius + 2.0 * kSlack);
     }
   }
 
@@ -120,10 +144,10 @@ struct PhysicsWorld::Impl final : b2ContactListener {
     }
   }
 
-  // Box2D finds the contacts; its float overlap test counts shapes up to 10 FLT_EPSILON
-  // (about 1.2e-6 m) apart as touching. Confirm each with the double-precision poses, so a
-  // contact is exactly "the shapes overlap" (for circles: centre distance below the sum of
-  // radii), then report what changed since the last step.
+  // Box2D finds the candidates: a sensor's disc is widened by the slack, so that its float
+  // overlap test, on float poses, misses no shapes that overlap. Confirm each with the
+  // double-precision poses, so a contact is exactly "the shapes overlap" (for circles: centre
+  // distance below the sum of radii), then report what changed since the last step.
   void ConfirmContacts() {
     std::set<Pair> confirmed;
     for (const auto& [pair, fixtures] : box2dTouching) {
@@ -176,6 +200,7 @@ BodyId PhysicsWorld::CreateBody(const BodyDef& def) {
     impl.records.emplace_back();
   }
 
+  CheckExtent(def.pose, BoundingRadius(def.shape));
   b2BodyDef bodyDef;
   // A scripted body is static to Box2D too: it is posed by SetPose, never moved by Box2D. Every
   // kinematic body would be an island of Box2D's step, each solved and timed (clock reads) every
@@ -196,7 +221,9 @@ BodyId PhysicsWorld::CreateBody(const BodyDef& def) {
   fixtureDef.filter.maskBits = def.mask;
   if (const auto* circle = std::get_if<CircleShape>(&def.shape)) {
     b2CircleShape b2circle;
-    b2circle.m_radius = static_cast<float>(circle->radius);
+    // A sensor's disc is widened: Box2D's touching pairs are candidates (ConfirmContacts).
+    b2circle.m_radius =
+        static_cast<float>(circle->radius + (def.kind == BodyKind::Sensor ? kSlack : 0.0));
     fixtureDef.shape = &b2circle;
     body->CreateFixture(&fixtureDef);
   } else if (const auto* grid = std::get_if<GridShape>(&def.shape)) {
@@ -257,6 +284,7 @@ bool PhysicsWorld::Valid(BodyId id) const {
 
 void PhysicsWorld::SetPose(BodyId id, const Pose2& pose, Vec2 velocity, double turnRate) {
   auto& record = m_impl->At(id);
+  CheckExtent(pose, record.boundingRadius);
   record.pose = pose;
   if (record.kind == BodyKind::Scripted) {
     // Static to Box2D, which must not move it; its copy of the pose is synced where it matters.
@@ -379,8 +407,8 @@ std::optional<RayHit> PhysicsWorld::CastRay(const RayQuery& query) const {
   } gather;
   gather.candidates = &collector.candidates;
   gather.mask = query.mask;
-  // Box2D in float: a little past the range, so that no candidate is lost to its rounding.
-  const double reach = std::min(query.range, 1e7) + 1e-3;
+  // Box2D in float: past the range by the slack, so that no candidate is lost to its rounding.
+  const double reach = std::min(query.range, 2.0 * kExactExtent) + kSlack;
   const Vec2 end = query.origin + reach * query.direction;
   m_impl->SyncNear(query.origin, reach);  // Box2D's copies are a cache: const to the caller
   const b2Vec2 from = ToB2(query.origin), to = ToB2(end);
@@ -391,15 +419,15 @@ std::optional<RayHit> PhysicsWorld::CastRay(const RayQuery& query) const {
     // Box2D's ray cast refuses (it asserts). Every fixture near the segment is a candidate.
     b2AABB box;
     box.lowerBound = ToB2(Vec2{std::min(query.origin.x, end.x), std::min(query.origin.y, end.y)} -
-                          Vec2{1e-3, 1e-3});
+                          Vec2{kSlack, kSlack});
     box.upperBound = ToB2(Vec2{std::max(query.origin.x, end.x), std::max(query.origin.y, end.y)} +
-                          Vec2{1e-3, 1e-3});
+                          Vec2{kSlack, kSlack});
     m_impl->world.QueryAABB(&gather, box);
   }
   // A ray that starts inside a shape meets it at once, which Box2D does not report.
   b2AABB around;
-  around.lowerBound = ToB2(query.origin - Vec2{1e-3, 1e-3});
-  around.upperBound = ToB2(query.origin + Vec2{1e-3, 1e-3});
+  around.lowerBound = ToB2(query.origin - Vec2{kSlack, kSlack});
+  around.upperBound = ToB2(query.origin + Vec2{kSlack, kSlack});
   m_impl->world.QueryAABB(&gather, around);
   std::sort(collector.candidates.begin(), collector.candidates.end());
   collector.candidates.erase(std::unique(collector.candidates.begin(), collector.candidates.end()),

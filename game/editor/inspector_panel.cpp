@@ -102,8 +102,8 @@ void Editor::DrawAgentFields(game::Scenario& scenario, bool& changed) {
   RememberWidget("behaviour");
   number("radius", agent.radius, game::kMinSize, game::kMaxMagnitude);
   number("preferred speed", agent.preferredSpeed, game::kMinSize, game::kMaxPathSpeed);
-  number("start x", agent.start.x, -1e6, 1e6);
-  number("start y", agent.start.y, -1e6, 1e6);
+  number("start x", agent.start.x, -game::kMaxMagnitude, game::kMaxMagnitude);
+  number("start y", agent.start.y, -game::kMaxMagnitude, game::kMaxMagnitude);
   for (const auto& [label, flag] :
        {std::pair{"sees robot", &agent.seesRobot}, {"loop", &agent.loop}}) {
     ImGui::Checkbox(label, flag);
@@ -112,8 +112,8 @@ void Editor::DrawAgentFields(game::Scenario& scenario, bool& changed) {
   for (std::size_t i = 0; i < agent.goals.size(); ++i) {
     const std::string x = "goal " + std::to_string(i + 1) + " x";
     const std::string y = "goal " + std::to_string(i + 1) + " y";
-    number(x.c_str(), agent.goals[i].x, -1e6, 1e6);
-    number(y.c_str(), agent.goals[i].y, -1e6, 1e6);
+    number(x.c_str(), agent.goals[i].x, -game::kMaxMagnitude, game::kMaxMagnitude);
+    number(y.c_str(), agent.goals[i].y, -game::kMaxMagnitude, game::kMaxMagnitude);
   }
   // A new goal a metre on along x from the last.
   if (ImGui::Button("add goal")) agent.goals.push_back(agent.goals.back() + engine::Vec2{1.0, 0.0});
@@ -153,10 +153,10 @@ void Editor::DrawRobotsPanel(game::Scenario& scenario, bool& changed) {
     const std::string name = "robot " + std::to_string(k + 2);
     ImGui::Separator();
     ImGui::TextUnformatted(name.c_str());
-    number(name + " start x", other.robot.start.x, -1e6, 1e6);
-    number(name + " start y", other.robot.start.y, -1e6, 1e6);
-    number(name + " goal x", other.goal.position.x, -1e6, 1e6);
-    number(name + " goal y", other.goal.position.y, -1e6, 1e6);
+    number(name + " start x", other.robot.start.x, -game::kMaxMagnitude, game::kMaxMagnitude);
+    number(name + " start y", other.robot.start.y, -game::kMaxMagnitude, game::kMaxMagnitude);
+    number(name + " goal x", other.goal.position.x, -game::kMaxMagnitude, game::kMaxMagnitude);
+    number(name + " goal y", other.goal.position.y, -game::kMaxMagnitude, game::kMaxMagnitude);
     const std::string label = name + " planner";
     const std::string shown = other.planner.value_or("(the run's)");
     if (ImGui::BeginCombo(label.c_str(), shown.c_str())) {
@@ -307,8 +307,8 @@ void Editor::DrawInspector() {
       if (!obstacle.motion.Moves()) {
         engine::Pose2 pose = obstacle.motion.Fixed();
         const engine::Pose2 was = pose;
-        number("x", pose.x, -1e6, 1e6);
-        number("y", pose.y, -1e6, 1e6);
+        number("x", pose.x, -game::kMaxMagnitude, game::kMaxMagnitude);
+        number("y", pose.y, -game::kMaxMagnitude, game::kMaxMagnitude);
         number("theta", pose.theta, -1e6, 1e6);
         // Turning by hand, 5 degrees a click.
         for (const auto& [label, turn] : {std::pair{"turn left", 5.0}, {"turn right", -5.0}}) {
@@ -411,14 +411,14 @@ void Editor::DrawInspector() {
   }
   if (ImGui::CollapsingHeader("Robot and goal", ImGuiTreeNodeFlags_DefaultOpen)) {
     auto& r = scenario.robot;
-    number("start x", r.start.x, -1e6, 1e6);
-    number("start y", r.start.y, -1e6, 1e6);
+    number("start x", r.start.x, -game::kMaxMagnitude, game::kMaxMagnitude);
+    number("start y", r.start.y, -game::kMaxMagnitude, game::kMaxMagnitude);
     number("start theta", r.start.theta, -std::numbers::pi, std::numbers::pi);
     number("axle length", r.drive.axleLength, game::kMinSize, game::kMaxMagnitude);
     number("wheel radius", r.drive.wheelRadius, game::kMinSize, game::kMaxMagnitude);
     number("robot radius", r.radius, game::kMinSize, game::kMaxMagnitude);
-    number("goal x", scenario.goal.position.x, -1e6, 1e6);
-    number("goal y", scenario.goal.position.y, -1e6, 1e6);
+    number("goal x", scenario.goal.position.x, -game::kMaxMagnitude, game::kMaxMagnitude);
+    number("goal y", scenario.goal.position.y, -game::kMaxMagnitude, game::kMaxMagnitude);
     number("tolerance", scenario.goal.tolerance, game::kMinSize, game::kMaxMagnitude);
     DrawRobotsPanel(scenario, changed);
   }

@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "game/planners/planner.h"
-#include "game/scenario/limits.h"
 #include "game/scenario/scenario.h"
 #include "game/world/simulation.h"
 #include "report.h"
@@ -64,11 +63,11 @@ class Env {
     } else if (!action.is_none()) {
       throw py::value_error("this Env's robot is driven by " + *m_planner + ": give None");
     }
-    m_simulation->Tick();
-    // Beyond the world nothing is simulated (the loader holds scenes to it): the episode ends.
-    const engine::Pose2 pose = m_simulation->Robot(m_simulation->Robots().front()).pose;
-    m_leftWorld =
-        !(std::abs(pose.x) <= game::kMaxMagnitude && std::abs(pose.y) <= game::kMaxMagnitude);
+    try {
+      m_simulation->Tick();
+    } catch (const game::LeftWorldError&) {
+      m_leftWorld = true;  // beyond the world nothing is simulated: the episode ends
+    }
     m_ended = m_leftWorld || m_simulation->Done();
     return py::make_tuple(Observation(), Info(), m_ended);
   }
@@ -174,7 +173,7 @@ class Env {
   std::optional<game::Simulation> m_simulation;
   CommandedBrain* m_commanded = nullptr;
   bool m_ended = false;      // done was returned: step() again is an error
-  bool m_leftWorld = false;  // the robot went beyond kMaxMagnitude
+  bool m_leftWorld = false;  // the robot went beyond engine::kExactExtent
 };
 
 }  // namespace

@@ -143,12 +143,12 @@ TEST(HostileInput, NumbersBeyondTheWorldAreRefusedWithTheirPlace) {
       {Scene("{x: 4, y: 0}", 15, "[]"), ""},  // sanity: this one loads
       {"name: a\nduration: 15\nrobot: {start: {x: 1e39, y: 0}}\ngoal: {x: 4, y: 0}\n"
        "obstacles: []\n",
-       "huge.yaml:3:20: 'x' must be between -1e+06 and 1e+06, got 1e39"},
+       "huge.yaml:3:20: 'x' must be between -10000 and 10000, got 1e39"},
       {Scene("{x: 4, y: 0}", 15, "[{shape: circle, radius: 0.1, motion: {x: \"1e39\", y: \"0\"}}]"),
-       "huge.yaml:5:54: 'x' = 1e39 is 1e+39 at t = 0 s, beyond the 1e+06 m this dbugsim "
+       "huge.yaml:5:54: 'x' = 1e39 is 1e+39 at t = 0 s, beyond the 10000 m this dbugsim "
        "simulates"},
       {Scene("{x: 4, y: 0}", 15, "[{shape: circle, radius: 1e300, motion: {x: \"1\", y: \"0\"}}]"),
-       "huge.yaml:5:37: 'radius' must be at most 1e+06, got 1e300"},
+       "huge.yaml:5:37: 'radius' must be at most 10000, got 1e300"},
       {Scene("{x: 4, y: 0}", 15, "[]") + "dt: 5\n",
        "huge.yaml:6:5: 'dt' must be between 1e-06 and 1 s, got 5"},
       {Scene("{x: 4, y: 0}", 15, "[]") + "planner: {bug0: {g1: 1e300}}\n",

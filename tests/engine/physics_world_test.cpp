@@ -260,24 +260,56 @@ TEST(PhysicsWorld, RaysStopAtTheFirstShapeAtItsExactRange) {
   EXPECT_EQ(world.CastRay(ray)->distance, 0.0);
 }
 
-// Far out, a float's spacing (6 cm at 9e5 m) is more than a short ray: its ends round to one
-// point, which Box2D's ray cast asserts on. The ray is still answered, exactly.
+// Far out, a float's spacing (2 mm below 32768 m) is more than a short ray: its ends round to
+// one point, which Box2D's ray cast asserts on. The ray is still answered, exactly.
 TEST(PhysicsWorld, ARayShorterThanAFloatsSpacingIsAnsweredExactly) {
   engine::PhysicsWorld world;
-  const engine::BodyId wall = AddBox(world, {900000.0 + 0.006 + 0.5, 0.5, 0.0}, 1.0, 1.0);
+  const engine::BodyId wall = AddBox(world, {30000.0 + 0.0006 + 0.5, 0.5, 0.0}, 1.0, 1.0);
   engine::RayQuery ray;
-  ray.origin = {900000.0, 0.5};
+  ray.origin = {30000.0, 0.5};
   ray.direction = {1.0, 0.0};
-  ray.range = 0.01;
+  ray.range = 0.001;
   const auto hit = world.CastRay(ray);
   ASSERT_TRUE(hit);
   EXPECT_EQ(hit->body, wall);
-  EXPECT_NEAR(hit->distance, 0.006, 1e-9);
-  ray.range = 0.005;  // short of the face
+  EXPECT_NEAR(hit->distance, 0.0006, 1e-9);
+  ray.range = 0.0005;  // short of the face
   EXPECT_FALSE(world.CastRay(ray));
-  ray.origin = {50000.0, 3.0};  // nothing there
-  ray.range = 0.001;
+  ray.origin = {30000.0, 3.0};  // nothing there
   EXPECT_FALSE(world.CastRay(ray));
+}
+
+// At the edge of the extent a float is 2^-9 m apart: a disc whose centre Box2D's float copy puts
+// 0.49 mm farther out (32758.1499 rounds to 32758.150390625) still touches a robot it overlaps
+// by 0.1 mm, as the robot's widened disc makes it a candidate; one 0.1 mm clear does not. Both
+// are decided in double precision.
+TEST(PhysicsWorld, ContactsAreExactAtTheEdgeOfTheExtent) {
+  const double x = engine::kExactExtent - 10.0;
+  for (const double gap : {-1e-4, 1e-4}) {
+    engine::PhysicsWorld world;
+    AddObstacle(world, {x + 2.0 * kRadius + gap, 0.3});
+    const engine::BodyId robot = AddRobot(world, {x, 0.3});
+    world.Step(0.03);
+    EXPECT_EQ(world.Touching(robot).size(), gap < 0 ? 1u : 0u) << "gap " << gap;
+  }
+}
+
+TEST(PhysicsWorld, ABodyBeyondTheExtentIsRefused) {
+  engine::PhysicsWorld world;
+  const engine::BodyId box = AddBox(world, {engine::kExactExtent - 1.0, 0.0, 0.0}, 1.0, 1.0);
+  try {
+    world.SetPose(box, {0.0, engine::kExactExtent, 0.0});
+    FAIL() << "posed beyond the extent";
+  } catch (const std::out_of_range& error) {
+    EXPECT_NE(std::string(error.what()).find("beyond the 32768 m within which"), std::string::npos)
+        << error.what();
+  }
+  EXPECT_EQ(world.GetPose(box).x, engine::kExactExtent - 1.0);  // left where it was
+  auto def = engine::DefaultBodyDef();
+  def.pose = {-1e6, 0.0, 0.0};
+  EXPECT_THROW(world.CreateBody(def), std::out_of_range);
+  def.pose = {NAN, 0.0, 0.0};
+  EXPECT_THROW(world.CreateBody(def), std::out_of_range);
 }
 
 TEST(PhysicsWorld, NearestPolygonIsMeasuredToItsOutlineWithTheBearingOfItsClosestPoint) {

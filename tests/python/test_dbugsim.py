@@ -209,7 +209,7 @@ def test_env_actions_are_two_finite_numbers_and_an_ended_episode_steps_no_more()
         env.step((float("inf"), 0.0))
     obs, info, done = env.step(np.array([0.5, 0.0]))  # any sequence of two numbers
     assert not done and obs["pose"][0] == pytest.approx(0.015)
-    # Far beyond the world (the loader's 1e6 m) in one tick: the episode ends, saying so.
+    # Far beyond the world (32768 m) in one tick: the episode ends, saying so.
     obs, info, done = env.step((1.7e308, 0.0))
     assert done and info["outcome"] == "left_world"
     assert obs["nearest"] == (float("inf"), 0.0) and obs["obstacles"].shape == (0, 3)
@@ -222,8 +222,8 @@ def test_env_actions_are_two_finite_numbers_and_an_ended_episode_steps_no_more()
 def test_a_lidar_robot_sent_out_of_the_world_ends_its_episode(tmp_path):
     scene = tmp_path / "lidar.yaml"
     scene.write_text("name: far\ndt: 0.03\nduration: 5\n"
-                     "robot: {start: {x: 900000, y: 0.5}, lidar: {beams: 4, range: 0.01}}\n"
-                     "goal: {x: 900001, y: 0.5}\nobstacles: []\n")
+                     "robot: {start: {x: 9000, y: 0.5}, lidar: {beams: 4, range: 0.001}}\n"
+                     "goal: {x: 9001, y: 0.5}\nobstacles: []\n")
     env = dbugsim.Env(dbugsim.load_scenario(str(scene)))
     obs, _ = env.reset(seed=1)
     assert len(obs["lidar"]) == 4

@@ -24,6 +24,13 @@ enum class BodyKind {
   Sensor,    ///< Box2D dynamic body with a sensor fixture, posed by its owner (a robot)
 };
 
+/// How far from the origin, m in either axis, a body may reach (its pose plus its bounding
+/// radius). Box2D holds float copies of the poses, which below 2^15 m are at most 2^-9 m (2 mm)
+/// off in each axis; every Box2D answer is only a candidate, taken with a slack that covers
+/// that, and decided in double precision, so within this extent contacts, rays and queries are
+/// exact. Posing a body beyond it throws std::out_of_range.
+inline constexpr double kExactExtent = 32768.0;
+
 /// True if the physics world can hold v (Box2D keeps floats and asserts on non-finite ones).
 inline bool Representable(Vec2 v) {
   constexpr double kLimit = 1e30;

@@ -2,9 +2,14 @@
 #include "game/scenario/limits.h"
 
 #include "engine/decimal.h"
+#include "engine/physics_world.h"
 #include "game/scenario/map_file.h"
 
 namespace game {
+
+// The largest shape the loader allows (a segment of sizes' half-length and half-thickness from
+// a position) must reach no farther than where the physics world is exact.
+static_assert(kMaxMagnitude + 1.5 * kMaxMagnitude <= engine::kExactExtent);
 
 namespace {
 
@@ -23,6 +28,9 @@ std::vector<ScenarioLimit> ScenarioLimits() {
       {"a scenario file", Bytes(kMaxFileBytes)},
       {"positions (starts, goals, waypoints, every obstacle at every tick), either axis",
        Number(kMaxMagnitude) + " m from the origin"},
+      {"where a robot may go in a run, either axis (beyond it the run stops with an error: "
+       "the physics world is exact within it)",
+       Number(engine::kExactExtent) + " m from the origin"},
       {"sizes (radii, widths, heights, thicknesses)",
        Number(kMinSize) + " m to " + Number(kMaxMagnitude) + " m"},
       {"the tick `dt`", Number(kMinDt) + " s to " + Number(kMaxDt) + " s"},
@@ -42,6 +50,7 @@ std::vector<ScenarioLimit> ScenarioLimits() {
       {"lidar `noise_std`", "the lidar's range"},
       {"a map file, its image", Bytes(kMaxMapFileBytes) + ", " + Bytes(kMaxMapImageBytes)},
       {"a map's cells (width x height of its image)", Number(kMaxMapCells)},
+      {"a map's sides (cells x resolution)", Number(kMaxMagnitude) + " m"},
       {"the rectangles a map's occupied and free cells merge into",
        std::to_string(kMaxMapRectangles)},
   };

@@ -169,10 +169,19 @@ LoadedMap LoadMap(const std::string& path, UnknownCells unknown) {
     map.Fail(imageNode, "image '" + imageName + "' is not a PNG or a binary PGM (P5) image");
   }
   const auto tooLarge = [&](std::uint64_t width, std::uint64_t height) {
-    if (static_cast<double>(width) * static_cast<double>(height) <= kMaxMapCells) return;
-    map.Fail(imageNode, "image '" + imageName + "' is " + std::to_string(width) + " x " +
-                            std::to_string(height) + " cells, more than the limit of " +
-                            Show(kMaxMapCells) + " cells");
+    if (static_cast<double>(width) * static_cast<double>(height) > kMaxMapCells) {
+      map.Fail(imageNode, "image '" + imageName + "' is " + std::to_string(width) + " x " +
+                              std::to_string(height) + " cells, more than the limit of " +
+                              Show(kMaxMapCells) + " cells");
+    }
+    // A map is a shape: its sides are sizes, so that it stays where the physics world is exact.
+    const double side = static_cast<double>(std::max(width, height)) * resolution;
+    if (side > kMaxMagnitude) {
+      map.Fail(imageNode, "image '" + imageName + "' is " + std::to_string(width) + " x " +
+                              std::to_string(height) + " cells of " + Show(resolution) +
+                              " m, a side of " + Show(side) + " m, more than the limit of " +
+                              Show(kMaxMagnitude) + " m");
+    }
   };
   std::size_t w = 0, h = 0;
   std::vector<std::uint8_t> occupied;

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "engine/decimal.h"
 #include "game/planners/planner.h"
 
 namespace game {
@@ -255,7 +256,7 @@ void Simulation::Decide(const engine::TickInfo&) {
 }
 
 void Simulation::Drive(const engine::TickInfo& tick) {
-  m_registry.Each<RobotState, MetricsAccumulator>([&](engine::Entity, RobotState& robot,
+  m_registry.Each<RobotState, MetricsAccumulator>([&](engine::Entity entity, RobotState& robot,
                                                       MetricsAccumulator& metrics) {
     if (robot.finished) return;
     robot.applied =
@@ -263,6 +264,19 @@ void Simulation::Drive(const engine::TickInfo& tick) {
     robot.wheels = WheelsFromTwist(robot.applied, robot.spec.drive);
     robot.previous = robot.pose;
     robot.pose = IntegrateEuler(robot.pose, robot.applied, tick.dt);
+    const double reach =
+        std::max(std::abs(robot.pose.x), std::abs(robot.pose.y)) + robot.spec.radius;
+    if (!(reach <= engine::kExactExtent)) {
+      const auto index = std::find(m_robots.begin(), m_robots.end(), entity) - m_robots.begin();
+      std::string problem = "robot ";
+      problem.append(std::to_string(index + 1)).append(" left the world at t = ");
+      problem.append(engine::ShortestDecimal(tick.nextTime)).append(" s, at (");
+      problem.append(engine::ShortestDecimal(robot.pose.x)).append(", ");
+      problem.append(engine::ShortestDecimal(robot.pose.y)).append("): beyond ");
+      problem.append(engine::ShortestDecimal(engine::kExactExtent));
+      problem.append(" m from the origin contacts are no longer exact");
+      throw LeftWorldError(problem);
+    }
     metrics.CountTick(robot.decision.optimised);
   });
 }

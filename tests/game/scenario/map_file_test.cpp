@@ -173,6 +173,19 @@ TEST_F(MapFileTest, AMapOfMoreRectanglesThanTheLimitIsRefusedBeforeItIsBuilt) {
       << refusal;
 }
 
+// A map is a shape: a side longer than a size may be would reach where the physics world is
+// not exact. 20001 cells of 0.5 m is 10000.5 m; 20000 of them is the limit.
+TEST_F(MapFileTest, AMapWhoseSideIsLongerThanASizeMayBeIsRefused) {
+  Write(m_dir / "map.pgm", "P5\n20001 1\n255\n" + std::string(20001, '\xff'));
+  const std::string refusal = Refusal(Yaml("map.pgm"));
+  EXPECT_NE(refusal.find("image 'map.pgm' is 20001 x 1 cells of 0.5 m, a side of 10000.5 m, more "
+                         "than the limit of 10000 m"),
+            std::string::npos)
+      << refusal;
+  Write(m_dir / "map.pgm", "P5\n20000 1\n255\n" + std::string(20000, '\xff'));
+  EXPECT_EQ(Refusal(Yaml("map.pgm")), "");
+}
+
 // The shipped office: its outer wall is solid, and a robot driven into it touches the map.
 TEST(MapScenario, TheShippedOfficeIsSolidSensedAndTouched) {
   const game::Scenario office =

@@ -225,6 +225,26 @@ TEST(Simulation, TwoRunsOfTheSameScenarioGiveIdenticalPosesEveryTick) {
   }
 }
 
+// 1000 m/s for 0.03 s is 30 m a tick: from 9990 m the robot's disc is beyond the 32768 m where
+// the physics world is exact after tick 760 (9990 + 760 x 30 = 32790 m), and the run stops there,
+// saying where.
+TEST(Simulation, ARobotDrivenOutOfTheWorldStopsTheRunSayingWhere) {
+  const game::Scenario scenario = game::ParseScenario(
+      "name: away\ndt: 0.03\nduration: 30\n"
+      "robot: {start: {x: 9990, y: 0, theta: 0}}\ngoal: {x: -10, y: 0}\nobstacles: []\n",
+      "away.yaml");
+  game::Simulation simulation(scenario, DriveStraight(scenario, 1000.0));
+  try {
+    while (!simulation.Done()) simulation.Tick();
+    FAIL() << "the robot was simulated beyond the world";
+  } catch (const game::LeftWorldError& error) {
+    EXPECT_EQ(simulation.TickCount(), 759u);
+    EXPECT_EQ(std::string(error.what()),
+              "robot 1 left the world at t = 22.8 s, at (32790, 0): beyond 32768 m from the "
+              "origin contacts are no longer exact");
+  }
+}
+
 TEST(Simulation, MetricsAddUpFromTheStates) {
   const game::Scenario scenario = game::LoadScenario(kPaper);
   const game::RunResult result = game::RunScenario(scenario, "bug0+", 1);

@@ -8,10 +8,11 @@
 
 namespace game {
 
-/// Box2D keeps float coordinates and asserts on ones it cannot hold; nothing in a robot's world
-/// is this large, and everything below it (times the speeds it allows) fits a float. Positions
-/// are within it in either axis, m.
-inline constexpr double kMaxMagnitude = 1e6;
+/// Positions are within this in either axis, m, and sizes at most this: a shape then reaches
+/// at most 2.5e4 m from the origin (a segment's half-length and half-thickness), inside
+/// engine::kExactExtent (32768 m), where the physics world's float copies stay within its slack
+/// and every contact and ray is exact; the room left is for robots and agents to move in.
+inline constexpr double kMaxMagnitude = 1e4;
 /// Sizes (radii, widths, thicknesses) are in [kMinSize, kMaxMagnitude], m: below a micrometre
 /// they would round to nothing there.
 inline constexpr double kMinSize = 1e-6;

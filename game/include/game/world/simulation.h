@@ -5,6 +5,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "engine/entity.h"
@@ -71,6 +72,13 @@ struct ObstacleState {
   engine::Vec2 planned;
 };
 
+/// A robot was driven beyond engine::kExactExtent, where the physics world's answers stop being
+/// exact: Tick throws this (naming the robot, the time and the pose) instead of simulating it.
+class LeftWorldError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Runs a scenario tick by tick. Systems, in order (method §1, §2): sensing -> brains -> agents ->
 /// kinematics -> trajectories -> physics -> contacts -> swept -> metrics.
 /// A tick takes the world from the state at t to the state at t + dt: robots and agents sense
@@ -82,7 +90,8 @@ class Simulation {
   /// Builds the world at t = 0 with the scenario's obstacles and the given robots.
   Simulation(const Scenario& scenario, std::vector<RobotSetup> robots);
 
-  /// Advances one tick. Does nothing once Done().
+  /// Advances one tick. Does nothing once Done(). Throws LeftWorldError if a robot leaves the
+  /// world; the simulation is then not to be ticked again.
   void Tick();
 
   /// True when every robot has reached its goal or the scenario's time limit is reached.
