@@ -246,8 +246,9 @@ TEST(Benchmark, DamagedOutputsAreNamedAndLeftAlone) {
   const auto resumed = Dbugsim("benchmark " + paper +
                                " --planners bug0+ --seeds 3 --resume --out " + (scratch / "out"));
   EXPECT_EQ(resumed.status, 2);
-  EXPECT_NE(resumed.err.find(scratch / "out/episodes.csv" + ": episode 1 is " + paper +
-                             " / bug0- / seed 2 but the plan has " + paper + " / bug0+ / seed 2"),
+  EXPECT_NE(resumed.err.find(scratch / "out/episodes.csv" +
+                             ": episode 1 is paper.yaml / bug0- / seed 2 but the plan has "
+                             "paper.yaml / bug0+ / seed 2"),
             std::string::npos)
       << resumed.err;
   EXPECT_EQ(Slurp(scratch / "out/episodes.csv"), damaged);

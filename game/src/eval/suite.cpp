@@ -53,15 +53,18 @@ class SuiteReader {
   }
 
  private:
-  // A file or a folder, relative to the suite file's folder.
+  // A file or a folder, relative to the suite file's folder. A scene's id is its path as the
+  // suite names it, so that it does not depend on how the suite's own path was spelled (a
+  // relative path here, an absolute one in a cluster's job).
   void AddPath(const MapReader& top, const YAML::Node& item) {
-    const std::string named = item.Scalar();
-    fs::path path(named);
+    const fs::path named(item.Scalar());
+    fs::path path = named;
     if (path.is_relative()) path = fs::path(m_file).parent_path() / path;
     std::error_code error;
     if (fs::is_directory(path, error)) {
       for (const std::string& file : SceneFilesIn(path.string())) {
-        Add(item, fs::path(file).lexically_normal().string(), file, ReadScene(file), file);
+        const fs::path id = (named / fs::path(file).filename()).lexically_normal();
+        Add(item, id.string(), file, ReadScene(file), file);
       }
       return;
     }
@@ -69,7 +72,7 @@ class SuiteReader {
     const std::string file = path.string();
     const std::string text = ReadScene(file);
     if (IsSuiteText(text)) top.Fail(item, file + " is a suite; suites do not hold suites");
-    Add(item, path.lexically_normal().string(), file, text, file);
+    Add(item, named.lexically_normal().string(), file, text, file);
   }
 
   void AddGenerated(const YAML::Node& item) {
@@ -169,7 +172,7 @@ Suite LoadSuite(const std::string& path) {
       suite.name = fs::path(path).lexically_normal().parent_path().filename().string();
     }
     for (const std::string& file : SceneFilesIn(path)) {
-      suite.scenes.push_back({file, file, ReadScene(file), file});
+      suite.scenes.push_back({fs::path(file).filename().string(), file, ReadScene(file), file});
     }
     return suite;
   }
@@ -179,7 +182,7 @@ Suite LoadSuite(const std::string& path) {
     return suite;
   }
   suite.name = fs::path(path).stem().string();
-  suite.scenes.push_back({path, path, text, path});
+  suite.scenes.push_back({fs::path(path).filename().string(), path, text, path});
   return suite;
 }
 

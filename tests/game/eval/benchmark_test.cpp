@@ -307,6 +307,27 @@ class SuiteTest : public ::testing::Test {
   fs::path m_dir;
 };
 
+// A cluster's job names the suite by its absolute path, a user by a relative one: the episodes
+// name the scenes alike, so their shards merge with a single run's.
+TEST_F(SuiteTest, ScenesAreNamedAlikeHoweverTheSuitesPathIsSpelled) {
+  const std::string file =
+      Write("suite: mine\nscenes:\n  - ./scenes/../scenes/a.yaml\n  - scenes/b.yaml\n");
+  const fs::path relative = fs::relative(file, fs::current_path());
+  const fs::path roundabout = fs::path(file).parent_path() / "scenes" / ".." / "suite.yaml";
+  std::vector<std::vector<std::string>> ids;
+  for (const fs::path& spelling : {fs::path(file), relative, roundabout}) {
+    ids.emplace_back();
+    for (const auto& scene : game::LoadSuite(spelling.string()).scenes) {
+      ids.back().push_back(scene.id);
+    }
+  }
+  EXPECT_EQ(ids[0], (std::vector<std::string>{"scenes/a.yaml", "scenes/b.yaml"}));
+  EXPECT_EQ(ids[1], ids[0]);
+  EXPECT_EQ(ids[2], ids[0]);
+  EXPECT_EQ(game::LoadSuite((m_dir / "scenes").string()).scenes[0].id, "a.yaml");
+  EXPECT_EQ(game::LoadSuite((m_dir / "scenes/b.yaml").string()).scenes[0].id, "b.yaml");
+}
+
 TEST_F(SuiteTest, ASuiteListsFilesFoldersAndGeneratedScenes) {
   const game::Suite suite = game::LoadSuite(
       Write("suite: mine\nscenes:\n  - " DBUGSIM_SOURCE_DIR "/scenarios/paper.yaml\n  - scenes\n"
@@ -315,9 +336,10 @@ TEST_F(SuiteTest, ASuiteListsFilesFoldersAndGeneratedScenes) {
   EXPECT_EQ(suite.name, "mine");
   ASSERT_EQ(suite.scenes.size(), 5u);
   EXPECT_EQ(suite.scenes[0].id, DBUGSIM_SOURCE_DIR "/scenarios/paper.yaml");
-  // A folder's files in name order.
-  EXPECT_EQ(suite.scenes[1].id, (m_dir / "scenes/a.yaml").string());
-  EXPECT_EQ(suite.scenes[2].id, (m_dir / "scenes/b.yaml").string());
+  // A folder's files in name order, named as the suite names them.
+  EXPECT_EQ(suite.scenes[1].id, "scenes/a.yaml");
+  EXPECT_EQ(suite.scenes[1].file, (m_dir / "scenes/a.yaml").string());
+  EXPECT_EQ(suite.scenes[2].id, "scenes/b.yaml");
   EXPECT_EQ(suite.scenes[3].id, "circle_crossing-s7-0001");
   EXPECT_EQ(suite.scenes[4].id, "circle_crossing-s7-0002");
   EXPECT_TRUE(suite.scenes[3].file.empty());
@@ -344,7 +366,7 @@ TEST_F(SuiteTest, ABadSuiteIsNamedWhereItIsWrong) {
                 "human_speed, humans, robot_distance, robot_omega_max, robot_radius, "
                 "robot_speed, robot_visible, time_limit)");
   EXPECT_EQ(ErrorOf("suite: x\nscenes:\n  - scenes/a.yaml\n  - scenes\n"),
-            file + ":4:5: scene " + (m_dir / "scenes/a.yaml").string() + " is in the suite twice");
+            file + ":4:5: scene scenes/a.yaml is in the suite twice");
   EXPECT_EQ(ErrorOf("suite: x\nscenes: []\n"),
             file + ":2:9: 'scenes' must be a list of scene files, folders and generators");
   EXPECT_EQ(ErrorOf("suite: x\nscenes:\n  - suite.yaml\n"),

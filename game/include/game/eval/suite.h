@@ -8,7 +8,10 @@ namespace game {
 
 /// One scene of a suite.
 struct SuiteScene {
-  std::string id;    ///< how episodes name it: its file as the suite names it, or FAMILY-sSEED-NNNN
+  /// How episodes name it, whatever the suite's own path: its file as a suite file names it
+  /// (a folder's files under the folder's name), its file name in a folder suite or alone, or
+  /// FAMILY-sSEED-NNNN for a generated one.
+  std::string id;
   std::string file;  ///< the file it is read from; empty for a generated scene
   std::string text;  ///< its YAML
   /// The path it is parsed as: its file, or for a generated scene id.yaml beside the suite file
