@@ -9,6 +9,7 @@ packages=(
   zlib1g-dev libsdl2-dev libsdl2-ttf-dev libimgui-dev libstb-dev libgif-dev libsleef-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev clang libclang-rt-14-dev parallel
   python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas python3-matplotlib
+  slurm-wlm munge
 )
 
 # Node.js and npm run the MCAP conformance test (tools/mcap); any installed Node.js 18 or later

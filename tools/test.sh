@@ -2,9 +2,11 @@
 # The whole test suite, as CI runs it: set up, then
 #   1. build (Release) and run every test with CTest (the Python module's and the MCAP
 #      conformance test among them);
-#   2. build with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/) and run every
+#   2. run tools/cluster/benchmark.sbatch on a real one-node Slurm started for it
+#      (tools/cluster/slurm_test.sh: its shards, a cancelled task, reruns), once;
+#   3. build with AddressSanitizer + UndefinedBehaviorSanitizer (build-asan/) and run every
 #      test again; any sanitizer report fails its test;
-#   3. run the libFuzzer targets for FUZZ_SECONDS each (default 60) on a fixed seed.
+#   4. run the libFuzzer targets for FUZZ_SECONDS each (default 60) on a fixed seed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 # Nothing here needs a display; anything that opens SDL video gets the dummy driver.
@@ -22,6 +24,9 @@ count() { grep -Eo 'tests failed out of [0-9]+' "$logs/$1.log" | grep -Eo '[0-9]
 
 bash tools/build.sh
 suite build
+
+echo "== Slurm: the cluster script on a real one-node cluster" >&2
+bash tools/cluster/slurm_test.sh build/dbugsim
 
 echo "== sanitizers: address, undefined" >&2
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DDBUGSIM_SANITIZE=address,undefined \
