@@ -209,15 +209,16 @@ void CheckRequest(const BenchmarkRequest& request) {
   }
 }
 
-// The plan of a checked request on its suite.
-BenchmarkPlan PlanOf(const BenchmarkRequest& request, const Suite& suite) {
+// The plan of a checked request (its planners checked too) on its suite.
+BenchmarkPlan PlanOf(const BenchmarkRequest& request, std::vector<std::string> planners,
+                     const Suite& suite) {
   BenchmarkPlan plan;
   plan.version = DBUGSIM_VERSION;
   plan.suite = request.suite;
   plan.suitePath = fs::absolute(request.suite).lexically_normal().string();
   plan.suiteName = suite.name;
   for (const SuiteScene& scene : suite.scenes) plan.scenes.push_back(scene.id);
-  plan.planners = PlannersOf(request);
+  plan.planners = std::move(planners);
   plan.seeds = request.seeds;
   plan.seedBase = request.seedBase;
   plan.settings = request.settings;
@@ -236,10 +237,10 @@ BenchmarkPlan PlanOf(const BenchmarkRequest& request, const Suite& suite) {
 
 BenchmarkResult RunBenchmark(const BenchmarkRequest& request, const BenchmarkHooks& hooks) {
   CheckRequest(request);
-  PlannersOf(request);
+  std::vector<std::string> planners = PlannersOf(request);  // before a long suite loads
   const fs::path out(request.out);
   const Suite suite = LoadSuite(request.suite);
-  const BenchmarkPlan plan = PlanOf(request, suite);
+  const BenchmarkPlan plan = PlanOf(request, std::move(planners), suite);
   const std::vector<Scenario> scenes = ParseScenes(suite, plan);
   for (const Scenario& scene : scenes) {
     for (const std::string& warning : scene.warnings) {
@@ -418,12 +419,13 @@ BenchmarkResult MergeBenchmark(const MergeRequest& request) {
       throw engine::InputError((fs::path(request.shards[i]) / "summary.json").string(), 0, 0,
                                "no fingerprint of the shard's episodes (episodes_fingerprint)");
     }
-    if (EpisodesFingerprint(text) != *shards[i].episodesFingerprint) {
+    if (const std::string given = EpisodesFingerprint(text);
+        given != *shards[i].episodesFingerprint) {
       throw engine::InputError(file.string(), 0, 0,
                                "not the episodes the shard finished with (its summary.json's "
                                "episodes_fingerprint is " +
-                                   *shards[i].episodesFingerprint + ", these give " +
-                                   EpisodesFingerprint(text) + "): changed since");
+                                   *shards[i].episodesFingerprint + ", these give " + given +
+                                   "): changed since");
     }
     const Shard shard = sliceOf(shards[i].plan);
     for (const Episode& e : list) {
