@@ -65,8 +65,13 @@ int Generate(const GenerateOptions& options) {
     throw UsageError("--count", "must be between 1 and " + std::to_string(kMaxScenes) + ", got " +
                                     std::to_string(options.count));
   }
-  const std::uint64_t seed = ParseSeed("--seed", options.seed);
   const game::GeneratorDescriptor& family = game::GeneratorOf(options.family);
+  if (!family.seeded && options.seed) {
+    throw UsageError("--seed", family.name +
+                                   "'s scenes are drawn from seeds of their own, so --seed "
+                                   "does not apply (see its parameters)");
+  }
+  const std::uint64_t seed = ParseSeed("--seed", options.seed.value_or("1"));
   game::ParameterValues parameters(family.parameters);
   for (const std::string& set : options.sets) {
     const auto equals = set.find('=');
@@ -124,8 +129,9 @@ int Generate(const GenerateOptions& options) {
   for (int i = 0; i < options.count; ++i)
     batch.Add(out / name(i), texts[static_cast<std::size_t>(i)]);
   batch.Commit();
-  std::cout << "wrote " << options.count << " " << family.name << " scenes to " << out.string()
-            << " (seed " << seed << ")\n";
+  std::cout << "wrote " << options.count << " " << family.name << " scenes to " << out.string();
+  if (family.seeded) std::cout << " (seed " << seed << ")";
+  std::cout << "\n";
   return 0;
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,7 +12,7 @@ namespace cli {
 struct GenerateOptions {
   std::string family;
   int count = 0;
-  std::string seed = "1";
+  std::optional<std::string> seed;  ///< 1 if not given
   std::string out;
   std::vector<std::string> sets;  ///< KEY=VALUE
   bool unlimitedWork = false;     ///< --no-work-budget

@@ -19,6 +19,7 @@ struct OrcaAgent {
   double timeHorizon = 5.0;           ///< s
   double timeHorizonObstacles = 5.0;  ///< s
   double safetySpace = 0.0;           ///< m added to the radius
+  double radiusPadding = 0.0;         ///< m added to its radius and to each neighbour's
 };
 
 using O = OrcaAgent;
@@ -33,6 +34,9 @@ const ParameterTable<O> kParameters({
                   "how far ahead collisions with obstacles and the map are avoided, s", "", true),
     bind::Real<O>("safety_space", &O::safetySpace, 0.0, 10.0,
                   "added to the agent's radius when it avoids, m"),
+    bind::Real<O>("radius_padding", &O::radiusPadding, 0.0, 10.0,
+                  "added to the agent's radius and to each agent's and robot's it avoids, m "
+                  "(CrowdNav's RVO2 simulations pad every radius by 0.01 m, orca.py)"),
 });
 
 engine::Vec2 Velocity(const AgentInput& input) {
@@ -42,7 +46,8 @@ engine::Vec2 Velocity(const AgentInput& input) {
   const double neighbourDistance = p.neighbourDistance;
   const auto most = static_cast<std::size_t>(p.maxNeighbours);
   const double maxSpeed = input.spec->preferredSpeed;
-  const OrcaBody self{input.position, input.velocity, input.spec->radius + p.safetySpace};
+  const OrcaBody self{input.position, input.velocity,
+                      input.spec->radius + p.safetySpace + p.radiusPadding};
 
   std::vector<OrcaLine> lines;
   // RVO2's range for obstacles: what the agent can reach within the obstacle horizon.
@@ -75,8 +80,9 @@ engine::Vec2 Velocity(const AgentInput& input) {
   if (near.size() > most) near.resize(most);
   for (const auto& [distance, k] : near) {
     const AgentNeighbour& other = input.neighbours[k];
-    lines.push_back(OrcaHalfPlane(self, {other.position, other.velocity, other.radius}, horizon,
-                                  input.dt, other.reacts ? 0.5 : 1.0));
+    lines.push_back(OrcaHalfPlane(self,
+                                  {other.position, other.velocity, other.radius + p.radiusPadding},
+                                  horizon, input.dt, other.reacts ? 0.5 : 1.0));
   }
   return SolveOrca(lines, maxSpeed, PreferredVelocity(input), hard).velocity;
 }

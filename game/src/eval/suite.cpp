@@ -89,6 +89,9 @@ class SuiteReader {
     }
     std::uint64_t seed = 1;
     if (const YAML::Node seedNode = entry.Optional("seed"); seedNode.IsDefined()) {
+      if (!family.seeded) {
+        entry.Fail(seedNode, name + "'s scenes are drawn from seeds of their own: no 'seed' here");
+      }
       if (!seedNode.IsScalar() || !YAML::convert<std::uint64_t>::decode(seedNode, seed) ||
           seedNode.Scalar().starts_with("-")) {
         entry.Fail(seedNode, "'seed' must be a whole number from 0 to 2^64 - 1");
@@ -107,7 +110,7 @@ class SuiteReader {
     const int digits = std::max(4, static_cast<int>(std::to_string(count).size()));
     for (int i = 0; i < count; ++i) {
       std::string number = std::to_string(i + 1);
-      const std::string id = name + "-s" + std::to_string(seed) + "-" +
+      const std::string id = name + (family.seeded ? "-s" + std::to_string(seed) : "") + "-" +
                              std::string(static_cast<std::size_t>(digits) - number.size(), '0') +
                              number;
       const std::string path = (fs::path(m_file).parent_path() / (id + ".yaml")).string();

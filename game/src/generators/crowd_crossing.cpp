@@ -9,8 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "engine/assert.h"
 #include "engine/decimal.h"
 #include "engine/math.h"
+#include "game/core/numpy_random.h"
 #include "game/core/settings_table.h"
 #include "game/generators/generator.h"
 
@@ -139,11 +141,11 @@ Scenario Scene(const std::string& name, const Crossing& crossing) {
 }
 
 // generate_circle_crossing_human: on the circle at a uniform angle, each coordinate jittered by
-// up to half the preferred speed, the goal straight across the centre.
-Scenario Circle(const ParameterValues& parameters, Random& random, int index) {
-  const CircleParameters p = kCircleParameters.Read(parameters);
-  Crossing crossing(p);
-  const double radius = p.size;
+// up to half the preferred speed, the goal straight across the centre. uniform() is a draw in
+// [0, 1), CrowdNav's np.random.random(), called in CrowdNav's order.
+template <class Uniform>
+void DrawCircle(Crossing& crossing, double radius, Uniform&& uniform) {
+  const CrossingParameters& p = crossing.p;
   for (int k = 0; k < p.humans; ++k) {
     for (int draw = 0;; ++draw) {
       if (draw == kMaxDraws) {
@@ -151,30 +153,28 @@ Scenario Circle(const ParameterValues& parameters, Random& random, int index) {
                              ShortestDecimal(radius) + " m after " + std::to_string(kMaxDraws) +
                              " draws; fewer or smaller humans, or a larger circle");
       }
-      const double angle = random.Uniform01() * 2.0 * std::numbers::pi;
-      const double jitterX = (random.Uniform01() - 0.5) * p.humanSpeed;
-      const double jitterY = (random.Uniform01() - 0.5) * p.humanSpeed;
+      const double angle = uniform() * 2.0 * std::numbers::pi;
+      const double jitterX = (uniform() - 0.5) * p.humanSpeed;
+      const double jitterY = (uniform() - 0.5) * p.humanSpeed;
       const engine::Vec2 at{radius * std::cos(angle) + jitterX, radius * std::sin(angle) + jitterY};
       if (!crossing.Clear(at, true, true)) continue;
       crossing.placed.push_back({at, -1.0 * at, p.humanRadius});
       break;
     }
   }
-  return Scene("circle_crossing-" + std::to_string(index + 1), crossing);
 }
 
 // generate_square_crossing_human: a start in one half of the square (left or right at random),
 // the goal anywhere in the other half, each drawn again while too close to the others'.
-Scenario Square(const ParameterValues& parameters, Random& random, int index) {
-  const SquareParameters p = kSquareParameters.Read(parameters);
-  Crossing crossing(p);
-  const double width = p.size;
+template <class Uniform>
+void DrawSquare(Crossing& crossing, double width, Uniform&& uniform) {
+  const CrossingParameters& p = crossing.p;
   for (int k = 0; k < p.humans; ++k) {
-    const double sign = random.Uniform01() > 0.5 ? -1.0 : 1.0;
+    const double sign = uniform() > 0.5 ? -1.0 : 1.0;
     auto draw = [&](double side, bool position) {
       for (int attempt = 0; attempt < kMaxDraws; ++attempt) {
-        const engine::Vec2 at{random.Uniform01() * width * 0.5 * side,
-                              (random.Uniform01() - 0.5) * width};
+        const double x = uniform() * width * 0.5 * side;
+        const engine::Vec2 at{x, (uniform() - 0.5) * width};
         if (crossing.Clear(at, position, !position)) return at;
       }
       throw GeneratorError("no room for human " + std::to_string(k + 1) + " in a square of " +
@@ -185,7 +185,74 @@ Scenario Square(const ParameterValues& parameters, Random& random, int index) {
     const engine::Vec2 goal = draw(-sign, false);
     crossing.placed.push_back({start, goal, p.humanRadius});
   }
+}
+
+Scenario Circle(const ParameterValues& parameters, Random& random, int index) {
+  const CircleParameters p = kCircleParameters.Read(parameters);
+  Crossing crossing(p);
+  DrawCircle(crossing, p.size, [&] { return random.Uniform01(); });
+  return Scene("circle_crossing-" + std::to_string(index + 1), crossing);
+}
+
+Scenario Square(const ParameterValues& parameters, Random& random, int index) {
+  const SquareParameters p = kSquareParameters.Read(parameters);
+  Crossing crossing(p);
+  DrawSquare(crossing, p.size, [&] { return random.Uniform01(); });
   return Scene("square_crossing-" + std::to_string(index + 1), crossing);
+}
+
+// `crowdnav`: CrowdNav's own test cases, case for case. CrowdNav's reset (crowd_sim.py) seeds
+// numpy's global generator with the case's number plus its phase's offset (counter_offset:
+// val 0, test case_capacity['val'] = 1000) and draws the humans from it by its test_sim rule;
+// env.config's values (the model folder's, as CrowdNav's SARL was tested) are
+// CrossingParameters' defaults. Our --seed plays no part: CrowdNav's seeds draw every case.
+struct CrowdNavParameters : CrossingParameters {
+  bool square = false;  ///< test_sim: circle_crossing (env.config) or square_crossing (--square)
+  bool validation = false;  ///< phase: test, or val
+  int firstCase = 0;        ///< the case of scene 1
+};
+
+using C = CrowdNavParameters;
+const ParameterTable<C> kCrowdNavParameters({
+    bind::Choice<C, bool>("layout", &C::square,
+                          {{"circle_crossing", false}, {"square_crossing", true}},
+                          "CrowdNav's test_sim: circle_crossing (env.config) or square_crossing"),
+    bind::Choice<C, bool>("phase", &C::validation, {{"test", false}, {"val", true}},
+                          "CrowdNav's phase: test (cases seeded 1000 + case) or val (0 + case)"),
+    bind::Integer<C>("first_case", &C::firstCase, 0, 999,
+                     "the case of the first scene: scene i is case first_case + i - 1"),
+});
+
+constexpr int kCrowdNavCases = 1000;             // case_capacity of val and test (crowd_sim.py)
+constexpr double kCrowdNavSquareWidth = 10;      // env.config, [sim] square_width
+constexpr double kCrowdNavRadiusPadding = 0.01;  // orca.py: radius + 0.01 + safety_space
+
+Scenario CrowdNavCase(const ParameterValues& parameters, Random&, int index) {
+  const CrowdNavParameters p = kCrowdNavParameters.Read(parameters);
+  const int number = p.firstCase + index;
+  if (number >= kCrowdNavCases) {
+    throw GeneratorError("case " + std::to_string(number) + " is past CrowdNav's " +
+                         std::to_string(kCrowdNavCases) + " cases of a phase (case_capacity)");
+  }
+  CircleParameters shared;  // env.config: 5 humans of 0.3 m at 1 m/s, circle of 4 m, 0.25 s
+  shared.timeLimit = 24.0;  // step() times out once global_time >= time_limit - 1 (25 - 1 s)
+  Crossing crossing(shared);
+  NumpyLegacyRandom numpy(static_cast<std::uint32_t>((p.validation ? 0 : 1000) + number));
+  const auto uniform = [&] { return numpy.Random(); };
+  if (p.square) {
+    DrawSquare(crossing, kCrowdNavSquareWidth, uniform);
+  } else {
+    DrawCircle(crossing, shared.size, uniform);
+  }
+  Scenario scene =
+      Scene("crowdnav-" + std::string(p.validation ? "val" : "test") + "-" + std::to_string(number),
+            crossing);
+  for (ObstacleSpec& obstacle : scene.obstacles) {
+    const auto problem = obstacle.agent->parameters.Set(
+        "radius_padding", engine::ShortestDecimal(kCrowdNavRadiusPadding));
+    ENGINE_ASSERT(!problem);
+  }
+  return scene;
 }
 
 [[maybe_unused]] const bool kCircle = RegisterGenerator({
@@ -200,6 +267,16 @@ Scenario Square(const ParameterValues& parameters, Random& random, int index) {
     "CrowdNav's square crossing: humans from one half of a square to the other, the robot across",
     kSquareParameters.Specs(),
     Square,
+});
+
+[[maybe_unused]] const bool kCrowdNav = RegisterGenerator({
+    "crowdnav",
+    "CrowdNav's test (or validation) cases themselves, drawn from numpy's generator as CrowdNav "
+    "seeds it",
+    kCrowdNavParameters.Specs(),
+    CrowdNavCase,
+    {},
+    false,  // CrowdNav's seeds: 1000 + case
 });
 
 }  // namespace

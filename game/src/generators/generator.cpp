@@ -69,10 +69,11 @@ void CheckScene(const std::string& text, const std::string& path, const std::str
 std::string GenerateScene(const GeneratorDescriptor& family, const ParameterValues& parameters,
                           std::uint64_t seed, int index, int count, const std::string& path) {
   Random random(SceneSeed(seed, index));
-  const std::string text =
-      "# dbugsim generate " + family.name + " --seed " + std::to_string(seed) + ": scene " +
-      std::to_string(index + 1) + " of " + std::to_string(count) + ", " + parameters.Describe() +
-      "\n" + ScenarioToYaml(family.make(parameters, random, index), PlannerSection::Changed);
+  std::string text = "# dbugsim generate " + family.name;
+  if (family.seeded) text.append(" --seed ").append(std::to_string(seed));
+  text.append(": scene ").append(std::to_string(index + 1)).append(" of ");
+  text.append(std::to_string(count)).append(", ").append(parameters.Describe()).append("\n");
+  text.append(ScenarioToYaml(family.make(parameters, random, index), PlannerSection::Changed));
   CheckScene(text, path, family.name);
   return text;
 }

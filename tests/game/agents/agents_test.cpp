@@ -91,6 +91,33 @@ TEST(Agents, AnOrcaCrowdSwapsAcrossACircleWithoutTouching) {
   }
 }
 
+// CrowdNav's RVO2 simulations pad every radius by 0.01 m (orca.py): two agents of 0.3 m with a
+// padding of 0.01 m avoid each other as two of 0.31 m do without one, tick for tick.
+TEST(Agents, AnOrcaAgentsRadiusPaddingWidensItAndEveryoneItAvoids) {
+  const auto run = [](double radius, double padding) {
+    std::ostringstream agents;
+    for (const double x : {-3.0, 3.0}) {
+      agents << "  - {start: [" << x << ", 0.1], goal: [" << -x << ", 0], radius: " << radius
+             << ", sees_robot: false, parameters: {radius_padding: " << padding << "}}\n";
+    }
+    std::vector<std::vector<engine::Pose2>> poses;
+    RunStanding(WithAgents(agents.str(), 0.25, 10.0),
+                [&](game::Simulation& simulation) { poses.push_back(simulation.ObstaclePoses()); });
+    return poses;
+  };
+  const auto padded = run(0.3, 0.01), wide = run(0.31, 0.0), bare = run(0.3, 0.0);
+  ASSERT_EQ(padded.size(), wide.size());
+  double apart = 0.0;  // how far the padding moved them from the unpadded run
+  for (std::size_t t = 0; t < padded.size(); ++t) {
+    for (std::size_t k = 0; k < 2; ++k) {
+      EXPECT_NEAR(padded[t][k].x, wide[t][k].x, 1e-9) << "tick " << t;
+      EXPECT_NEAR(padded[t][k].y, wide[t][k].y, 1e-9) << "tick " << t;
+      apart = std::max(apart, engine::Distance(padded[t][k].Position(), bare[t][k].Position()));
+    }
+  }
+  EXPECT_GT(apart, 1e-3);  // the padding mattered: the test is not vacuous
+}
+
 TEST(Agents, ASocialForceAgentSpeedsUpToItsPreferredSpeedAsTheModelSays) {
   // Alone, only the driving term acts: v_n = v0 (1 - (1 - dt / tau)^n) along the goal's
   // direction (Helbing and Molnar, eq. 2, by explicit Euler), 0.8 m/s preferred, tau 0.5 s.

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "engine/geometry.h"
+#include "game/core/numpy_random.h"
 #include "game/scenario/scenario.h"
 #include "game/scenario/scenario_writer.h"
 
@@ -26,11 +27,13 @@ std::string Scene(const std::string& family, std::uint64_t seed, int index,
 
 TEST(Generators, TheSameSeedGivesTheSameSceneAndAnotherSeedAnother) {
   ASSERT_EQ(game::GeneratorNames(),
-            (std::vector<std::string>{"circle_crossing", "corridor", "paper_perturbed",
+            (std::vector<std::string>{"circle_crossing", "corridor", "crowdnav", "paper_perturbed",
                                       "random_field", "square_crossing"}));
   for (const std::string& family : game::GeneratorNames()) {
     EXPECT_EQ(Scene(family, 7, 3), Scene(family, 7, 3)) << family;
-    EXPECT_NE(Scene(family, 7, 3), Scene(family, 8, 3)) << family;
+    // crowdnav's cases come from CrowdNav's own seeds, whatever the batch's.
+    if (game::GeneratorOf(family).seeded) EXPECT_NE(Scene(family, 7, 3), Scene(family, 8, 3));
+    EXPECT_EQ(game::GeneratorOf(family).seeded, family != "crowdnav");
     EXPECT_NE(Scene(family, 7, 3), Scene(family, 7, 4)) << family;
   }
   // A scene's seed depends on the batch's seed and its index only.
@@ -208,3 +211,20 @@ TEST(Generators, ParametersAreCheckedByTheirTables) {
 }
 
 }  // namespace
+
+// numpy.random.seed(0) then numpy.random.random() is 0.5488135039273248, numpy's best-known
+// draw; tests/python/test_crowdnav.py checks 500 of CrowdNav's cases against numpy itself.
+TEST(NumpyLegacyRandom, DrawsNumpysLegacyDoubles) {
+  game::NumpyLegacyRandom zero(0);
+  EXPECT_EQ(zero.Random(), 0.5488135039273248);
+  // The double is the top 27 bits of one draw and the top 26 of the next, over 2^53.
+  std::mt19937 engine(1000);
+  const std::uint32_t a = engine() >> 5, b = engine() >> 6;
+  game::NumpyLegacyRandom thousand(1000);
+  EXPECT_EQ(thousand.Random(), (static_cast<double>(a) * 0x1.0p26 + b) * 0x1.0p-53);
+  for (int i = 0; i < 10; ++i) {
+    const double u = thousand.Random();
+    EXPECT_GE(u, 0.0);
+    EXPECT_LT(u, 1.0);
+  }
+}

@@ -39,6 +39,9 @@ struct GeneratorDescriptor {
   /// The most work one scene can take, in elementary steps (grid cells visited, say); empty
   /// for a family whose scenes are cheap whatever the parameters.
   std::function<double(const ParameterValues&)> work = {};
+  /// False for a family whose scenes come from seeds of their own (CrowdNav's cases): it
+  /// ignores `random`, and `generate --seed` and a suite's `seed:` are refused for it.
+  bool seeded = true;
 };
 
 /// The most work a `generate` may take without --no-work-budget: some hours of one core.
@@ -58,8 +61,9 @@ const GeneratorDescriptor& GeneratorOf(std::string_view name);
 /// scene does not depend on how many were asked for, and neighbouring seeds share no scenes.
 std::uint64_t SceneSeed(std::uint64_t seed, int index);
 
-/// Scene index (0-based) of count drawn by family with parameters and seed, as `dbugsim generate`
-/// writes it: a comment line saying how it was made, then the family's scene as ScenarioToYaml
+/// Scene index (0-based) of count drawn by family with parameters and seed (of no account for
+/// a family that is not seeded), as `dbugsim generate` writes it: a comment line saying how it
+/// was made, then the family's scene as ScenarioToYaml
 /// writes it with the planner settings that differ from their defaults (randomness from an
 /// engine seeded with SceneSeed). path names it in messages. Throws GeneratorError for parameters
 /// that do not go together, std::logic_error if the family made a scene that does not load or
