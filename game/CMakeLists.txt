@@ -59,10 +59,20 @@ add_library(game_planners STATIC
   src/planners/dwa.cpp
   src/planners/mppi.cpp
   src/planners/orca.cpp
+  src/planners/sarl/sarl_network.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/sarl_weights.cpp
   src/planners/dbug0/rollout.cpp
   src/planners/dbug0/rollout_lanes_avx.cpp
   src/planners/dbug0/rollout_lanes_avx512.cpp
 )
+# SARL's trained weights, built into the program (assets/models/sarl/SOURCE.md).
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/sarl_weights.cpp
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${PROJECT_SOURCE_DIR}/assets/models/sarl/rl_model.f32
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/sarl_weights.cpp -DSYMBOL=kSarlWeights
+          -P ${PROJECT_SOURCE_DIR}/tools/embed.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/assets/models/sarl/rl_model.f32 ${PROJECT_SOURCE_DIR}/tools/embed.cmake
+  COMMENT "Building SARL's weights in")
 target_link_libraries(game_planners PUBLIC game)
 target_include_directories(game_planners PRIVATE src)
 target_compile_options(game_planners PRIVATE -fno-math-errno)

@@ -25,6 +25,7 @@ add_executable(dbugsim_tests
   game/planners/differential_evolution_test.cpp
   game/planners/dwa_test.cpp
   game/planners/mppi_test.cpp
+  game/planners/sarl_test.cpp
   game/planners/test_planner_test.cpp
   game/render/scene_figures_test.cpp
   game/robot/kinematics_test.cpp
@@ -40,7 +41,7 @@ add_executable(dbugsim_tests
   planners/straight_planner.cpp
 )
 target_link_libraries(dbugsim_tests PRIVATE game_all GTest::gtest_main PkgConfig::STB ZLIB::ZLIB
-                      muparser::muparser)
+                      muparser::muparser nlohmann_json::nlohmann_json)
 target_compile_definitions(dbugsim_tests PRIVATE
   DBUGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   DBUGSIM_FIXTURES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fixtures")
