@@ -59,6 +59,7 @@ add_library(game_planners STATIC
   src/planners/dwa.cpp
   src/planners/mppi.cpp
   src/planners/orca.cpp
+  src/planners/sarl/sarl.cpp
   src/planners/sarl/sarl_network.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/sarl_weights.cpp
   src/planners/dbug0/rollout.cpp

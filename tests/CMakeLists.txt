@@ -25,6 +25,7 @@ add_executable(dbugsim_tests
   game/planners/differential_evolution_test.cpp
   game/planners/dwa_test.cpp
   game/planners/mppi_test.cpp
+  game/planners/sarl_planner_test.cpp
   game/planners/sarl_test.cpp
   game/planners/test_planner_test.cpp
   game/render/scene_figures_test.cpp

@@ -29,10 +29,7 @@ double Norm(double x, double y) { return std::sqrt(x * x + y * y); }
 struct Layer {
   Matrix weight;  // outputs x inputs
   Vector bias;
-  Vector operator()(const Vector& x) const { return weight * x + bias; }
 };
-
-Vector Relu(Vector x) { return x.cwiseMax(0.0); }
 
 // policy.config, [sarl]: mlp1_dims 150, 100; mlp2_dims 100, 50; attention_dims 100, 100, 1;
 // mlp3_dims 150, 100, 100, 1; input 13 (cadrl.py: joint_state_dim 6 + 7) and the self state's
@@ -83,14 +80,59 @@ const Network& Trained() {
   return network;
 }
 
+// One layer on a batch of rows: rows x inputs -> rows x outputs.
+Matrix Apply(const Layer& layer, const Matrix& x) {
+  Matrix y = x * layer.weight.transpose();
+  y.rowwise() += layer.bias.transpose();
+  return y;
+}
+Matrix Relu(Matrix x) { return x.cwiseMax(0.0); }
+
 // cadrl.py, mlp: a ReLU between layers, and after the last one only where last_relu is set.
 template <std::size_t N>
-Vector Mlp(const Layer (&layers)[N], Vector x, bool lastRelu) {
+Matrix Mlp(const Layer (&layers)[N], Matrix x, bool lastRelu) {
   for (std::size_t k = 0; k < N; ++k) {
-    x = layers[k](x);
+    x = Apply(layers[k], x);
     if (k + 1 < N || lastRelu) x = Relu(std::move(x));
   }
   return x;
+}
+
+// sarl.py, ValueNetwork.forward on a batch of states of n humans each: row s n + i of rows is
+// human i of state s. One matrix product a layer for the whole batch.
+Vector Values(const Matrix& rows, Eigen::Index n) {
+  const Network& net = Trained();
+  const Eigen::Index states = rows.rows() / n;
+  const Matrix embedded = Mlp(net.mlp1, rows, true);       // e_i, (states n) x 100
+  const Matrix features = Mlp(net.mlp2, embedded, false);  // h_i, x 50
+  Matrix global(states, embedded.cols());                  // the mean e of each state
+  for (Eigen::Index s = 0; s < states; ++s) {
+    global.row(s) = embedded.middleRows(s * n, n).colwise().mean();
+  }
+  // The attention's first layer on [e_i, global]: its two halves of columns apply to each.
+  const Layer& first = net.attention[0];
+  const Eigen::Index half = embedded.cols();
+  Matrix hidden = embedded * first.weight.leftCols(half).transpose();
+  const Matrix shared = global * first.weight.rightCols(half).transpose();
+  for (Eigen::Index r = 0; r < hidden.rows(); ++r) {
+    hidden.row(r) += shared.row(r / n) + first.bias.transpose();
+  }
+  hidden = Relu(std::move(hidden));
+  hidden = Relu(Apply(net.attention[1], hidden));
+  const Matrix scores = Apply(net.attention[2], hidden);
+  Matrix joint(states, kSelf + features.cols());
+  for (Eigen::Index s = 0; s < states; ++s) {
+    // Softmax as CrowdNav masks it: exp(score), zero where the score is.
+    Vector weights(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double score = scores(s * n + i, 0);
+      weights(i) = std::exp(score) * (score != 0.0 ? 1.0 : 0.0);
+    }
+    weights /= weights.sum();
+    joint.row(s) << rows.row(s * n).leftCols(kSelf),
+        (features.middleRows(s * n, n).transpose() * weights).transpose();
+  }
+  return Mlp(net.mlp3, joint, false).col(0);
 }
 
 }  // namespace
@@ -118,30 +160,11 @@ Features Rotate(const RobotState& r, const HumanState& h, bool holonomic) {
 
 double Value(std::span<const Features> humans) {
   ENGINE_ASSERT(!humans.empty());
-  // sarl.py, ValueNetwork.forward, one state (a batch of one).
-  const Network& n = Trained();
-  const auto count = static_cast<Eigen::Index>(humans.size());
-  Matrix embedded(count, 100), features(count, 50);
-  for (Eigen::Index i = 0; i < count; ++i) {
-    const Vector input =
-        Eigen::Map<const Vector>(humans[static_cast<std::size_t>(i)].data(), kInput);
-    embedded.row(i) = Mlp(n.mlp1, input, true).transpose();
-    features.row(i) = Mlp(n.mlp2, embedded.row(i).transpose(), false).transpose();
+  Matrix rows(static_cast<Eigen::Index>(humans.size()), kInput);
+  for (std::size_t i = 0; i < humans.size(); ++i) {
+    rows.row(static_cast<Eigen::Index>(i)) = Eigen::Map<const Vector>(humans[i].data(), kInput);
   }
-  const Vector global = embedded.colwise().mean().transpose();
-  // The attention scores, softmaxed as CrowdNav masks them: exp(score), zero where the score is.
-  Vector weights(count);
-  for (Eigen::Index i = 0; i < count; ++i) {
-    Vector input(200);
-    input << embedded.row(i).transpose(), global;
-    const double score = Mlp(n.attention, input, false)(0);
-    weights(i) = std::exp(score) * (score != 0.0 ? 1.0 : 0.0);
-  }
-  weights /= weights.sum();
-  const Vector weighted = features.transpose() * weights;
-  Vector joint(kSelf + 50);
-  joint << Eigen::Map<const Vector>(humans[0].data(), kSelf), weighted;
-  return Mlp(n.mlp3, joint, false)(0);
+  return Values(rows, rows.rows())(0);
 }
 
 std::vector<Velocity> HolonomicActions(double vPref) {
@@ -186,18 +209,28 @@ Decision Decide(const RobotState& robot, std::span<const HumanState> humans, dou
     h.px += h.vx * timeStep;
     h.py += h.vy * timeStep;
   }
-  Decision decision;
-  std::vector<Features> rows(next.size());
-  double best = -INFINITY;
   const std::vector<Velocity> actions = HolonomicActions(robot.vPref);
+  const auto n = static_cast<Eigen::Index>(next.size());
+  ENGINE_ASSERT(n > 0);
+  Matrix rows(static_cast<Eigen::Index>(actions.size()) * n, kInput);
+  std::vector<double> rewards;
   for (std::size_t a = 0; a < actions.size(); ++a) {
     RobotState moved = robot;  // propagate, holonomic: the action is the new velocity
     moved.px += actions[a].vx * timeStep;
     moved.py += actions[a].vy * timeStep;
     moved.vx = actions[a].vx;
     moved.vy = actions[a].vy;
-    for (std::size_t k = 0; k < next.size(); ++k) rows[k] = Rotate(moved, next[k], true);
-    const double value = Reward(moved, next, timeStep) + discount * Value(rows);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const Features f = Rotate(moved, next[static_cast<std::size_t>(k)], true);
+      rows.row(static_cast<Eigen::Index>(a) * n + k) = Eigen::Map<const Vector>(f.data(), kInput);
+    }
+    rewards.push_back(Reward(moved, next, timeStep));
+  }
+  const Vector values = Values(rows, n);
+  Decision decision;
+  double best = -INFINITY;
+  for (std::size_t a = 0; a < actions.size(); ++a) {
+    const double value = rewards[a] + discount * values(static_cast<Eigen::Index>(a));
     decision.values.push_back(value);
     if (value > best) {
       best = value;
