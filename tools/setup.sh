@@ -8,7 +8,7 @@ packages=(
   libbox2d-dev libeigen3-dev libyaml-cpp-dev libmuparser-dev libcli11-dev nlohmann-json3-dev
   zlib1g-dev libsdl2-dev libsdl2-ttf-dev libimgui-dev libstb-dev libgif-dev libsleef-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev clang libclang-rt-14-dev parallel
-  python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas python3-matplotlib
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas python3-matplotlib python3-yaml
   slurm-wlm munge
 )
 
