@@ -27,6 +27,7 @@ add_library(game STATIC
   src/scenario/agents_reader.cpp
   src/scenario/limits.cpp
   src/scenario/map_file.cpp
+  src/scenario/track_file.cpp
   src/scenario/motions.cpp
   src/scenario/obstacles_reader.cpp
   src/scenario/scenario.cpp

@@ -35,6 +35,7 @@ add_executable(dbugsim_tests
   game/scenario/map_file_test.cpp
   game/scenario/scenario_test.cpp
   game/scenario/scenario_writer_test.cpp
+  game/scenario/track_file_test.cpp
   game/world/lidar_test.cpp
   game/world/robots_test.cpp
   game/world/simulation_test.cpp

@@ -6,7 +6,6 @@
 #include <cstdint>
 #include <cstring>
 #include <numbers>
-#include <stdexcept>
 
 #include "engine/assert.h"
 
