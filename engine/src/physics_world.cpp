@@ -30,7 +30,7 @@ static_assert(4.0 * kExactExtent * FLT_EPSILON <= 2.0 * kSlack,
 
 // Box2D cannot hold a body farther out: refuse it rather than answer inexactly.
 void CheckExtent(const Pose2& pose, double boundingRadius) {
-  const double reach = std::max(std::abs(pose.x), std::abs(pose.y)) + boundingRadius;
+  const double reach = ExtentReach(pose, boundingRadius);
   if (!(reach <= kExactExtent)) {
     std::string problem = "a body posed at (";
     problem.append(ShortestDecimal(pose.x)).append(", ").append(ShortestDecimal(pose.y));

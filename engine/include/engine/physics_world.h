@@ -4,6 +4,7 @@
 // precision, and Box2D gets float copies of those poses.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -30,6 +31,12 @@ enum class BodyKind {
 /// that, and decided in double precision, so within this extent contacts, rays and queries are
 /// exact. Posing a body beyond it throws std::out_of_range.
 inline constexpr double kExactExtent = 32768.0;
+
+/// How far from the origin a body of that bounding radius at pose reaches, in either axis, m:
+/// what kExactExtent bounds (infinite or NaN for a pose that is not finite).
+inline double ExtentReach(const Pose2& pose, double boundingRadius) {
+  return std::max(std::abs(pose.x), std::abs(pose.y)) + boundingRadius;
+}
 
 /// True if the physics world can hold v (Box2D keeps floats and asserts on non-finite ones).
 inline bool Representable(Vec2 v) {

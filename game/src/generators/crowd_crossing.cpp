@@ -205,7 +205,8 @@ Scenario Square(const ParameterValues& parameters, Random& random, int index) {
 // numpy's global generator with the case's number plus its phase's offset (counter_offset:
 // val 0, test case_capacity['val'] = 1000) and draws the humans from it by its test_sim rule;
 // env.config's values (the model folder's, as CrowdNav's SARL was tested) are
-// CrossingParameters' defaults. Our --seed plays no part: CrowdNav's seeds draw every case.
+// CrossingParameters' defaults. CrowdNav's seeds draw every case, so the family is not seeded
+// (generate --seed is refused for it).
 struct CrowdNavParameters : CrossingParameters {
   bool square = false;  ///< test_sim: circle_crossing (env.config) or square_crossing (--square)
   bool validation = false;  ///< phase: test, or val
@@ -223,7 +224,9 @@ const ParameterTable<C> kCrowdNavParameters({
                      "the case of the first scene: scene i is case first_case + i - 1"),
 });
 
-constexpr int kCrowdNavCases = 1000;             // case_capacity of val and test (crowd_sim.py)
+constexpr int kCrowdNavCases = 1000;  // case_capacity of val and test (crowd_sim.py)
+// counter_offset (crowd_sim.py, reset): val 0, test case_capacity['val'].
+constexpr std::uint32_t kValOffset = 0, kTestOffset = kCrowdNavCases;
 constexpr double kCrowdNavSquareWidth = 10;      // env.config, [sim] square_width
 constexpr double kCrowdNavRadiusPadding = 0.01;  // orca.py: radius + 0.01 + safety_space
 
@@ -237,7 +240,8 @@ Scenario CrowdNavCase(const ParameterValues& parameters, Random&, int index) {
   CircleParameters shared;  // env.config: 5 humans of 0.3 m at 1 m/s, circle of 4 m, 0.25 s
   shared.timeLimit = 24.0;  // step() times out once global_time >= time_limit - 1 (25 - 1 s)
   Crossing crossing(shared);
-  NumpyLegacyRandom numpy(static_cast<std::uint32_t>((p.validation ? 0 : 1000) + number));
+  NumpyLegacyRandom numpy((p.validation ? kValOffset : kTestOffset) +
+                          static_cast<std::uint32_t>(number));
   const auto uniform = [&] { return numpy.Random(); };
   if (p.square) {
     DrawSquare(crossing, kCrowdNavSquareWidth, uniform);

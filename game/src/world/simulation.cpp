@@ -264,9 +264,7 @@ void Simulation::Drive(const engine::TickInfo& tick) {
     robot.wheels = WheelsFromTwist(robot.applied, robot.spec.drive);
     robot.previous = robot.pose;
     robot.pose = IntegrateEuler(robot.pose, robot.applied, tick.dt);
-    const double reach =
-        std::max(std::abs(robot.pose.x), std::abs(robot.pose.y)) + robot.spec.radius;
-    if (!(reach <= engine::kExactExtent)) {
+    if (!(engine::ExtentReach(robot.pose, robot.spec.radius) <= engine::kExactExtent)) {
       const auto index = std::find(m_robots.begin(), m_robots.end(), entity) - m_robots.begin();
       std::string problem = "robot ";
       problem.append(std::to_string(index + 1)).append(" left the world at t = ");
