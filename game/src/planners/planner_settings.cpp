@@ -80,7 +80,9 @@ void DecodePlannerSettings(const engine::Metadata& metadata, const std::string& 
   }
   for (const std::string& path : planner.settingsBlocks) {
     for (const SettingSpec& spec : FindSettingsBlock(path)->settings) {
-      if (!texts.contains(path + "." + spec.key)) fail("missing " + path + "." + spec.key);
+      if (!texts.contains(path + "." + spec.key) && !spec.addedLater) {
+        fail("missing " + path + "." + spec.key);
+      }
     }
   }
 }

@@ -35,6 +35,7 @@ TEST(Dbug0, DefaultSettingsAreThePapers) {
   EXPECT_EQ(settings.upper, Eigen::Vector3d(1.0, 1.0, 10.0));
   EXPECT_EQ(settings.prediction, game::Prediction::Oracle);
   EXPECT_EQ(settings.de.repair, game::BoundRepair::Resample);
+  EXPECT_EQ(settings.safetyMargin, 0.0);  // ours, off: eq. 14 as the paper has it
 }
 
 // One obstacle standing still at `at` over a horizon of `steps`.
@@ -91,6 +92,43 @@ TEST(Dbug0, RolloutDrivesTheLiveBug0LawAndKinematicsAndCountsCollisionsPerStep) 
   EXPECT_EQ(outcome.final, pose);
   EXPECT_EQ(outcome.collisions, collisions);
   EXPECT_GT(collisions, 0);  // 25 cm ahead at 2 m/s: the robot cannot avoid it in time
+}
+
+// The safety margin (ours, not the paper's): a robot passing an obstacle 6 cm clear (surface to
+// surface, centres 0.21 m apart, never within d_min) breaks no constraint without a margin or
+// with one of 5 cm, and with one of 7 cm at every step nearer than 0.15 + 0.07 m, counted here
+// from the path; the batch and its lanes agree, and the margin leaves the path alone.
+TEST(Dbug0, ASafetyMarginCountsEveryStepNearerThanItAsAViolation) {
+  const engine::Vec2 obstacle{0.5, 0.21};
+  const game::ObstacleForecast forecast = StillObstacle(obstacle, 12);
+  const game::Bug0Params params{1, 0.4, 3.0};
+  std::vector<double> scratch;
+  const auto run = [&](double margin, std::vector<engine::Pose2>* path) {
+    game::RolloutModel model = PaperModel();
+    model.margin = margin;
+    const auto scalar = game::Rollout({0.0, 0.0, 0.0}, params, model, forecast, scratch, path);
+    game::RolloutBatch batch;
+    batch.Prepare({0.0, 0.0, 0.0}, model, forecast);
+    const auto batched = batch.Run(params, 1000);
+    EXPECT_EQ(batched.collisions, scalar.collisions) << margin;
+    EXPECT_EQ(batched.final, scalar.final) << margin;
+    return scalar;
+  };
+  std::vector<engine::Pose2> path, again;
+  EXPECT_EQ(run(0.0, &path).collisions, 0);
+  EXPECT_EQ(run(0.05, nullptr).collisions, 0);
+  const auto wide = run(0.07, &again);
+  EXPECT_EQ(again, path);
+  int near = 0;
+  double closest = INFINITY;
+  for (std::size_t l = 1; l < path.size(); ++l) {
+    const double d = engine::Distance(path[l].Position(), obstacle);
+    closest = std::min(closest, d);
+    near += d < 0.15 + 0.07 ? 1 : 0;
+  }
+  EXPECT_NEAR(closest, 0.21, 0.005);  // it did pass the obstacle within the horizon
+  EXPECT_GT(near, 0);
+  EXPECT_EQ(wide.collisions, near);
 }
 
 TEST(Dbug0, BatchRolloutsEqualRolloutAndStopOnceTheirCollisionsPassTheLimit) {

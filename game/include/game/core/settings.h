@@ -48,6 +48,9 @@ struct SettingSpec {
   std::string help;                  ///< one line for --help and the editor
   std::string flag;                  ///< a command-line option of its own (no "--"), or empty
   SettingRole role = SettingRole::None;
+  /// Added after recordings were first made, with a default that keeps what ran before it: a
+  /// recording without it ran with its default.
+  bool addedLater = false;
 };
 
 SettingSpec RealSetting(std::string key, double value, double min, double max, std::string help,

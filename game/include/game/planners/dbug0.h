@@ -28,6 +28,9 @@ struct Dbug0Settings {
   Vector lower{-1.0, 0.0, 0.0};
   Vector upper{1.0, 1.0, 10.0};
   Prediction prediction = Prediction::Oracle;
+  /// m: the surface distance every rollout step must keep from each obstacle (ours, issue 30;
+  /// 0 is eq. 14 as the paper has it: docs/method.md, Extensions).
+  double safetyMargin = 0.0;
 };
 
 /// D-Bug0's settings as a scenario's planner section holds them.

@@ -28,6 +28,8 @@ struct RolloutModel {
   double dt = 0.0;
   double dMin = 0.0;
   double robotRadius = 0.0;
+  /// m added to the robot's radius in eq. 14's test only (a safety margin; sensing is unchanged).
+  double margin = 0.0;
   double sensorRange = INFINITY;
   engine::DistanceMode obstacleDistance = engine::DistanceMode::Centre;
 };

@@ -56,6 +56,14 @@ const SettingsTable<D> kSettings(
      BoxSetting("g1", 1, "search box of g1, m/s (method §3), LO,HI", "bound-g1"),
      BoxSetting("g2", 2, "search box of g2, 1/s (method §3), LO,HI", "bound-g2"),
      bind::PredictionOf<D>(&D::prediction, "prediction"),
+     [] {
+       BoundSetting<D> margin = bind::Real<D>(
+           "safety_margin", &D::safetyMargin, 0.0, 10.0,
+           "surface distance each rollout step must keep from every obstacle, m (ours: 0 is "
+           "the paper's eq. 14)");
+       margin.spec.addedLater = true;  // recordings before it ran with 0
+       return margin;
+     }(),
      bind::ByKey<D>(SeedSetting("seed", 1, "the run's seed when none is given"))});
 
 std::unique_ptr<Brain> MakeDbug0(const PlannerContext& context) {
@@ -164,6 +172,7 @@ void BuildProblem(const BrainInput& input, const Dbug0Settings& settings, double
   model.dt = input.dt;
   model.dMin = dMin;
   model.robotRadius = input.robotRadius;
+  model.margin = settings.safetyMargin;
   model.sensorRange = input.sensorRange;
   model.obstacleDistance = obstacleDistance;
   // What RolloutBatch::Prepare would leave out need not be forecast: a circle no candidate in

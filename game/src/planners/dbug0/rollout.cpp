@@ -37,7 +37,8 @@ class ShapeSensor {
   int Collisions(const RolloutModel& model) const {
     int collisions = 0;
     for (std::size_t k = 0; k < m_cores.size(); ++k) {
-      collisions += engine::DiscOverlaps(m_cores[k], model.robotRadius, m_forecast.shapes[k]);
+      collisions +=
+          engine::DiscOverlaps(m_cores[k], model.robotRadius + model.margin, m_forecast.shapes[k]);
     }
     return collisions;
   }
@@ -85,7 +86,8 @@ class CircleSensor {
   int Collisions(const RolloutModel& model) const {
     int collisions = 0;
     for (std::size_t k = 0; k < m_cores.size(); ++k) {
-      collisions += m_cores[k] < model.robotRadius + m_c.radius[k];  // engine::DiscOverlaps
+      // engine::DiscOverlaps
+      collisions += m_cores[k] < (model.robotRadius + model.margin) + m_c.radius[k];
     }
     return collisions;
   }
@@ -163,7 +165,7 @@ std::vector<double> RolloutBatch::Reach(const engine::Pose2& start, const Rollou
 double RolloutBatch::MattersWithin(const RolloutModel& model, double radius) {
   const bool centre = model.obstacleDistance == engine::DistanceMode::Centre;
   const double sensed = centre ? model.dMin : model.dMin + radius + model.robotRadius;
-  return std::max(sensed, model.robotRadius + radius) * (1.0 + 1e-9) + 1e-9;
+  return std::max(sensed, (model.robotRadius + model.margin) + radius) * (1.0 + 1e-9) + 1e-9;
 }
 
 void RolloutBatch::Prepare(const engine::Pose2& start, const RolloutModel& model,
@@ -198,7 +200,8 @@ void RolloutBatch::Prepare(const engine::Pose2& start, const RolloutModel& model
   m_contact.resize(kept);
   for (std::size_t i = 0; i < kept; ++i) {
     m_circles.radius[i] = std::get<engine::CircleShape>(forecast.shapes[m_kept[i]]).radius;
-    m_contact[i] = model.robotRadius + m_circles.radius[i];  // as CircleSensor::Collisions
+    // as CircleSensor::Collisions
+    m_contact[i] = (model.robotRadius + model.margin) + m_circles.radius[i];
   }
   const std::size_t rows = static_cast<std::size_t>(forecast.steps) + 1;
   m_circles.x.resize(rows * kept);
