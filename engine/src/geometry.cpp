@@ -15,6 +15,18 @@ namespace engine {
 namespace {
 
 double Dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+
+}  // namespace
+
+Vec2 NearestOnSegment(Vec2 p, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double length2 = Dot(ab, ab);
+  const double t = length2 > 0.0 ? std::clamp(Dot(p - a, ab) / length2, 0.0, 1.0) : 0.0;
+  return a + t * ab;
+}
+
+namespace {
+
 double Cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
 
 double SignedArea(const std::vector<Vec2>& points) {
@@ -23,14 +35,6 @@ double SignedArea(const std::vector<Vec2>& points) {
     twice += Cross(points[i], points[(i + 1) % points.size()]);
   }
   return twice / 2.0;
-}
-
-// The point of segment [a, b] nearest p.
-Vec2 NearestOnSegment(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double length2 = Dot(ab, ab);
-  const double t = length2 > 0.0 ? std::clamp(Dot(p - a, ab) / length2, 0.0, 1.0) : 0.0;
-  return a + t * ab;
 }
 
 // Proper or touching intersection of segments [a, b] and [c, d].

@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "engine/assert.h"
+#include "engine/geometry.h"
 
 namespace engine {
 
@@ -15,15 +16,6 @@ namespace {
 Rect Union(const Rect& a, const Rect& b) {
   return {std::min(a.minX, b.minX), std::min(a.minY, b.minY), std::max(a.maxX, b.maxX),
           std::max(a.maxY, b.maxY)};
-}
-
-double PointSegmentDistance(Vec2 p, Vec2 a, Vec2 b) {
-  const Vec2 ab = b - a;
-  const double length2 = ab.x * ab.x + ab.y * ab.y;
-  const double t = length2 > 0.0
-                       ? std::clamp(((p.x - a.x) * ab.x + (p.y - a.y) * ab.y) / length2, 0.0, 1.0)
-                       : 0.0;
-  return Distance(p, a + t * ab);
 }
 
 // Liang-Barsky: does the segment a + t (b - a), t in [0, 1], meet the closed rectangle?
@@ -152,7 +144,7 @@ double SegmentRectDistance(Vec2 a, Vec2 b, const Rect& rect) {
   double best = std::min(RectDistance(a, rect), RectDistance(b, rect));
   for (const Vec2 corner : {Vec2{rect.minX, rect.minY}, Vec2{rect.maxX, rect.minY},
                             Vec2{rect.maxX, rect.maxY}, Vec2{rect.minX, rect.maxY}}) {
-    best = std::min(best, PointSegmentDistance(corner, a, b));
+    best = std::min(best, Distance(corner, NearestOnSegment(corner, a, b)));
   }
   return best;
 }

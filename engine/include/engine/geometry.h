@@ -71,6 +71,9 @@ inline double CoreRadius(const Shape& shape) {
   return circle != nullptr ? circle->radius : 0.0;
 }
 
+/// The point of segment [a, b] nearest p.
+Vec2 NearestOnSegment(Vec2 p, Vec2 a, Vec2 b);
+
 /// The point in the body's frame of a world point, for a body at pose.
 inline Vec2 ToBody(Vec2 point, const Pose2& pose) {
   const Vec2 d = point - pose.Position();

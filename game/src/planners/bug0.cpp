@@ -1,6 +1,7 @@
 // Bug0 (method §2): the control law, its settings and the fixed-gain planners Bug0+ and Bug0-.
 #include "game/planners/bug0.h"
 
+#include <algorithm>
 #include <numbers>
 
 #include "engine/elementary.h"
@@ -50,7 +51,7 @@ std::unique_ptr<Brain> MakeBug0(const PlannerContext& context) {
 }  // namespace
 
 Bug0Command Bug0Law(const engine::Pose2& pose, engine::Vec2 goal, const Perception& nearest,
-                    const Bug0Params& params, double dMin) {
+                    const Bug0Params& params, double dMin, double goalGainCap) {
   double thetaRef;
   double linearGain;
   Bug0Mode mode;
@@ -58,7 +59,8 @@ Bug0Command Bug0Law(const engine::Pose2& pose, engine::Vec2 goal, const Percepti
     const double dx = goal.x - pose.x;
     const double dy = goal.y - pose.y;
     thetaRef = engine::Atan2(dy, dx);
-    linearGain = engine::Length({dx, dy}) / 2.0;  // variable gain d_g / 2
+    // variable gain d_g / 2; std::min(x, infinity) is x to the bit
+    linearGain = std::min(engine::Length({dx, dy}) / 2.0, goalGainCap);
     mode = Bug0Mode::Goal;
   } else {
     thetaRef = nearest.bearing + params.side * std::numbers::pi / 2.0;

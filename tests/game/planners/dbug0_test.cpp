@@ -35,7 +35,11 @@ TEST(Dbug0, DefaultSettingsAreThePapers) {
   EXPECT_EQ(settings.upper, Eigen::Vector3d(1.0, 1.0, 10.0));
   EXPECT_EQ(settings.prediction, game::Prediction::Oracle);
   EXPECT_EQ(settings.de.repair, game::BoundRepair::Resample);
-  EXPECT_EQ(settings.safetyMargin, 0.0);  // ours, off: eq. 14 as the paper has it
+  // ours, off: eq. 14 as the paper has it
+  EXPECT_EQ(settings.safetyMargin, 0.0);
+  EXPECT_FALSE(settings.swept);
+  EXPECT_FALSE(settings.predictedContactTrigger);
+  EXPECT_FALSE(settings.capGoalGain);
 }
 
 // One obstacle standing still at `at` over a horizon of `steps`.
@@ -131,6 +135,82 @@ TEST(Dbug0, ASafetyMarginCountsEveryStepNearerThanItAsAViolation) {
   EXPECT_EQ(wide.collisions, near);
 }
 
+// Rollout, RolloutBatch one at a time and in every SIMD width: the same outcome to the bit.
+game::RolloutOutcome RollEveryWay(const engine::Pose2& start, const game::Bug0Params& params,
+                                  const game::RolloutModel& model,
+                                  const game::ObstacleForecast& forecast,
+                                  std::vector<engine::Pose2>* path = nullptr) {
+  std::vector<double> scratch;
+  const auto scalar = game::Rollout(start, params, model, forecast, scratch, path);
+  game::RolloutBatch batch;
+  batch.Prepare(start, model, forecast);
+  std::vector<int> widths{1};
+  for (const int width : game::RolloutBatch::LaneWidths()) widths.push_back(width);
+  for (const int width : widths) {
+    const double limit = INFINITY;
+    game::RolloutOutcome outcome;
+    batch.RunMany({&params, 1}, {&limit, 1}, {&outcome, 1}, width);
+    EXPECT_EQ(outcome.collisions, scalar.collisions) << "width " << width;
+    EXPECT_EQ(outcome.final, scalar.final) << "width " << width;
+  }
+  return scalar;
+}
+
+// The swept constraint (ours): an obstacle crossing the robot's path so fast that it is 0.6 m
+// to one side at a tick and 0.6 m to the other at the next breaks no constraint at the ticks,
+// and one at the first step swept. Worked out: the robot goes from (0, 0) to (0.06, 0) (the goal
+// law's d_g / 2 = 2 m/s for 0.03 s), the obstacle from (0.03, -0.6) to (0.03, 0.6); their
+// relative position (-0.03, 0.6) + s (0.06, -1.2) is 0 at s = 1/2, within 0.15 m. It is never
+// within d_min at a tick (0.6 m and more), so the path is the goal law's either way. A box the
+// size of the circle does the same by the general test.
+TEST(Dbug0, TheSweptConstraintCountsAnObstacleCrossingBetweenTwoTicks) {
+  game::ObstacleForecast forecast;
+  forecast.steps = 2;
+  forecast.shapes = {engine::CircleShape{0.075}};
+  forecast.poses = {{0.03, -0.6, 0.0}, {0.03, 0.6, 0.0}, {0.03, 1.8, 0.0}};
+  const game::Bug0Params params{1, 0.4, 3.0};
+  game::RolloutModel model = PaperModel();
+  std::vector<engine::Pose2> path, swept;
+  EXPECT_EQ(RollEveryWay({0.0, 0.0, 0.0}, params, model, forecast, &path).collisions, 0);
+  model.swept = true;
+  EXPECT_EQ(RollEveryWay({0.0, 0.0, 0.0}, params, model, forecast, &swept).collisions, 1);
+  EXPECT_EQ(swept, path);
+  EXPECT_NEAR(path[1].x, 0.06, 1e-15);
+  forecast.shapes.front() = engine::MakeBox(0.15, 0.15);
+  EXPECT_EQ(RollEveryWay({0.0, 0.0, 0.0}, params, model, forecast).collisions, 1);
+  model.swept = false;
+  EXPECT_EQ(RollEveryWay({0.0, 0.0, 0.0}, params, model, forecast).collisions, 0);
+  // Passing 0.2 m behind the robot's path instead: no contact, swept or not.
+  forecast.shapes.front() = engine::CircleShape{0.075};
+  for (engine::Pose2& pose : forecast.poses) pose.x = -0.2;
+  model.swept = true;
+  EXPECT_EQ(RollEveryWay({0.0, 0.0, 0.0}, params, model, forecast).collisions, 0);
+}
+
+// The capped goal gain (ours): v = min(d_g / 2, g1) |cos e| in the goal branch; the avoid branch
+// is untouched. From (0, 0) facing the goal (4, 0): 2 m/s uncapped, g1 = 0.3 m/s capped; 0.4 m
+// from it, d_g / 2 = 0.2 < g1. A rollout steps 0.3 x 0.03 = 0.009 m at first.
+TEST(Dbug0, ACappedGoalGainHoldsTheGoalLawToG1) {
+  const game::Bug0Params params{1, 0.3, 5.0};
+  const game::Perception far{1.0, 0.0};
+  EXPECT_EQ(game::Bug0Law({0, 0, 0}, {4, 0}, far, params, 0.2).twist.v, 2.0);
+  EXPECT_EQ(game::Bug0Law({0, 0, 0}, {4, 0}, far, params, 0.2, 0.3).twist.v, 0.3);
+  EXPECT_DOUBLE_EQ(game::Bug0Law({3.6, 0, 0}, {4, 0}, far, params, 0.2, 0.3).twist.v, 0.2);
+  const auto turning = game::Bug0Law({0, 0, 0}, {0, 4}, far, params, 0.2, 0.3).twist;
+  EXPECT_NEAR(turning.v, 0.0, 1e-16);  // e = pi / 2
+  EXPECT_NEAR(turning.omega, 5.0 * std::numbers::pi / 2.0, 1e-12);
+  const game::Perception near{0.1, std::numbers::pi / 2.0};
+  EXPECT_EQ(game::Bug0Law({0, 0, 0}, {4, 0}, near, params, 0.2, 0.01).twist,
+            game::Bug0Law({0, 0, 0}, {4, 0}, near, params, 0.2).twist);
+
+  game::RolloutModel model = PaperModel();
+  model.capGoalGain = true;
+  std::vector<engine::Pose2> path;
+  RollEveryWay({0.0, 0.0, 0.0}, params, model, StillObstacle({0.0, 3.0}, 10), &path);
+  EXPECT_NEAR(path[1].x, 0.009, 1e-15);
+  EXPECT_NEAR(path[10].x, 0.09, 1e-14);
+}
+
 TEST(Dbug0, BatchRolloutsEqualRolloutAndStopOnceTheirCollisionsPassTheLimit) {
   // The case above: 25 cm ahead at 2 m/s, contact from some step on.
   const game::ObstacleForecast forecast = StillObstacle({0.25, 0.02}, 12);
@@ -168,14 +248,17 @@ TEST(Dbug0, BatchRolloutsEqualRolloutAndStopOnceTheirCollisionsPassTheLimit) {
 
 // RolloutBatch's SIMD lanes, in every width this CPU runs, against its one-at-a-time path on
 // random problems: obstacles near and far, either distance mode, a sensor range or none, robot
-// limits or none, collision limits that stop some candidates, and headings beyond 3 pi that take
-// the wrap's rare branch. Every outcome is the same to the bit.
+// limits or none, collision limits that stop some candidates, headings beyond 3 pi that take
+// the wrap's rare branch, and the swept constraint and capped goal gain on or off. Every outcome
+// is the same to the bit.
 TEST(Dbug0, SimdLanesGiveEveryRolloutOutcomeOfTheScalarPath) {
   game::Random random(5);
   int stopped = 0, compared = 0;
   for (int problem = 0; problem < 300; ++problem) {
     game::RolloutModel model = RandomModel(random, problem, 3.0);
     model.sensorRange = problem % 3 ? INFINITY : 0.5;
+    model.swept = problem % 5 >= 2;  // the extensions (ours) too
+    model.capGoalGain = problem % 7 >= 4;
     if (problem % 4 == 1) {  // limits that bind, some of them unset
       model.limits = {random.Uniform(0.2, 1.0), random.Uniform(1.0, 5.0), random.Uniform(0.5, 3.0),
                       problem % 8 == 1 ? INFINITY : random.Uniform(5.0, 40.0),
@@ -249,6 +332,7 @@ TEST(Dbug0, ObstaclesBeyondReachAreLeftOutWithoutChangingAnyOutcome) {
   int culled = 0, compared = 0;
   for (int problem = 0; problem < 200; ++problem) {
     game::RolloutModel model = RandomModel(random, problem, 2.0);
+    model.swept = problem % 4 >= 2;  // a swept step counts where the circle passes between rows
     if (problem % 3 == 1) {
       model.limits = {0.5, 3.0, 1.0, INFINITY, 25.0};
       model.velocity = {random.Uniform(0.0, 0.5), random.Uniform(-1.0, 1.0)};
@@ -514,6 +598,66 @@ TEST(Dbug0, OptimisesOnlyWhileAnObstacleIsNearerThanDMinAndKeepsTheLastParameter
   EXPECT_EQ(game::Bug0ParamsOf(after), chosen);
 }
 
+// One circle of radius 0.075 coming along the x axis at 2 m/s from `from` at time 0.
+class OncomingObstacle final : public game::ObstacleView {
+ public:
+  explicit OncomingObstacle(double from) : m_from(from) {}
+  std::size_t Count() const override { return 1; }
+  const engine::Shape& ShapeOf(std::size_t) const override { return m_shape; }
+  engine::Pose2 ScriptedPose(std::size_t, double t) const override {
+    return {m_from - 2.0 * t, 0.0, 0.0};
+  }
+  engine::Pose2 ObservedPose(std::size_t) const override { return {m_from, 0.0, 0.0}; }
+  engine::Vec2 ObservedVelocity(std::size_t) const override { return {-2.0, 0.0}; }
+  double ObservedTurnRate(std::size_t) const override { return 0.0; }
+
+ private:
+  double m_from;
+  engine::Shape m_shape = engine::CircleShape{0.075};
+};
+
+// The predicted-contact trigger (ours), worked out: the robot at rest at the origin, its goal
+// (4, 0), drives at the goal law's 2 m/s toward an obstacle coming at 2 m/s from 0.8 m: 0.12 m
+// closer each tick, within d_min (0.2 m) after 5 of them, where Bug0 turns to follow its contour
+// but the obstacle runs on into it within the horizon of 10. From 3 m it stays 1.8 m away over
+// the horizon. The paper's trigger (0.8 m > d_min) optimises neither; the predicted contact
+// the first. With the capped goal gain the robot then drives at the g1 DE chose.
+TEST(Dbug0, APredictedContactTriggersAnOptimisationBeforeDMin) {
+  const auto input = [](const game::ObstacleView& view) {
+    game::BrainInput in;
+    in.dt = 0.03;
+    in.goal = {4.0, 0.0};
+    in.robotRadius = 0.075;
+    in.obstacles = &view;
+    in.nearest = {view.ScriptedPose(0, 0.0).x, 0.0};
+    return in;
+  };
+  const OncomingObstacle near(0.8), far(3.0);
+  game::Dbug0Settings settings;
+  settings.de.generations = 5;
+  const game::Bug0Params initial{+1, 0.5, 5.0};
+  const auto brain = [&] {
+    return game::Dbug0Brain(settings, initial, 0.2, engine::DistanceMode::Centre, 1);
+  };
+  EXPECT_FALSE(brain().Decide(input(near)).optimised);
+  settings.predictedContactTrigger = true;
+  EXPECT_TRUE(brain().Decide(input(near)).optimised);
+  EXPECT_FALSE(brain().Decide(input(far)).optimised);
+  // What it foresaw: the initial parameters' rollout touches the obstacle.
+  game::Dbug0Problem problem;
+  game::BuildProblem(input(near), settings, 0.2, engine::DistanceMode::Centre, problem);
+  std::vector<double> scratch;
+  EXPECT_GT(
+      game::Rollout(problem.pose, initial, problem.model, problem.forecast, scratch).collisions, 0);
+  const auto uncapped = brain().Decide(input(near));
+  EXPECT_EQ(uncapped.twist.v, 2.0);
+  settings.capGoalGain = true;
+  const auto capped = brain().Decide(input(near));
+  ASSERT_TRUE(capped.optimised);
+  EXPECT_EQ(capped.twist.v, game::Bug0ParamsOf(capped).g1);
+  EXPECT_LT(capped.twist.v, 1.0 + 1e-12);
+}
+
 // Every optimising tick of a paper run, with and without robot limits: the robot's next pose
 // is exactly the first step of a rollout of the chosen parameters from its previous state (one
 // Bug0, one ApplyLimits, one kinematics).
@@ -544,6 +688,33 @@ TEST(Dbug0, TheLiveRobotMovesExactlyAsTheFirstStepOfItsChosenRollout) {
     }
     EXPECT_GT(checked, 10) << file;
   }
+}
+
+// dbug0-safe is D-Bug0 with the extensions tools/dbug0_selection.sh chose, read from a block of
+// its own: on the paper's scene, the same run as dbug0 given them by its settings.
+TEST(Dbug0, TheSafeVariantIsDbug0WithTheChosenExtensions) {
+  game::Scenario scenario = game::LoadScenario(kPaper);
+  const game::Dbug0Settings safe = game::Dbug0SafeSettingsFrom(scenario.planner);
+  EXPECT_TRUE(safe.swept);
+  EXPECT_EQ(safe.safetyMargin, 0.0);
+  EXPECT_TRUE(safe.predictedContactTrigger);
+  EXPECT_TRUE(safe.capGoalGain);
+  EXPECT_EQ(safe.de.populationSize, 20);  // the rest as the paper has it
+  EXPECT_EQ(safe.horizonSteps, 10);
+  const auto variant = game::RunScenario(scenario, "dbug0-safe", 3).metrics;
+  for (const auto& [key, value] : std::vector<std::pair<std::string, game::SettingValue>>{
+           {"planner.dbug0.constraint", std::string("swept")},
+           {"planner.dbug0.trigger", std::string("predicted_contact")},
+           {"planner.dbug0.goal_gain", std::string("capped")}}) {
+    ASSERT_FALSE(scenario.planner.Set(key, value)) << key;
+  }
+  const auto set = game::RunScenario(scenario, "dbug0", 3).metrics;
+  EXPECT_EQ(variant.pathLength, set.pathLength);
+  EXPECT_EQ(variant.arrivalTime, set.arrivalTime);
+  EXPECT_EQ(variant.optimisations, set.optimisations);
+  EXPECT_EQ(variant.minClearanceSwept, set.minClearanceSwept);
+  EXPECT_TRUE(variant.reached);
+  EXPECT_TRUE(variant.CollisionFree());  // not even between ticks
 }
 
 // Also with the planner on two threads (game/core/planning_threads.h): the same run to the bit.

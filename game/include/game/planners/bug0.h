@@ -33,9 +33,10 @@ struct Bug0Command {
 };
 
 /// Algorithm 1 (method §2): go to the goal while d_obs > dMin, else follow the contour on side s.
-/// e_theta is wrapped to (-pi, pi] before use (method §2, our reading).
+/// e_theta is wrapped to (-pi, pi] before use (method §2, our reading). The goal law's gain
+/// d_g / 2 is held to goalGainCap (D-Bug0's capGoalGain; infinite: the paper's law).
 Bug0Command Bug0Law(const engine::Pose2& pose, engine::Vec2 goal, const Perception& nearest,
-                    const Bug0Params& params, double dMin);
+                    const Bug0Params& params, double dMin, double goalGainCap = INFINITY);
 
 /// What every Bug0-based planner reads of the settings: block `planner` (d_min, how d_obs is
 /// measured) and block `planner.bug0` (the fixed gains; side +1).

@@ -31,10 +31,28 @@ struct Dbug0Settings {
   /// m: the surface distance every rollout step must keep from each obstacle (ours, issue 30;
   /// 0 is eq. 14 as the paper has it: docs/method.md, Extensions).
   double safetyMargin = 0.0;
+  /// eq. 14 tested over every moment between the rollout's ticks too (ours; off: at the ticks,
+  /// as the paper has it).
+  bool swept = false;
+  /// Optimise also while the parameters in use, rolled out over the horizon, would touch an
+  /// obstacle (ours; off: only while d_obs < d_min, method §3 "When").
+  bool predictedContactTrigger = false;
+  /// On the ticks it optimises, the goal law's gain is min(d_g / 2, g1), so that DE can slow
+  /// the robot before an obstacle is within d_min; in every rollout step too (ours; off: d_g / 2,
+  /// method §2).
+  bool capGoalGain = false;
+};
+
+/// The defaults of the variant dbug0-safe (block `planner.dbug0_safe`): the extensions the
+/// measurements of docs/method.md (Extensions) chose, the rest as the paper has it.
+struct Dbug0SafeSettings : Dbug0Settings {
+  Dbug0SafeSettings();
 };
 
 /// D-Bug0's settings as a scenario's planner section holds them.
 Dbug0Settings Dbug0SettingsFrom(const PlannerSettings& settings);
+/// dbug0-safe's, from its block `planner.dbug0_safe`.
+Dbug0Settings Dbug0SafeSettingsFrom(const PlannerSettings& settings);
 
 /// Bug0's parameters for a design vector: s mapped to +1 if s >= 0 else -1 (method §3, eq. 18).
 Bug0Params ParamsFromDesign(const Dbug0Settings::Vector& p);
@@ -102,6 +120,7 @@ class Dbug0Brain final : public Brain {
   Random m_random;
   Dbug0Evaluation m_evaluation;
   Dbug0Problem m_problem;  // reused every tick so its buffers are allocated once
+  std::vector<double> m_scratch;
   std::unique_ptr<engine::SpareThread> m_spare;  // if PlanningThreads() is 2
   bool m_tracing = false;
   std::optional<Dbug0Trace> m_trace;

@@ -30,6 +30,11 @@ struct RolloutModel {
   double robotRadius = 0.0;
   /// m added to the robot's radius in eq. 14's test only (a safety margin; sensing is unchanged).
   double margin = 0.0;
+  /// eq. 14 over every moment of each step (robot and obstacle moving in straight lines between
+  /// the rows), not only at its end: the swept test (ours).
+  bool swept = false;
+  /// The goal law's gain is min(d_g / 2, g1) (Bug0Law's goalGainCap; ours).
+  bool capGoalGain = false;
   double sensorRange = INFINITY;
   engine::DistanceMode obstacleDistance = engine::DistanceMode::Centre;
 };

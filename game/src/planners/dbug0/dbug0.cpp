@@ -19,88 +19,146 @@ namespace {
 using D = Dbug0Settings;
 
 // One interval setting of the box, its ends at index j of lower and upper.
-BoundSetting<D> BoxSetting(const char* name, int j, const std::string& help, const char* flag) {
-  return bind::Interval<D>(
+template <class S>
+BoundSetting<S> BoxSetting(const char* name, int j, const std::string& help, std::string flag) {
+  return bind::Interval<S>(
       std::string("bounds.") + name,
-      [j](const D& d) {
+      [j](const S& d) {
         return Bounds{d.lower[j], d.upper[j]};
       },
-      [j](D& d, Bounds b) {
+      [j](S& d, Bounds b) {
         d.lower[j] = b.lower;
         d.upper[j] = b.upper;
       },
-      1e6, help, flag);
+      1e6, help, std::move(flag));
 }
 
-const SettingsTable<D> kSettings(
-    "planner.dbug0",
-    {bind::Integer<D>(
-         "population", [](D& d) -> int& { return d.de.populationSize; }, 4, 10000,
-         "DE population size NP (method §3)", "population"),
-     bind::Integer<D>(
-         "generations", [](D& d) -> int& { return d.de.generations; }, 0, 100000,
-         "DE generations G_max (method §3)", "generations"),
-     bind::Real<D>(
-         "F", [](D& d) -> double& { return d.de.F; }, 0.0, 2.0,
-         "DE differential weight F (method §3, eq. 15)", "F", true),
-     bind::Real<D>(
-         "CR", [](D& d) -> double& { return d.de.CR; }, 0.0, 1.0,
-         "DE crossover rate CR (method §3, eq. 16)", "CR"),
-     bind::Choice<D, BoundRepair>(
-         "repair", [](D& d) -> BoundRepair& { return d.de.repair; },
-         {{"resample", BoundRepair::Resample}, {"clip", BoundRepair::Clip}},
-         "mutants outside the box: resample or clip (the paper is silent; method §3)", "repair"),
-     bind::Integer<D>("horizon", &D::horizonSteps, 1, 10000,
-                      "rollout horizon h, ticks (method §3, eq. 13)", "horizon"),
-     BoxSetting("s", 0, "search box of s (method §3), LO,HI", "bound-s"),
-     BoxSetting("g1", 1, "search box of g1, m/s (method §3), LO,HI", "bound-g1"),
-     BoxSetting("g2", 2, "search box of g2, 1/s (method §3), LO,HI", "bound-g2"),
-     bind::PredictionOf<D>(&D::prediction, "prediction"),
-     [] {
-       BoundSetting<D> margin = bind::Real<D>(
-           "safety_margin", &D::safetyMargin, 0.0, 10.0,
-           "surface distance each rollout step must keep from every obstacle, m (ours: 0 is "
-           "the paper's eq. 14)");
-       margin.spec.addedLater = true;  // recordings before it ran with 0
-       return margin;
-     }(),
-     bind::ByKey<D>(SeedSetting("seed", 1, "the run's seed when none is given"))});
-
-std::unique_ptr<Brain> MakeDbug0(const PlannerContext& context) {
-  const Bug0Config bug0 = Bug0ConfigFrom(context.settings);
-  // Starts from the Bug0+ gains until its first optimisation (method §3, our reading).
-  return std::make_unique<Dbug0Brain>(Dbug0SettingsFrom(context.settings), bug0.gains, bug0.dMin,
-                                      bug0.obstacleDistance, context.seed);
+// An extension of ours (issue 30; docs/method.md, Extensions): off is the paper's D-Bug0, and
+// recordings made before it ran with it off.
+template <class S>
+BoundSetting<S> Extension(std::string key, bool D::*member, std::string off, std::string on,
+                          std::string help) {
+  BoundSetting<S> row = bind::Choice<S, bool>(
+      std::move(key), member, {{std::move(off), false}, {std::move(on), true}}, std::move(help));
+  row.spec.addedLater = true;
+  return row;
 }
 
-WorkEstimate Dbug0Work(const PlannerSettings& settings, double) {
-  const Dbug0Settings d = Dbug0SettingsFrom(settings);
-  // NP evaluations for the initial population, NP per generation; h steps each (method §3).
-  return {static_cast<double>(d.de.populationSize) * (static_cast<double>(d.de.generations) + 1.0) *
-              static_cast<double>(d.horizonSteps),
-          "planner.dbug0: population " + std::to_string(d.de.populationSize) + " x (generations " +
-              std::to_string(d.de.generations) + " + 1) x horizon " +
-              std::to_string(d.horizonSteps),
-          "lower population, generations or horizon"};
+// The rows of a block of D-Bug0's settings, their defaults S's; the command-line flags only for
+// the paper's planner (flagged = false leaves them to --set).
+template <class S>
+std::vector<BoundSetting<S>> Dbug0Rows(bool flagged) {
+  const auto flag = [flagged](const char* name) { return flagged ? std::string(name) : ""; };
+  BoundSetting<S> margin = bind::Real<S>(
+      "safety_margin", &D::safetyMargin, 0.0, 10.0,
+      "surface distance each rollout step must keep from every obstacle, m (ours: 0 is "
+      "the paper's eq. 14)");
+  margin.spec.addedLater = true;  // recordings before it ran with 0
+  return {
+      bind::Integer<S>(
+          "population", [](S& d) -> int& { return d.de.populationSize; }, 4, 10000,
+          "DE population size NP (method §3)", flag("population")),
+      bind::Integer<S>(
+          "generations", [](S& d) -> int& { return d.de.generations; }, 0, 100000,
+          "DE generations G_max (method §3)", flag("generations")),
+      bind::Real<S>(
+          "F", [](S& d) -> double& { return d.de.F; }, 0.0, 2.0,
+          "DE differential weight F (method §3, eq. 15)", flag("F"), true),
+      bind::Real<S>(
+          "CR", [](S& d) -> double& { return d.de.CR; }, 0.0, 1.0,
+          "DE crossover rate CR (method §3, eq. 16)", flag("CR")),
+      bind::Choice<S, BoundRepair>(
+          "repair", [](S& d) -> BoundRepair& { return d.de.repair; },
+          {{"resample", BoundRepair::Resample}, {"clip", BoundRepair::Clip}},
+          "mutants outside the box: resample or clip (the paper is silent; method §3)",
+          flag("repair")),
+      bind::Integer<S>("horizon", &D::horizonSteps, 1, 10000,
+                       "rollout horizon h, ticks (method §3, eq. 13)", flag("horizon")),
+      BoxSetting<S>("s", 0, "search box of s (method §3), LO,HI", flag("bound-s")),
+      BoxSetting<S>("g1", 1, "search box of g1, m/s (method §3), LO,HI", flag("bound-g1")),
+      BoxSetting<S>("g2", 2, "search box of g2, 1/s (method §3), LO,HI", flag("bound-g2")),
+      bind::PredictionOf<S>(&D::prediction, flag("prediction")),
+      std::move(margin),
+      Extension<S>("constraint", &D::swept, "ticks", "swept",
+                   "where eq. 14 is tested: at the rollout's ticks (the paper's) or over every "
+                   "moment between them too (ours)"),
+      Extension<S>("trigger", &D::predictedContactTrigger, "d_min", "predicted_contact",
+                   "when DE runs: while d_obs < d_min (the paper's) or also while the parameters "
+                   "in use, rolled out over the horizon, would touch an obstacle (ours)"),
+      Extension<S>("goal_gain", &D::capGoalGain, "distance", "capped",
+                   "the goal law's gain: d_g / 2 (the paper's) or, on the ticks DE runs and in "
+                   "its rollouts, min(d_g / 2, g1), so that DE can slow the robot (ours)"),
+      bind::ByKey<S>(SeedSetting("seed", 1, "the run's seed when none is given"))};
 }
 
-[[maybe_unused]] const bool kRegistered = RegisterPlanner({
-    .variants = {{"dbug0",
-                  "D-Bug0: Bug0 whose s, g1 and g2 are re-optimised by Differential Evolution "
-                  "while an obstacle is within d_min (method §3)",
-                  1}},
-    .settingsBlocks = {"planner", "planner.bug0", "planner.dbug0"},
-    .optimises = true,
-    .values = Bug0RecordedValues(),
-    .seedSetting = "planner.dbug0.seed",
-    .make = MakeDbug0,
-    .work = Dbug0Work,
-});
+const SettingsTable<D> kSettings("planner.dbug0", Dbug0Rows<D>(true));
+const SettingsTable<Dbug0SafeSettings> kSafeSettings("planner.dbug0_safe",
+                                                     Dbug0Rows<Dbug0SafeSettings>(false));
+
+// The planner of a block of D-Bug0's settings: dbug0 (the paper's) or dbug0-safe.
+template <class S>
+PlannerDescriptor Dbug0Planner(const SettingsTable<S>& table, PlannerVariant variant) {
+  const std::string block = table.Path();
+  return {
+      .variants = {std::move(variant)},
+      .settingsBlocks = {"planner", "planner.bug0", block},
+      .optimises = true,
+      .values = Bug0RecordedValues(),
+      .seedSetting = block + ".seed",
+      .make = [&table](const PlannerContext& context) -> std::unique_ptr<Brain> {
+        const Bug0Config bug0 = Bug0ConfigFrom(context.settings);
+        // Starts from the Bug0+ gains until its first optimisation (method §3, our
+        // reading).
+        return std::make_unique<Dbug0Brain>(table.Read(context.settings), bug0.gains, bug0.dMin,
+                                            bug0.obstacleDistance, context.seed);
+      },
+      .work =
+          [&table](const PlannerSettings& settings, double) {
+            const Dbug0Settings d = table.Read(settings);
+            // NP evaluations for the initial population, NP per generation; h steps each (method
+            // §3), and one more rollout to test the predicted-contact trigger.
+            return WorkEstimate{static_cast<double>(d.de.populationSize) *
+                                        (static_cast<double>(d.de.generations) + 1.0) *
+                                        static_cast<double>(d.horizonSteps) +
+                                    (d.predictedContactTrigger ? d.horizonSteps : 0),
+                                table.Path() + ": population " +
+                                    std::to_string(d.de.populationSize) + " x (generations " +
+                                    std::to_string(d.de.generations) + " + 1) x horizon " +
+                                    std::to_string(d.horizonSteps),
+                                "lower population, generations or horizon"};
+          },
+  };
+}
+
+[[maybe_unused]] const bool kRegistered = RegisterPlanner(Dbug0Planner(
+    kSettings, {"dbug0",
+                "D-Bug0: Bug0 whose s, g1 and g2 are re-optimised by Differential Evolution "
+                "while an obstacle is within d_min (method §3)",
+                1}));
+[[maybe_unused]] const bool kSafeRegistered = RegisterPlanner(Dbug0Planner(
+    kSafeSettings,
+    {"dbug0-safe",
+     "D-Bug0 with the extensions our measurements chose (docs/method.md, "
+     "Extensions): eq. 14 swept between ticks with a 2 cm margin, DE also run on a predicted "
+     "contact, and its g1 capping the goal law's speed"}));
 
 }  // namespace
 
 Dbug0Settings Dbug0SettingsFrom(const PlannerSettings& settings) {
   return kSettings.Read(settings);
+}
+
+Dbug0Settings Dbug0SafeSettingsFrom(const PlannerSettings& settings) {
+  return kSafeSettings.Read(settings);
+}
+
+Dbug0SafeSettings::Dbug0SafeSettings() {
+  // Chosen by tools/dbug0_selection.sh (docs/method.md, Extensions): the most successes on
+  // scenarios/suites/selection.yaml of the combinations that keep the paper's claims on its
+  // scene. The safety margin is left out: with the trigger it collides there.
+  swept = true;
+  predictedContactTrigger = true;
+  capGoalGain = true;
 }
 
 Bug0Params ParamsFromDesign(const Dbug0Settings::Vector& p) {
@@ -173,6 +231,8 @@ void BuildProblem(const BrainInput& input, const Dbug0Settings& settings, double
   model.dMin = dMin;
   model.robotRadius = input.robotRadius;
   model.margin = settings.safetyMargin;
+  model.swept = settings.swept;
+  model.capGoalGain = settings.capGoalGain;
   model.sensorRange = input.sensorRange;
   model.obstacleDistance = obstacleDistance;
   // What RolloutBatch::Prepare would leave out need not be forecast: a circle no candidate in
@@ -200,8 +260,20 @@ Dbug0Brain::Dbug0Brain(const Dbug0Settings& settings, const Bug0Params& initial,
 
 BrainDecision Dbug0Brain::Decide(const BrainInput& input) {
   BrainDecision decision;
-  if (input.nearest.distance < m_dMin && input.obstacles != nullptr) {  // method §3, "When"
+  bool optimise = input.nearest.distance < m_dMin;  // method §3, "When"
+  bool built = false;
+  if (!optimise && m_settings.predictedContactTrigger && input.obstacles != nullptr) {
+    // Ours: would the law as it drives now (the paper's goal gain, the parameters in use) touch
+    // an obstacle within the horizon, by the test in force?
     BuildProblem(input, m_settings, m_dMin, m_obstacleDistance, m_problem);
+    m_problem.model.capGoalGain = false;
+    optimise = Rollout(m_problem.pose, m_params, m_problem.model, m_problem.forecast, m_scratch)
+                   .collisions > 0;
+    m_problem.model.capGoalGain = m_settings.capGoalGain;
+    built = true;
+  }
+  if (optimise && input.obstacles != nullptr) {
+    if (!built) BuildProblem(input, m_settings, m_dMin, m_obstacleDistance, m_problem);
     const DeResult<3> result =
         OptimiseBug0(m_problem, m_settings, m_random, m_evaluation, nullptr, m_spare.get());
     m_params = ParamsFromDesign(result.best);
@@ -223,7 +295,9 @@ BrainDecision Dbug0Brain::Decide(const BrainInput& input) {
       m_trace = std::move(trace);
     }
   }
-  const Bug0Command command = Bug0Law(input.pose, input.goal, input.nearest, m_params, m_dMin);
+  const bool capped = decision.optimised && m_settings.capGoalGain;
+  const Bug0Command command = Bug0Law(input.pose, input.goal, input.nearest, m_params, m_dMin,
+                                      capped ? m_params.g1 : INFINITY);
   decision.twist = command.twist;
   RecordBug0(decision, command.mode, m_params);
   return decision;

@@ -11,34 +11,79 @@ namespace game {
 
 namespace {
 
+// Whether a robot and a circle, each moving in a straight line over a step, come nearer than
+// contact centre to centre at some moment of it: their relative position a + s b, s in [0, 1],
+// nearest the origin (engine::SweptGap's closed form, as a comparison). a is the robot less the
+// circle at the step's start, b the robot's travel less the circle's. The lanes
+// (rollout_lanes_kernel.h, SweptHit) compute the same expressions in the same order.
+bool SweptCircleHit(double ax, double ay, double bx, double by, double contact) {
+  const double b2 = bx * bx + by * by;
+  const double s = b2 > 0.0 ? std::clamp(-(ax * bx + ay * by) / b2, 0.0, 1.0) : 0.0;
+  const double qx = ax + s * bx, qy = ay + s * by;
+  return std::sqrt(qx * qx + qy * qy) < contact;
+}
+
+// The swept test for a robot from `from` to `to` and a circle from c0 to c1.
+bool SweptCircleHit(engine::Vec2 from, engine::Vec2 to, engine::Vec2 c0, engine::Vec2 c1,
+                    double contact) {
+  return SweptCircleHit(from.x - c0.x, from.y - c0.y, (to.x - from.x) - (c1.x - c0.x),
+                        (to.y - from.y) - (c1.y - c0.y), contact);
+}
+
 // Sensing for Rollout: core distances from a point to every obstacle of a forecast row, any
 // shape.
 class ShapeSensor {
  public:
+  // cores holds the core distances of the step's end, then those of its start (for the swept
+  // test's bound).
   ShapeSensor(const ObstacleForecast& forecast, std::vector<double>& cores)
-      : m_forecast(forecast), m_cores(cores) {
-    m_cores.resize(forecast.shapes.size());
+      : m_forecast(forecast), m_cores(cores), m_count(forecast.shapes.size()) {
+    m_cores.resize(2 * m_count);
   }
   void Measure(engine::Vec2 point, int l) {
     const auto row = m_forecast.Row(l);
+    std::copy_n(m_cores.begin(), m_count, m_cores.begin() + static_cast<std::ptrdiff_t>(m_count));
     for (std::size_t k = 0; k < row.size(); ++k) {
       m_cores[k] = engine::CoreDistance(point, m_forecast.shapes[k], row[k]);
     }
   }
   std::optional<engine::NearestShape> Nearest(const RolloutModel& model) const {
-    return engine::FindNearestShape(m_cores, model.robotRadius, model.sensorRange,
+    return engine::FindNearestShape({m_cores.data(), m_count}, model.robotRadius, model.sensorRange,
                                     model.obstacleDistance, m_forecast.shapes);
+  }
+  // A shape that does not turn over the step cannot touch the robot within it if the gaps at
+  // its ends, gap0 and gap1, sum to more than their relative travel L: the gap is 1-Lipschitz in
+  // the relative position, so it stays above (gap0 + gap1 - L) / 2 (kept above SweptGap's
+  // tolerance of 1e-9 m). It saves SweptGap's search on nearly every step near a wall.
+  static bool Apart(engine::Vec2 from, engine::Vec2 to, const engine::Pose2& c0,
+                    const engine::Pose2& c1, double gap0, double gap1) {
+    if (c0.theta != c1.theta) return false;
+    const double travel = engine::Length((to - from) - (c1.Position() - c0.Position()));
+    return gap0 + gap1 - travel > 4e-9;
   }
   double Bearing(engine::Vec2 point, const RolloutModel& model, std::size_t k, int l) const {
     return engine::MeasureShape(point, model.robotRadius, m_forecast.shapes[k],
                                 m_forecast.Row(l)[k], model.obstacleDistance)
         .bearing;
   }
-  int Collisions(const RolloutModel& model) const {
+  // eq. 14's h_{k,l} summed over k, for the robot moved from `from` to `to` in step l.
+  int Collisions(const RolloutModel& model, engine::Vec2 from, engine::Vec2 to, int l) const {
     int collisions = 0;
-    for (std::size_t k = 0; k < m_cores.size(); ++k) {
-      collisions +=
-          engine::DiscOverlaps(m_cores[k], model.robotRadius + model.margin, m_forecast.shapes[k]);
+    const double radius = model.robotRadius + model.margin;
+    for (std::size_t k = 0; k < m_count; ++k) {
+      const engine::Shape& shape = m_forecast.shapes[k];
+      bool hit = engine::DiscOverlaps(m_cores[k], radius, shape);
+      if (!hit && model.swept) {
+        const engine::Pose2& c0 = m_forecast.Row(l - 1)[k];
+        const engine::Pose2& c1 = m_forecast.Row(l)[k];
+        if (const auto* circle = std::get_if<engine::CircleShape>(&shape)) {
+          hit = SweptCircleHit(from, to, c0.Position(), c1.Position(), radius + circle->radius);
+        } else if (!Apart(from, to, c0, c1, m_cores[m_count + k] - radius, m_cores[k] - radius)) {
+          // Only whether the gap goes below 0 matters: floor 0 lets it answer sooner.
+          hit = engine::SweptGap(from, to, radius, shape, c0, c1, 0.0) < 0.0;
+        }
+      }
+      collisions += hit;
     }
     return collisions;
   }
@@ -46,6 +91,7 @@ class ShapeSensor {
  private:
   const ObstacleForecast& m_forecast;
   std::vector<double>& m_cores;
+  std::size_t m_count;
 };
 
 // The same sensing for a forecast of circles from RolloutBatch's arrays: the same expressions
@@ -83,11 +129,18 @@ class CircleSensor {
     const std::size_t at = static_cast<std::size_t>(l) * m_c.radius.size() + k;
     return engine::Atan2(m_c.y[at] - point.y, m_c.x[at] - point.x);  // engine::MeasureShape
   }
-  int Collisions(const RolloutModel& model) const {
+  int Collisions(const RolloutModel& model, engine::Vec2 from, engine::Vec2 to, int l) const {
     int collisions = 0;
-    for (std::size_t k = 0; k < m_cores.size(); ++k) {
-      // engine::DiscOverlaps
-      collisions += m_cores[k] < (model.robotRadius + model.margin) + m_c.radius[k];
+    const std::size_t count = m_cores.size();
+    const double* x0 = m_c.x.data() + static_cast<std::size_t>(l - 1) * count;
+    const double* y0 = m_c.y.data() + static_cast<std::size_t>(l - 1) * count;
+    for (std::size_t k = 0; k < count; ++k) {
+      const double contact = (model.robotRadius + model.margin) + m_c.radius[k];
+      bool hit = m_cores[k] < contact;  // engine::DiscOverlaps
+      if (!hit && model.swept) {
+        hit = SweptCircleHit(from, to, {x0[k], y0[k]}, {x0[k + count], y0[k + count]}, contact);
+      }
+      collisions += hit;
     }
     return collisions;
   }
@@ -117,14 +170,16 @@ RolloutOutcome RollOut(const engine::Pose2& start, const Bug0Params& params,
         nearest.bearing = sensor.Bearing(pose.Position(), model, found->index, l - 1);
       }
     }
-    const Bug0Command command = Bug0Law(pose, model.goal, nearest, params, model.dMin);
+    const Bug0Command command = Bug0Law(pose, model.goal, nearest, params, model.dMin,
+                                        model.capGoalGain ? params.g1 : INFINITY);
     applied = Limited(command.twist, applied, model.limits, model.drive, model.dt);
+    const engine::Vec2 from = pose.Position();
     pose = IntegrateEuler(pose, applied, model.dt);
     if (path != nullptr) path->push_back(pose);
-    // method §3, eq. 14: h = 1 if d_k(t + l dt) < L/2 + L_k/2; these distances are also what
-    // the next step senses.
+    // method §3, eq. 14: h = 1 if d_k(t + l dt) < L/2 + L_k/2 (or at some moment of the step,
+    // swept); these distances are also what the next step senses.
     sensor.Measure(pose.Position(), l);
-    outcome.collisions += sensor.Collisions(model);
+    outcome.collisions += sensor.Collisions(model, from, pose.Position(), l);
     if (outcome.collisions > limit) {
       outcome.stopped = true;
       break;
@@ -190,8 +245,15 @@ void RolloutBatch::Prepare(const engine::Pose2& start, const RolloutModel& model
     bool matters = !std::isfinite(reach.back());
     for (int l = 0; l <= forecast.steps && !matters; ++l) {
       const engine::Pose2& at = forecast.poses[static_cast<std::size_t>(l) * count + k];
-      matters = engine::Distance(start.Position(), at.Position()) <=
-                reach[static_cast<std::size_t>(l)] + threshold;
+      const double within = reach[static_cast<std::size_t>(l)] + threshold;
+      matters = engine::Distance(start.Position(), at.Position()) <= within;
+      if (!matters && model.swept && l > 0) {
+        // Swept, step l counts every point of the circle's path from row l - 1 to row l.
+        const engine::Pose2& before = forecast.poses[static_cast<std::size_t>(l - 1) * count + k];
+        matters = engine::Distance(start.Position(),
+                                   engine::NearestOnSegment(start.Position(), before.Position(),
+                                                            at.Position())) <= within;
+      }
     }
     if (matters) m_kept.push_back(k);
   }
@@ -228,6 +290,8 @@ void RolloutBatch::Prepare(const engine::Pose2& start, const RolloutModel& model
   problem.goalX = model.goal.x;
   problem.goalY = model.goal.y;
   problem.centre = model.obstacleDistance == engine::DistanceMode::Centre;
+  problem.swept = model.swept;
+  problem.capGoalGain = model.capGoalGain;
   problem.startX = start.x;
   problem.startY = start.y;
   problem.startTheta = start.theta;

@@ -26,7 +26,9 @@ struct Problem {
   const double* contact = nullptr;  ///< robot radius + r_k (eq. 14's threshold)
   double robotRadius = 0.0, sensorRange = 0.0, dMin = 0.0, dt = 0.0;
   double goalX = 0.0, goalY = 0.0;
-  bool centre = true;  ///< distances centre to centre, else surface to surface
+  bool centre = true;        ///< distances centre to centre, else surface to surface
+  bool swept = false;        ///< eq. 14 over every moment of a step (RolloutModel::swept)
+  bool capGoalGain = false;  ///< the goal law's gain held to g1 (RolloutModel::capGoalGain)
   double startX = 0.0, startY = 0.0, startTheta = 0.0;
   double startV = 0.0, startOmega = 0.0;  ///< the twist applied last (what limits start from)
   Limits limits;

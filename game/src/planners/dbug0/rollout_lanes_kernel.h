@@ -130,9 +130,25 @@ void ApplyLimits(typename S::V& v, typename S::V& omega, typename S::V pv, typen
   omega = S::Select(backOff, S::Add(pomega, S::Mul(fraction, S::Sub(omega, pomega))), omega);
 }
 
+// rollout.cpp's SweptCircleHit in every lane: a the robot less the circle at the step's start,
+// b the robot's travel less the circle's.
+template <typename S>
+typename S::M SweptHit(typename S::V ax, typename S::V ay, typename S::V bx, typename S::V by,
+                       typename S::V contact) {
+  using V = typename S::V;
+  const V zero = S::Set(0.0);
+  const V b2 = S::Add(S::Mul(bx, bx), S::Mul(by, by));
+  const V dot = S::Add(S::Mul(ax, bx), S::Mul(ay, by));
+  // -x is x * -1 to the bit; the lanes where b2 is 0 take s = 0 (their quotient is unused).
+  const V s = S::Select(S::Greater(b2, zero),
+                        Clamp<S>(S::Div(S::Mul(dot, S::Set(-1.0)), b2), zero, S::Set(1.0)), zero);
+  const V qx = S::Add(ax, S::Mul(s, bx)), qy = S::Add(ay, S::Mul(s, by));
+  return S::Less(S::Sqrt(S::Add(S::Mul(qx, qx), S::Mul(qy, qy))), contact);
+}
+
 // The nearest obstacle in range of each lane's position at row l (engine::FindNearestShape for
 // circles: the first of the least distance), and, in the lanes of count, the collisions there
-// (eq. 14) added to collisions.
+// (eq. 14) added to collisions; swept, those of the step from (fromX, fromY) too.
 template <typename S>
 struct Nearest {
   typename S::M found;
@@ -140,8 +156,8 @@ struct Nearest {
 };
 
 template <typename S>
-Nearest<S> Measure(const Problem& p, int l, typename S::V px, typename S::V py, typename S::M count,
-                   typename S::V& collisions) {
+Nearest<S> Measure(const Problem& p, int l, typename S::V px, typename S::V py, typename S::V fromX,
+                   typename S::V fromY, typename S::M count, typename S::V& collisions) {
   using V = typename S::V;
   using M = typename S::M;
   const V zero = S::Set(0.0);
@@ -155,7 +171,16 @@ Nearest<S> Measure(const Problem& p, int l, typename S::V px, typename S::V py, 
     const V dx = S::Sub(cx, px), dy = S::Sub(cy, py);
     const V core = S::Sqrt(S::Add(S::Mul(dx, dx), S::Mul(dy, dy)));
     if (counting) {
-      const M hit = S::And(count, S::Less(core, S::Set(p.contact[k])));
+      const V contact = S::Set(p.contact[k]);
+      M hit = S::Less(core, contact);
+      if (p.swept) {
+        const V cx0 = S::Set(xs[k - p.obstacles]), cy0 = S::Set(ys[k - p.obstacles]);
+        const V ax = S::Sub(fromX, cx0), ay = S::Sub(fromY, cy0);
+        const V bx = S::Sub(S::Sub(px, fromX), S::Sub(cx, cx0));
+        const V by = S::Sub(S::Sub(py, fromY), S::Sub(cy, cy0));
+        hit = S::Or(hit, SweptHit<S>(ax, ay, bx, by, contact));
+      }
+      hit = S::And(count, hit);
       collisions = S::Select(hit, S::Add(collisions, one), collisions);
     }
     const V radius = S::Set(p.radius[k]);
@@ -186,7 +211,7 @@ void RollOut(const Problem& p, const Candidates& c, Outcomes& o) {
   V finalX = x, finalY = y, finalTheta = theta;
   V collisions = zero;
   M active = S::AllLanes();  // lanes whose collisions are still within their limit
-  Nearest<S> nearest = Measure<S>(p, 0, x, y, S::NoLanes(), collisions);
+  Nearest<S> nearest = Measure<S>(p, 0, x, y, x, y, S::NoLanes(), collisions);
   for (int l = 1; l <= p.steps && !None<S>(active); ++l) {
     // Bug0Law (method §2): d_obs > d_min drives to the goal, otherwise along the contour.
     const V sensed = S::Select(nearest.found, nearest.distance, infinity);
@@ -201,7 +226,7 @@ void RollOut(const Problem& p, const Candidates& c, Outcomes& o) {
     const V contour = S::Add(obstacleBearing, S::Div(S::Mul(side, S::Set(kPi)), S::Set(2.0)));
     const V reference = S::Select(goal, angle, contour);
     const V goalGain = S::Div(S::Sqrt(S::Add(S::Mul(gx, gx), S::Mul(gy, gy))), S::Set(2.0));
-    const V gain = S::Select(goal, goalGain, g1);
+    const V gain = S::Select(goal, p.capGoalGain ? Min<S>(goalGain, g1) : goalGain, g1);
     const V error = Wrap<S>(S::Sub(reference, theta));
     V v = S::Mul(gain, S::Abs(S::Cos(error)));
     V omega = S::Mul(g2, error);
@@ -211,11 +236,12 @@ void RollOut(const Problem& p, const Candidates& c, Outcomes& o) {
     // IntegrateEuler (method §1, eq. 8).
     V sin, cos;
     S::SinCos(theta, sin, cos);
+    const V fromX = x, fromY = y;
     x = S::Add(x, S::Mul(S::Mul(v, cos), dt));
     y = S::Add(y, S::Mul(S::Mul(v, sin), dt));
     theta = Wrap<S>(S::Add(theta, S::Mul(omega, dt)));
     // eq. 14 at t + l dt, and the sensing of the next step.
-    nearest = Measure<S>(p, l, x, y, active, collisions);
+    nearest = Measure<S>(p, l, x, y, fromX, fromY, active, collisions);
     finalX = S::Select(active, x, finalX);
     finalY = S::Select(active, y, finalY);
     finalTheta = S::Select(active, theta, finalTheta);
