@@ -44,7 +44,9 @@ engine::Metadata EncodePlannerSettings(const PlannerDescriptor& planner,
         const Bounds bounds = settings.Interval(key);
         metadata.emplace_back(key + std::string(kLower), engine::ShortestDecimal(bounds.lower));
         metadata.emplace_back(key + std::string(kUpper), engine::ShortestDecimal(bounds.upper));
-      } else {
+      } else if (!spec.addedLater || settings.Value(key) != spec.defaultValue) {
+        // A setting added later is written only off its default, so that a recording with the
+        // defaults is the one made before it existed, byte for byte.
         metadata.emplace_back(key, FormatSetting(spec, settings.Value(key)));
       }
     }
@@ -80,9 +82,10 @@ void DecodePlannerSettings(const engine::Metadata& metadata, const std::string& 
   }
   for (const std::string& path : planner.settingsBlocks) {
     for (const SettingSpec& spec : FindSettingsBlock(path)->settings) {
-      if (!texts.contains(path + "." + spec.key) && !spec.addedLater) {
-        fail("missing " + path + "." + spec.key);
-      }
+      const std::string key = path + "." + spec.key;
+      if (texts.contains(key)) continue;
+      if (!spec.addedLater) fail("missing " + key);
+      settings.Set(key, spec.defaultValue);  // not written: it ran with its default
     }
   }
 }

@@ -134,4 +134,28 @@ TEST(Recorder, PlannerSettingsRoundTripExactly) {
   EXPECT_THROW(game::DecodePlannerSettings(broken, "x", dbug0, decoded), engine::InputError);
 }
 
+// Settings added after recordings were first made (D-Bug0's extensions) are written only off
+// their defaults: a run with the defaults records the bytes it recorded before they existed,
+// and a recording without them decodes to their defaults, whatever the settings held before.
+TEST(Recorder, SettingsAddedLaterAreWrittenOnlyOffTheirDefaults) {
+  const game::PlannerDescriptor& dbug0 = game::PlannerOf("dbug0");
+  const game::PlannerSettings defaults;
+  const engine::Metadata plain = game::EncodePlannerSettings(dbug0, defaults);
+  for (const char* key : {"planner.dbug0.safety_margin", "planner.dbug0.constraint",
+                          "planner.dbug0.trigger", "planner.dbug0.goal_gain"}) {
+    EXPECT_FALSE(engine::Lookup(plain, key)) << key;
+  }
+  EXPECT_TRUE(engine::Lookup(plain, "planner.dbug0.population"));
+  game::PlannerSettings swept;
+  ASSERT_FALSE(swept.Set("planner.dbug0.constraint", std::string("swept")));
+  const engine::Metadata extended = game::EncodePlannerSettings(dbug0, swept);
+  EXPECT_EQ(engine::Lookup(extended, "planner.dbug0.constraint"), "swept");
+  EXPECT_FALSE(engine::Lookup(extended, "planner.dbug0.trigger"));
+  game::PlannerSettings decoded = swept;  // a scenario that said swept, run with the defaults
+  game::DecodePlannerSettings(plain, "x", dbug0, decoded);
+  EXPECT_EQ(decoded, defaults);
+  game::DecodePlannerSettings(extended, "x", dbug0, decoded);
+  EXPECT_EQ(decoded, swept);
+}
+
 }  // namespace

@@ -12,12 +12,15 @@
 namespace game {
 
 /// The settings of the blocks the planner reads, as ("planner.<key>", text) in its blocks'
-/// order; an interval is two entries, KEY.lower and KEY.upper. Doubles round-trip exactly.
+/// order; an interval is two entries, KEY.lower and KEY.upper. Doubles round-trip exactly. A
+/// setting added later (SettingSpec::addedLater) is left out at its default, so that a run with
+/// the defaults records what it recorded before the setting existed.
 engine::Metadata EncodePlannerSettings(const PlannerDescriptor& planner,
                                        const PlannerSettings& settings);
 
 /// Sets settings from every "planner." entry of metadata, validated as a scenario's are (the
-/// same limits and messages); every setting of the planner's blocks must be there. Entries of
+/// same limits and messages); every setting of the planner's blocks must be there, but one
+/// added later, which is then its default. Entries of
 /// other registered blocks are read too (recordings of format 1 hold every planner's). Throws
 /// engine::InputError naming file for an unknown, missing or bad value.
 void DecodePlannerSettings(const engine::Metadata& metadata, const std::string& file,
