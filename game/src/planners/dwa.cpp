@@ -245,9 +245,23 @@ DwaPlan PlanDwa(const BrainInput& input, const DwaSettings& settings,
   return plan;
 }
 
+ForecastRegion DwaForecastRegion(const BrainInput& input, const DwaSettings& settings) {
+  // Every arc's speed is within the dynamic window, so its points stay within steps x dt x |v|
+  // of the robot; rounded up a little.
+  const DynamicWindow window =
+      WindowOf(input.velocity, input.limits.Or(settings.fallback), input.dt);
+  const double travel = static_cast<double>(ArcSteps(settings.simTime, input.dt)) * input.dt *
+                        std::max(std::abs(window.vLow), std::abs(window.vHigh)) * (1.0 + 1e-12);
+  const double within = travel + settings.clearanceCap + input.robotRadius;
+  return {input.pose.Position(), [within](const engine::Shape& shape) {
+            return (within + engine::BoundingRadius(shape)) * (1.0 + 1e-9) + 1e-9;
+          }};
+}
+
 BrainDecision DwaBrain::Decide(const BrainInput& input) {
+  const ForecastRegion region = DwaForecastRegion(input, m_settings);
   Forecast(*input.obstacles, input.time, input.dt, m_settings.prediction,
-           ArcSteps(m_settings.simTime, input.dt), m_forecast);
+           ArcSteps(m_settings.simTime, input.dt), m_forecast, &region);
   DwaPlan plan = PlanDwa(input, m_settings, m_forecast, m_tracing);
   BrainDecision decision;
   decision.twist = plan.chosen;

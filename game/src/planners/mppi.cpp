@@ -81,6 +81,19 @@ std::vector<double> MppiWeights(std::span<const double> costs, double lambda) {
   return weights;
 }
 
+ForecastRegion MppiForecastRegion(const BrainInput& input, const MppiSettings& settings) {
+  // Every sample's speed stays within the larger of the robot's and the sampling bound
+  // (ApplyLimits never leaves the range of the previous twist and the command), so the robot
+  // stays within horizon x dt x that of its position; rounded up a little.
+  const RobotLimits bounds = input.limits.Or(settings.fallback);
+  const double travel = static_cast<double>(settings.horizon) * input.dt *
+                        std::max(std::abs(input.velocity.v), bounds.vMax) * (1.0 + 1e-12);
+  const double radius = input.robotRadius;
+  return {input.pose.Position(), [travel, radius](const engine::Shape& shape) {
+            return (travel + radius + engine::BoundingRadius(shape)) * (1.0 + 1e-9) + 1e-9;
+          }};
+}
+
 MppiBrain::MppiBrain(const MppiSettings& settings, std::uint64_t seed)
     : m_settings(settings),
       m_random(seed),
@@ -95,7 +108,8 @@ BrainDecision MppiBrain::Decide(const BrainInput& input) {
   // Warm start: the previous plan shifted by the tick it has used, its last control repeated.
   std::rotate(m_plan.begin(), m_plan.begin() + 1, m_plan.end());
   m_plan.back() = m_plan[static_cast<std::size_t>(T) - (T > 1 ? 2 : 1)];
-  Forecast(*input.obstacles, input.time, input.dt, m_settings.prediction, T, m_forecast);
+  const ForecastRegion region = MppiForecastRegion(input, m_settings);
+  Forecast(*input.obstacles, input.time, input.dt, m_settings.prediction, T, m_forecast, &region);
   m_reaches.clear();
   for (const engine::Shape& shape : m_forecast.shapes) {
     m_reaches.push_back(input.robotRadius + engine::BoundingRadius(shape));

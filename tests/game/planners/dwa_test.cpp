@@ -8,6 +8,7 @@
 
 #include "brain_canvas.h"
 #include "engine/geometry.h"
+#include "game/core/random.h"
 
 namespace {
 
@@ -120,6 +121,84 @@ TEST(Dwa, ItDrawsEveryArcColouredAndTheChosenOneBold) {
   EXPECT_EQ(canvas.paths.size(), 401u);
   EXPECT_EQ(canvas.Bold(), 1);
   EXPECT_EQ(canvas.paths.back().points, 58u);  // the start and 57 steps of 1.7 s
+}
+
+}  // namespace
+
+namespace {
+
+// Circles and boxes moving in straight lines, each with its exact travel bound.
+class LinearObstacles final : public game::ObstacleView {
+ public:
+  void Add(engine::Shape shape, engine::Vec2 at, engine::Vec2 velocity) {
+    m_shapes.push_back(std::move(shape));
+    m_at.push_back(at);
+    m_velocity.push_back(velocity);
+  }
+  std::size_t Count() const override { return m_shapes.size(); }
+  const engine::Shape& ShapeOf(std::size_t i) const override { return m_shapes[i]; }
+  engine::Pose2 ScriptedPose(std::size_t i, double t) const override {
+    return {m_at[i].x + t * m_velocity[i].x, m_at[i].y + t * m_velocity[i].y, 0.0};
+  }
+  double ScriptedTravel(std::size_t i, double from, double to) const override {
+    return engine::Length(m_velocity[i]) * (to - from);
+  }
+  engine::Pose2 ObservedPose(std::size_t i) const override { return ScriptedPose(i, 0.0); }
+  engine::Vec2 ObservedVelocity(std::size_t i) const override { return m_velocity[i]; }
+  double ObservedTurnRate(std::size_t) const override { return 0.0; }
+
+ private:
+  std::vector<engine::Shape> m_shapes;
+  std::vector<engine::Vec2> m_at, m_velocity;
+};
+
+// The region by hand: at 0.5 m/s (v_max) with 1 m/s^2, the window's fastest arc is 0.5 m/s;
+// 1.7 s at dt = 0.1 is 17 steps, 0.85 m; plus clearance_cap 1 m, the robot's 0.075 m and a
+// circle's 0.2 m: 2.125 m.
+TEST(Dwa, ItForecastsOnlyWhatAnArcCanComeNearOfAndPlansAsWithEveryObstacle) {
+  game::BrainInput hand = At({0.0, 0.0, 0.0}, {0.5, 0.0}, {4.0, 0.0});
+  hand.dt = 0.1;
+  const game::ForecastRegion region = game::DwaForecastRegion(hand, Settings());
+  EXPECT_NEAR(region.within(engine::CircleShape{0.2}), 2.125, 1e-6);
+  EXPECT_GE(region.within(engine::CircleShape{0.2}), 2.125);
+
+  game::Random random(3);
+  int culled = 0;
+  for (int problem = 0; problem < 60; ++problem) {
+    LinearObstacles view;
+    const std::size_t count = 1 + random.Below(25);
+    for (std::size_t k = 0; k < count; ++k) {
+      engine::Shape shape = k % 3 == 2
+                                ? engine::MakeBox(random.Uniform(0.1, 1.0), 0.2)
+                                : engine::Shape{engine::CircleShape{random.Uniform(0.05, 0.4)}};
+      view.Add(std::move(shape), {random.Uniform(-6, 6), random.Uniform(-6, 6)},
+               {random.Uniform(-2, 2), random.Uniform(-2, 2)});
+    }
+    game::BrainInput input =
+        At({random.Uniform(-1, 1), random.Uniform(-1, 1), random.Uniform(-3, 3)},
+           {random.Uniform(0, 0.5), random.Uniform(-2, 2)},
+           {random.Uniform(-4, 4), random.Uniform(-4, 4)});
+    input.obstacles = &view;
+    input.time = random.Uniform(0, 5);
+    const game::DwaSettings settings = Settings();
+    const int steps = static_cast<int>(std::ceil(settings.simTime / input.dt - 1e-9));
+    game::ObstacleForecast every, near;
+    game::Forecast(view, input.time, input.dt, settings.prediction, steps, every);
+    const game::ForecastRegion where = game::DwaForecastRegion(input, settings);
+    game::Forecast(view, input.time, input.dt, settings.prediction, steps, near, &where);
+    culled += near.shapes.size() < every.shapes.size();
+    const game::DwaPlan a = game::PlanDwa(input, settings, every, false);
+    const game::DwaPlan b = game::PlanDwa(input, settings, near, false);
+    ASSERT_EQ(a.chosen, b.chosen) << "problem " << problem;
+    ASSERT_EQ(a.bestScore, b.bestScore) << "problem " << problem;
+    ASSERT_EQ(a.admissible, b.admissible);
+    ASSERT_EQ(a.arcs.size(), b.arcs.size());
+    for (std::size_t i = 0; i < a.arcs.size(); ++i) {
+      ASSERT_EQ(a.arcs[i].score, b.arcs[i].score) << "problem " << problem << " arc " << i;
+      ASSERT_EQ(a.arcs[i].contactTime, b.arcs[i].contactTime);
+    }
+  }
+  EXPECT_GT(culled, 30);
 }
 
 }  // namespace

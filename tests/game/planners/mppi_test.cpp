@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "brain_canvas.h"
+#include "game/core/random.h"
 #include "game/planners/planner.h"
 #include "game/scenario/scenario.h"
 #include "game/world/simulation.h"
@@ -82,6 +84,57 @@ TEST(Mppi, ItDrawsSampledRolloutsAndThePlan) {
   int distinct = 0;
   for (const auto& stroke : canvas.paths) distinct += stroke.colour.a != canvas.paths[0].colour.a;
   EXPECT_GT(distinct, 0);
+}
+
+}  // namespace
+
+namespace {
+
+// The region by hand: 30 ticks of 0.1 s at the robot's 0.8 m/s (above the sampling bound's
+// 0.5 m/s, so limits slow it no faster than that) is 2.4 m; with the robot's 0.075 m and a
+// circle's 0.2 m, 2.675 m. And the bound holds: sequences sampled as MPPI samples them (v
+// clipped to [0, v_max], omega to +-omega_max), applied through the robot's limits from random
+// twists, never take the robot farther from its start than the region's travel.
+TEST(Mppi, ItForecastsOnlyWhatASampleCanComeNearOf) {
+  game::MppiSettings settings;
+  game::BrainInput input;
+  input.dt = 0.1;
+  input.robotRadius = 0.075;
+  input.velocity = {0.8, 0.0};
+  const game::ForecastRegion region = game::MppiForecastRegion(input, settings);
+  EXPECT_NEAR(region.within(engine::CircleShape{0.2}), 2.675, 1e-6);
+  EXPECT_GE(region.within(engine::CircleShape{0.2}), 2.675);
+
+  game::Random random(8);
+  for (int problem = 0; problem < 200; ++problem) {
+    game::BrainInput in;
+    in.dt = random.Uniform(0.01, 0.3);
+    in.robotRadius = 0.1;
+    in.pose = {random.Uniform(-2, 2), random.Uniform(-2, 2), random.Uniform(-3, 3)};
+    in.velocity = {random.Uniform(-1, 2), random.Uniform(-3, 3)};
+    if (problem % 2) {
+      in.limits = {random.Uniform(0.2, 1.5), random.Uniform(1, 4), random.Uniform(0.5, 5),
+                   random.Uniform(2, 20), problem % 4 == 1 ? INFINITY : random.Uniform(5, 30)};
+    }
+    game::MppiSettings s;
+    s.horizon = 1 + static_cast<int>(random.Below(40));
+    const game::ForecastRegion where = game::MppiForecastRegion(in, s);
+    const double travel = where.within(engine::CircleShape{0.0}) - in.robotRadius;
+    const game::RobotLimits bounds = in.limits.Or(s.fallback);
+    for (int sample = 0; sample < 20; ++sample) {
+      engine::Pose2 pose = in.pose;
+      game::Twist applied = in.velocity;
+      for (int t = 0; t < s.horizon; ++t) {
+        const game::Twist sampled{
+            std::clamp(random.Uniform(-1, 3), 0.0, bounds.vMax),
+            std::clamp(random.Uniform(-5, 5), -bounds.omegaMax, bounds.omegaMax)};
+        applied = game::Limited(sampled, applied, in.limits, in.drive, in.dt);
+        pose = game::IntegrateEuler(pose, applied, in.dt);
+        const double spare = travel - engine::Distance(pose.Position(), in.pose.Position());
+        ASSERT_GE(spare, 0.0) << "problem " << problem << " step " << t;
+      }
+    }
+  }
 }
 
 }  // namespace

@@ -35,6 +35,11 @@ MppiSettings MppiSettingsFrom(const PlannerSettings& settings);
 /// The normalised weights exp(-(cost_k - min cost) / lambda) / sum (Williams et al., eq. 29).
 std::vector<double> MppiWeights(std::span<const double> costs, double lambda);
 
+/// Where an obstacle can touch one of MPPI's samples: within horizon x dt x the larger of the
+/// robot's speed and the sampling bound v_max, plus both bounding radii, of the robot's position.
+/// MppiBrain forecasts only what can come within it: the same costs to the bit.
+ForecastRegion MppiForecastRegion(const BrainInput& input, const MppiSettings& settings);
+
 /// The MPPI planner's brain; its noise comes from the run's seed.
 class MppiBrain final : public Brain {
  public:
