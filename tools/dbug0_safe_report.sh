@@ -15,23 +15,12 @@ build/dbugsim experiment scenarios/paper.yaml --planners dbug0,dbug0-safe --runs
 build/dbugsim benchmark scenarios/suites/crowdnav.yaml --out "$out/dbug0_safe/crowdnav" \
   | sed -n '/^## Outcomes/,/^!\[/p'
 /usr/bin/python3 - "$out" <<'PY'
-import csv, math, sys
+import csv, sys
+
+sys.path.insert(0, "tools")
+from pairing import better, sign_test
 
 out = sys.argv[1]
-
-def sign_test(wins, losses):
-    # exact two-sided binomial test with p = 1/2 (as game/eval/benchmark.h's)
-    n, k = wins + losses, min(wins, losses)
-    return 1.0 if n == 0 else min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n)
-
-def better(a, b):
-    # benchmark.h's pairing: a success beats a failure, the sooner of two successes wins
-    sa, sb = a["outcome"] == "success", b["outcome"] == "success"
-    if sa != sb:
-        return 1 if sa else -1
-    if sa and float(a["time_to_goal_s"]) != float(b["time_to_goal_s"]):
-        return 1 if float(a["time_to_goal_s"]) < float(b["time_to_goal_s"]) else -1
-    return 0
 
 for title, folder, only in (("standard suite", "benchmark/standard", ""),
                             ("its paper_perturbed scenes", "benchmark/standard", "paper_perturbed"),

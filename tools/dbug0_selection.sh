@@ -38,27 +38,16 @@ for config in "${configs[@]}"; do
   names+=("$name=$dir")
 done
 /usr/bin/python3 - "${names[@]}" <<'PY'
-import csv, json, math, sys
+import csv, json, sys
 
-def sign_test(wins, losses):
-    # exact two-sided binomial test with p = 1/2 (as game/eval/benchmark.h's)
-    n, k = wins + losses, min(wins, losses)
-    if n == 0:
-        return 1.0
-    return min(1.0, 2 * sum(math.comb(n, i) for i in range(k + 1)) / 2 ** n)
+sys.path.insert(0, "tools")
+from pairing import better, sign_test
+
 
 def rows(folder):
     with open(folder + "/episodes.csv") as f:
         return {(r["scene"], r["seed"]): r for r in csv.DictReader(f)}
 
-def better(a, b):
-    # benchmark.h's pairing: a success beats a failure, the sooner of two successes wins
-    sa, sb = a["outcome"] == "success", b["outcome"] == "success"
-    if sa != sb:
-        return 1 if sa else -1
-    if sa and float(a["time_to_goal_s"]) != float(b["time_to_goal_s"]):
-        return 1 if float(a["time_to_goal_s"]) < float(b["time_to_goal_s"]) else -1
-    return 0
 
 configs = [arg.split("=", 1) for arg in sys.argv[1:]]
 reference = rows(configs[0][1])
