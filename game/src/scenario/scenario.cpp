@@ -328,20 +328,45 @@ Scenario ParseScenario(const std::string& text, const std::string& path,
   if (const YAML::Node map = top.Optional("map"); map.IsDefined()) ReadMap(map, path, scenario);
   // A robot that starts inside something that never moves can only be stuck; two robots that
   // start overlapping are in contact from the first state.
-  std::vector<std::pair<const RobotSpec*, YAML::Node>> robots;
+  // The same of a goal no position within whose tolerance is clear of something that never
+  // moves: the robot could never reach it.
+  struct Placed {
+    const RobotSpec* robot;
+    const GoalSpec* goal;
+    YAML::Node start, goalNode;
+  };
+  std::vector<Placed> robots;
   if (const YAML::Node list = top.Optional("robots"); list.IsDefined()) {
-    robots.emplace_back(&scenario.robot, list[0]["start"]);
+    robots.push_back({&scenario.robot, &scenario.goal, list[0]["start"], list[0]["goal"]});
     for (std::size_t i = 0; i < scenario.otherRobots.size(); ++i) {
-      robots.emplace_back(&scenario.otherRobots[i].robot, list[i + 1]["start"]);
+      robots.push_back({&scenario.otherRobots[i].robot, &scenario.otherRobots[i].goal,
+                        list[i + 1]["start"], list[i + 1]["goal"]});
     }
   } else {
-    robots.emplace_back(&scenario.robot, top.Required("robot")["start"]);
+    robots.push_back(
+        {&scenario.robot, &scenario.goal, top.Required("robot")["start"], top.Required("goal")});
   }
   for (std::size_t r = 0; r < robots.size(); ++r) {
-    const RobotSpec& robot = *robots[r].first;
-    const Place place = PlaceOf(robots[r].second);
+    const RobotSpec& robot = *robots[r].robot;
+    const Place place = PlaceOf(robots[r].start);
     const std::string who = robots.size() == 1 ? "the robot" : "robot " + std::to_string(r + 1);
     const engine::CircleShape disc{robot.radius};
+    const GoalSpec& goal = *robots[r].goal;
+    // The surface distance is 1-Lipschitz: a centre within tolerance of the goal is at most
+    // distance + tolerance from the surface, and clear of it only at robot.radius or more.
+    const auto unreachable = [&](const engine::Shape& shape, const engine::Pose2& pose) {
+      const double distance =
+          engine::CoreDistance(goal.position, shape, pose) - engine::CoreRadius(shape);
+      return distance + goal.tolerance < robot.radius;
+    };
+    const auto refuseGoal = [&](const std::string& what) {
+      const Place at = PlaceOf(robots[r].goalNode);
+      throw InputError(path, at.line, at.column,
+                       who + "'s goal (" + Show(goal.position.x) + ", " + Show(goal.position.y) +
+                           ") is within " + what +
+                           ": no position within its tolerance is clear of it, so the robot "
+                           "could never reach it");
+    };
     for (std::size_t k = 0; k < scenario.obstacles.size(); ++k) {
       const ObstacleSpec& obstacle = scenario.obstacles[k];
       if (obstacle.motion.Moves() || obstacle.agent) continue;
@@ -351,13 +376,19 @@ Scenario ParseScenario(const std::string& text, const std::string& path,
             path, place.line, place.column,
             who + " starts inside obstacle " + std::to_string(k + 1) + ", which does not move");
       }
+      if (unreachable(obstacle.shape, obstacle.motion.Fixed())) {
+        refuseGoal("obstacle " + std::to_string(k + 1) + ", which does not move");
+      }
     }
     if (scenario.map && engine::ShapesOverlap(disc, robot.start.Position(), MapShape(*scenario.map),
                                               scenario.map->loaded.origin)) {
       throw InputError(path, place.line, place.column, who + " starts inside the map's walls");
     }
+    if (scenario.map && unreachable(MapShape(*scenario.map), scenario.map->loaded.origin)) {
+      refuseGoal("the map's walls");
+    }
     for (std::size_t q = 0; q < r; ++q) {
-      const RobotSpec& other = *robots[q].first;
+      const RobotSpec& other = *robots[q].robot;
       if (engine::Distance(robot.start.Position(), other.start.Position()) <
           robot.radius + other.radius) {
         throw InputError(path, place.line, place.column,

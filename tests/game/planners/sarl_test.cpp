@@ -81,6 +81,8 @@ TEST(Sarl, EachStateGetsCrowdNavsActionAndActionValues) {
       EXPECT_NEAR(decision.values[a], c["action_values"][a].get<double>(), 1e-9) << "action " << a;
     }
     const auto action = game::sarl::HolonomicActions(1.0)[decision.action];
+    EXPECT_EQ(decision.velocity.vx, action.vx);
+    EXPECT_EQ(decision.velocity.vy, action.vy);
     EXPECT_NEAR(action.vx, c["action"][0].get<double>(), 1e-15);
     EXPECT_NEAR(action.vy, c["action"][1].get<double>(), 1e-15);
   }

@@ -274,6 +274,28 @@ std::string ReadFile(const fs::path& path) {
   return text.str();
 }
 
+// A goal is refused only where no centre within its tolerance is clear of a fixed shape, by the
+// rule distance + tolerance < robot radius, worked out for a 1 m box spanning x in [3.5, 4.5]
+// and a robot of radius 0.1: inside by 0.05 with tolerance 0.2 a centre at x = 4.6 is 0.15 from
+// the goal and 0.1 clear (accepted); inside by 0.5 with tolerance 0.5 the best is 0.0 clear
+// (refused); 0.05 outside with tolerance 0.01 at most 0.06 clear (refused), with 0.06 exactly
+// 0.11 (accepted). A moving obstacle over the goal is not refused: it may leave.
+TEST(Scenario, AGoalNoClearPositionWithinToleranceOfIsRefused) {
+  const auto load = [](double x, double tolerance, const char* motion) {
+    return game::ParseScenario(
+        "name: g\nduration: 5\nrobot: {start: {x: 0, y: 0}, radius: 0.1}\ngoal: {x: " +
+            std::to_string(x) + ", y: 0, tolerance: " + std::to_string(tolerance) +
+            "}\nobstacles:\n  - {shape: box, width: 1.0, height: 1.0, " + motion + "}\n",
+        "g.yaml");
+  };
+  const char* fixed = "pose: {x: 4.0, y: 0.0}";
+  EXPECT_NO_THROW(load(4.45, 0.2, fixed));
+  EXPECT_THROW(load(4.0, 0.5, fixed), engine::InputError);
+  EXPECT_THROW(load(4.55, 0.01, fixed), engine::InputError);
+  EXPECT_NO_THROW(load(4.55, 0.06, fixed));
+  EXPECT_NO_THROW(load(4.0, 0.01, "motion: {x: \"4.0 + t\", y: \"0\"}"));
+}
+
 // Each folder under fixtures/scenarios holds scenario.yaml and expected.txt, the one line the
 // loader must give for it (files named relative to the folder).
 TEST(Scenario, EveryBadInputFixtureGivesItsMessage) {

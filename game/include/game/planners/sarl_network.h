@@ -51,6 +51,7 @@ std::vector<Velocity> HolonomicActions(double vPref);
 /// and no values.
 struct Decision {
   std::size_t action = 0;
+  Velocity velocity;  ///< HolonomicActions(robot.vPref)[action]
   std::vector<double> values;
 };
 Decision Decide(const RobotState& robot, std::span<const HumanState> humans, double timeStep);

@@ -61,8 +61,7 @@ class SarlBrain final : public Brain {
       if (distance >= input.robotRadius) chosen = (m_settings.preferredSpeed / distance) * toGoal;
     } else {
       const sarl::Decision choice = sarl::Decide(robot, m_humans, input.dt);
-      const sarl::Velocity v = sarl::HolonomicActions(m_settings.preferredSpeed)[choice.action];
-      chosen = {v.vx, v.vy};
+      chosen = {choice.velocity.vx, choice.velocity.vy};
       action = static_cast<std::int64_t>(choice.action);
       if (!choice.values.empty()) value = choice.values[choice.action];
     }

@@ -236,6 +236,7 @@ Decision Decide(const RobotState& robot, std::span<const HumanState> humans, dou
       decision.action = a;
     }
   }
+  decision.velocity = actions[decision.action];
   return decision;
 }
 
