@@ -254,7 +254,7 @@ ForecastRegion DwaForecastRegion(const BrainInput& input, const DwaSettings& set
                         std::max(std::abs(window.vLow), std::abs(window.vHigh)) * (1.0 + 1e-12);
   const double within = travel + settings.clearanceCap + input.robotRadius;
   return {input.pose.Position(), [within](const engine::Shape& shape) {
-            return (within + engine::BoundingRadius(shape)) * (1.0 + 1e-9) + 1e-9;
+            return RoundedUp(within + engine::BoundingRadius(shape));
           }};
 }
 

@@ -90,7 +90,7 @@ ForecastRegion MppiForecastRegion(const BrainInput& input, const MppiSettings& s
                         std::max(std::abs(input.velocity.v), bounds.vMax) * (1.0 + 1e-12);
   const double radius = input.robotRadius;
   return {input.pose.Position(), [travel, radius](const engine::Shape& shape) {
-            return (travel + radius + engine::BoundingRadius(shape)) * (1.0 + 1e-9) + 1e-9;
+            return RoundedUp(travel + radius + engine::BoundingRadius(shape));
           }};
 }
 

@@ -57,13 +57,13 @@ struct DwaPlan {
   std::vector<DwaArc> arcs;
 };
 
-/// Plans from the input's state against forecast (whose rows are ticks of input.dt and which
-/// must cover simTime); keepPaths keeps each arc's points.
 /// Where an obstacle can affect PlanDwa: within an arc's reach (the dynamic window's fastest
 /// speed over sim_time) plus clearance_cap and both bounding radii of the robot's position.
 /// DwaBrain forecasts only what can come within it (Forecast's region): the same plan to the bit.
 ForecastRegion DwaForecastRegion(const BrainInput& input, const DwaSettings& settings);
 
+/// Plans from the input's state against forecast (whose rows are ticks of input.dt and which
+/// must cover simTime); keepPaths keeps each arc's points.
 DwaPlan PlanDwa(const BrainInput& input, const DwaSettings& settings,
                 const ObstacleForecast& forecast, bool keepPaths);
 

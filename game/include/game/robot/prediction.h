@@ -40,6 +40,10 @@ struct ObstacleForecast {
   }
 };
 
+/// A reach bound rounded up a little, so that the rounding of the sums it bounds never takes a
+/// point past it.
+inline double RoundedUp(double reach) { return reach * (1.0 + 1e-9) + 1e-9; }
+
 /// Where a forecast's reader can be affected by an obstacle: an obstacle of shape s matters only
 /// if at some step it comes within within(s) of centre (infinite: it always may).
 struct ForecastRegion {

@@ -220,7 +220,7 @@ std::vector<double> RolloutBatch::Reach(const engine::Pose2& start, const Rollou
 double RolloutBatch::MattersWithin(const RolloutModel& model, double radius) {
   const bool centre = model.obstacleDistance == engine::DistanceMode::Centre;
   const double sensed = centre ? model.dMin : model.dMin + radius + model.robotRadius;
-  return std::max(sensed, (model.robotRadius + model.margin) + radius) * (1.0 + 1e-9) + 1e-9;
+  return RoundedUp(std::max(sensed, (model.robotRadius + model.margin) + radius));
 }
 
 void RolloutBatch::Prepare(const engine::Pose2& start, const RolloutModel& model,
