@@ -30,6 +30,7 @@ add_executable(dbugsim_tests
   game/planners/test_planner_test.cpp
   game/render/scene_figures_test.cpp
   game/robot/kinematics_test.cpp
+  game/robot/robot_models_test.cpp
   game/robot/limits_test.cpp
   game/robot/orca_solver_test.cpp
   game/scenario/map_file_test.cpp

@@ -41,9 +41,11 @@ CLI::App* AddBenchmarkCommand(CLI::App& app, BenchmarkOptions& options) {
       ->add_option("--planners", options.planners,
                    "Comma-separated planners from " + engine::Joined(game::PlannerNames()) +
                        " (default: the paper's, then the rest); the first is the one the others "
-                       "are paired with")
+                       "are paired with. NAME:MODEL runs NAME on the scenes' robot made a robot "
+                       "of MODEL (" +
+                       game::RobotModelList(game::RobotModels()) + "), e.g. orca:holonomic")
       ->delimiter(',')
-      ->check(CLI::IsMember(game::PlannerNames()));
+      ->check(PlannerEntryCheck());
   command->add_option("--seeds", options.seeds, "Seeds per scene and planner")
       ->capture_default_str();
   command->add_option("--seed-base", options.seedBase, "The first seed")->capture_default_str();

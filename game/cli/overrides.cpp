@@ -104,6 +104,16 @@ std::uint64_t ParseSeed(const char* option, const std::string& text) {
   return seed;
 }
 
+CLI::Validator PlannerEntryCheck() {
+  return CLI::Validator(
+      [](const std::string& text) {
+        const auto entry = game::ParsePlannerEntry(text);
+        const auto* problem = std::get_if<std::string>(&entry);
+        return problem ? *problem : std::string();
+      },
+      "PLANNER[:MODEL]");
+}
+
 std::string PlannerHelp() {
   std::string help;
   for (const std::string& name : game::PlannerNames()) {

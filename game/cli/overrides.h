@@ -57,6 +57,10 @@ std::uint64_t ParseSeed(const char* option, const std::string& text);
 /// Throws UsageError for fewer than 1.
 int WorkerCount(std::optional<int> jobs);
 
+/// Checks an option's PLANNER or PLANNER:MODEL (game::ParsePlannerEntry), with its problem as the
+/// message.
+CLI::Validator PlannerEntryCheck();
+
 /// One line per planner: its name and description (for --help).
 std::string PlannerHelp();
 

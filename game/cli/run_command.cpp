@@ -24,9 +24,14 @@ CLI::App* AddRunCommand(CLI::App& app, RunOptions& options) {
       ->required();
   std::string names;
   for (const auto& name : game::PlannerNames()) names += (names.empty() ? "" : "|") + name;
-  command->add_option("--planner", options.planner, "Planner: " + names + " (see below)")
+  command
+      ->add_option("--planner", options.planner,
+                   "Planner: " + names +
+                       " (see below); NAME:MODEL drives the scenario's robot made a robot of "
+                       "MODEL (" +
+                       game::RobotModelList(game::RobotModels()) + "), e.g. orca:holonomic")
       ->required()
-      ->check(CLI::IsMember(game::PlannerNames()));
+      ->check(PlannerEntryCheck());
   command->add_option("--seed", options.seed,
                       "Seed of the run's random engines (the planner's, and the lidar's noise), "
                       "0 to 2^64 - 1 (default: the planner's seed setting, e.g. "
@@ -59,25 +64,29 @@ int Run(const RunOptions& options) {
                       {"--record-mcap", options.recordMcap}});
   const std::optional<std::uint64_t> chosenSeed =
       options.seed ? std::optional(ParseSeed("--seed", *options.seed)) : std::nullopt;
-  const game::Scenario scenario = LoadWithOverrides(options.scenario, options.settings);
-  CheckWork(scenario, options.planner, options.settings);
-  const std::uint64_t seed =
-      chosenSeed.value_or(game::DefaultSeed(options.planner, scenario.planner));
-  const game::PlannerDescriptor& planner = game::PlannerOf(options.planner);
+  const game::PlannerEntry entry =
+      std::get<game::PlannerEntry>(game::ParsePlannerEntry(options.planner));
+  const std::string& name = entry.planner;
+  game::Scenario scenario = LoadWithOverrides(options.scenario, options.settings);
+  if (entry.model) scenario = game::WithRobotModel(std::move(scenario), *entry.model);
+  game::CheckPlannerDrives(scenario, name);  // before any file is begun
+  CheckWork(scenario, name, options.settings);
+  const std::uint64_t seed = chosenSeed.value_or(game::DefaultSeed(name, scenario.planner));
+  const game::PlannerDescriptor& planner = game::PlannerOf(name);
   std::optional<engine::RecordingWriter> recorder;
   if (options.record) {
-    recorder.emplace(*options.record, game::MakeRecordingHeader(scenario, options.planner, seed));
+    recorder.emplace(*options.record, game::MakeRecordingHeader(scenario, name, seed));
   }
   // The MCAP export reads the rows a recording holds: kept in memory for it.
   engine::Recording rows;
   if (options.recordMcap) {
-    rows.header = game::MakeRecordingHeader(scenario, options.planner, seed);
+    rows.header = game::MakeRecordingHeader(scenario, name, seed);
   }
   // One run alone: its planner may take a second core (game/core/planning_threads.h).
   game::SetPlanningThreads(static_cast<int>(std::thread::hardware_concurrency()));
   Progress progress("run", scenario.TickLimit());
   const game::RunResult result = game::RunScenario(
-      scenario, options.planner, seed, [&](game::Simulation& simulation, engine::Entity robot) {
+      scenario, name, seed, [&](game::Simulation& simulation, engine::Entity robot) {
         if (recorder || options.recordMcap) {
           const auto row = game::StateRow(planner, simulation, robot);
           if (recorder) recorder->Append(row);
@@ -90,15 +99,15 @@ int Run(const RunOptions& options) {
   if (options.recordMcap) game::WriteMcap(*options.recordMcap, rows, scenario, options.scenario);
   if (scenario.otherRobots.empty()) {
     if (options.json) {
-      std::cout << RunJson(options.planner, seed, result).dump() << "\n";
+      std::cout << RunJson(name, seed, result).dump() << "\n";
     } else {
-      std::cout << RunSummary(scenario.name, options.planner, seed, result);
+      std::cout << RunSummary(scenario.name, name, seed, result);
     }
     return 0;
   }
   // Several robots: each one's result, the first robot's first.
   for (std::size_t k = 0; k <= result.others.size(); ++k) {
-    const std::string& planner = game::PlannerOfRobot(scenario, k, options.planner);
+    const std::string& planner = game::PlannerOfRobot(scenario, k, name);
     const std::uint64_t robotSeed = game::SeedOfRobot(seed, k);
     game::RunResult own;
     own.metrics = k == 0 ? result.metrics : result.others[k - 1];

@@ -1,12 +1,19 @@
 // The editor's document and its history.
 #include "document.h"
 
+#include <algorithm>
+
 #include "game/planners/planner.h"
 
 namespace editor {
 
 Document::Document(game::Scenario scenario, std::string path) : m_path(std::move(path)) {
-  m_now.planner = game::PaperPlanners().front();
+  // The paper's D-Bug0 where it drives the robot, else the first planner that does.
+  std::vector<std::string> candidates = game::PaperPlanners();
+  for (std::string& name : game::PlannerNames()) candidates.push_back(std::move(name));
+  m_now.planner = *std::find_if(candidates.begin(), candidates.end(), [&](const std::string& name) {
+    return game::PlannerDrives(name, scenario.robot.model);
+  });
   m_now.seed = game::DefaultSeed(m_now.planner, scenario.planner);
   m_now.scenario = std::move(scenario);
 }

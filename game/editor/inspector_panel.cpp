@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "editor.h"
+#include "engine/input_error.h"
 #include "game/planners/planner.h"
 #include "game/scenario/limits.h"
 #include "imgui_helpers.h"
@@ -414,8 +415,21 @@ void Editor::DrawInspector() {
     number("start x", r.start.x, -game::kMaxMagnitude, game::kMaxMagnitude);
     number("start y", r.start.y, -game::kMaxMagnitude, game::kMaxMagnitude);
     number("start theta", r.start.theta, -std::numbers::pi, std::numbers::pi);
-    number("axle length", r.drive.axleLength, game::kMinSize, game::kMaxMagnitude);
-    number("wheel radius", r.drive.wheelRadius, game::kMinSize, game::kMaxMagnitude);
+    if (ImGui::BeginCombo("model", std::string(game::RobotModelName(r.model)).c_str())) {
+      for (const game::RobotModel model : game::RobotModels()) {
+        const std::string name(game::RobotModelName(model));
+        if (ImGui::Selectable(name.c_str(), model == r.model) && model != r.model) {
+          next.scenario = game::WithRobotModel(std::move(next.scenario), model);
+          changed = true;
+        }
+      }
+      ImGui::EndCombo();
+    }
+    RememberWidget("model");
+    if (r.model == game::RobotModel::DifferentialDrive) {
+      number("axle length", r.drive.axleLength, game::kMinSize, game::kMaxMagnitude);
+      number("wheel radius", r.drive.wheelRadius, game::kMinSize, game::kMaxMagnitude);
+    }
     number("robot radius", r.radius, game::kMinSize, game::kMaxMagnitude);
     number("goal x", scenario.goal.position.x, -game::kMaxMagnitude, game::kMaxMagnitude);
     number("goal y", scenario.goal.position.y, -game::kMaxMagnitude, game::kMaxMagnitude);
@@ -456,6 +470,13 @@ void Editor::DrawInspector() {
   ImGui::EndDisabled();
   ImGui::End();
   if (!changed) return;
+  // The run must have a planner that drives every robot's model.
+  try {
+    game::CheckPlannerDrives(next.scenario, next.planner);
+  } catch (const engine::InputError& error) {
+    m_settingProblem = error.Problem();
+    return;
+  }
   // An agent that reacts has no script: an oracle chosen for it is refused, and a scene that
   // gains one extrapolates instead, as loading it would.
   if (const auto problem = game::OracleProblem(next.scenario, next.scenario.planner)) {

@@ -40,8 +40,9 @@ class Env {
 
   py::tuple Reset(std::optional<std::uint64_t> seed) {
     const std::string planner = m_planner.value_or(game::PaperPlanners().front());
+    // Python drives robot 1 whatever its model; the planner drives the rest.
     std::vector<game::RobotSetup> robots =
-        game::RobotsOf(m_scenario, planner, SeedOr(m_scenario, planner, seed));
+        game::RobotsOf(m_scenario, planner, SeedOr(m_scenario, planner, seed), m_planner ? 0 : 1);
     m_commanded = nullptr;
     if (!m_planner) {
       auto brain = std::make_unique<CommandedBrain>();
@@ -59,7 +60,7 @@ class Env {
       throw std::logic_error("the episode has ended: call reset() to start another");
     }
     if (m_commanded) {
-      m_commanded->command = Action(action);
+      m_commanded->command = Action(action, m_scenario.robot.model);
     } else if (!action.is_none()) {
       throw py::value_error("this Env's robot is driven by " + *m_planner + ": give None");
     }
@@ -73,13 +74,14 @@ class Env {
   }
 
  private:
-  // (v, omega): a sequence of two real numbers, finite.
-  static game::Twist Action(const py::object& action) {
+  // (v, omega), or (vx, vy) for a holonomic robot: a sequence of two real numbers, finite.
+  static game::Twist Action(const py::object& action, game::RobotModel model) {
+    const std::string name(game::CommandName(model));
     if (action.is_none()) {
-      throw py::value_error("this Env's robot is driven from Python: give (v, omega)");
+      throw py::value_error("this Env's robot is driven from Python: give " + name);
     }
     const auto refuse = [&] {
-      throw py::type_error("the action must be (v, omega), two numbers; got " +
+      throw py::type_error("the action must be " + name + ", two numbers; got " +
                            py::repr(action).cast<std::string>());
     };
     if (!py::isinstance<py::sequence>(action) || py::isinstance<py::str>(action) ||
@@ -97,9 +99,9 @@ class Env {
       }
     }
     if (!std::isfinite(twist[0]) || !std::isfinite(twist[1])) {
-      throw py::value_error("the action (v, omega) must be finite");
+      throw py::value_error("the action " + name + " must be finite");
     }
-    return {twist[0], twist[1]};
+    return game::CommandOf(model, twist[0], twist[1]);
   }
 
   py::dict Observation() {
@@ -110,7 +112,8 @@ class Env {
     py::dict obs;
     obs["time"] = sim.Time();
     obs["pose"] = py::make_tuple(input.pose.x, input.pose.y, input.pose.theta);
-    obs["twist"] = py::make_tuple(input.velocity.v, input.velocity.omega);
+    const auto twist = game::CommandPair(input.model, input.velocity);
+    obs["twist"] = py::make_tuple(twist[0], twist[1]);
     obs["goal"] = py::make_tuple(input.goal.x, input.goal.y);
     obs["goal_tolerance"] = input.goalTolerance;
     obs["nearest"] = py::make_tuple(input.nearest.distance, input.nearest.bearing);
@@ -141,7 +144,8 @@ class Env {
     py::dict obs;
     obs["time"] = sim.Time();
     obs["pose"] = py::make_tuple(state.pose.x, state.pose.y, state.pose.theta);
-    obs["twist"] = py::make_tuple(state.applied.v, state.applied.omega);
+    const auto twist = game::CommandPair(state.spec.model, state.applied);
+    obs["twist"] = py::make_tuple(twist[0], twist[1]);
     obs["goal"] = py::make_tuple(m_scenario.goal.position.x, m_scenario.goal.position.y);
     obs["goal_tolerance"] = m_scenario.goal.tolerance;
     obs["nearest"] = py::make_tuple(INFINITY, 0.0);
@@ -182,13 +186,16 @@ void AddEnv(py::module_& m) {
   py::class_<Env>(m, "Env",
                   "A stepping environment in the style of Gymnasium. With planner=None the robot "
                   "is driven from Python: step((v, omega)) commands a twist (m/s, rad/s) for one "
-                  "tick, applied within the robot's limits as any planner's is; with a planner's "
+                  "tick, or step((vx, vy)) a world-frame velocity (m/s) for a holonomic robot "
+                  "(robot.model), applied within the robot's limits as any planner's is; with a "
+                  "planner's "
                   "name it drives itself and step(None) advances a tick.")
       .def(py::init<game::Scenario, std::optional<std::string>, const py::dict&>(),
            py::arg("scenario"), py::arg("planner") = py::none(), py::arg("settings") = py::dict())
       .def("reset", &Env::Reset, py::arg("seed") = py::none(),
            "Starts a new episode at t = 0; returns (obs, info). obs: time, pose (x, y, theta), "
-           "twist (the applied v, omega), goal, goal_tolerance, nearest (d_obs, theta_obs), "
+           "twist (the applied v, omega; vx, vy for a holonomic robot), goal, goal_tolerance, "
+           "nearest (d_obs, theta_obs), "
            "obstacles (K x 3 poses: obstacles, agents, other robots), obstacle_velocities "
            "(K x 2) and, with a lidar, lidar (its ranges). info: the metrics so far, as run()'s "
            "summary, and tick.")

@@ -404,7 +404,7 @@ TEST(HostileInput, SeedsThatAreNotWholeNumbersInRangeAreRefused) {
 // Item 15: one line per problem, in the `dbugsim: --option: problem` form, user text escaped.
 TEST(HostileInput, UsageErrorsAreOneLineAndUserTextIsEscaped) {
   const std::pair<const char*, const char*> cases[] = {
-      {"run scenarios/paper.yaml --planner bug1", "dbugsim: --planner: bug1 not in {"},
+      {"run scenarios/paper.yaml --planner bug1", "dbugsim: --planner: no planner bug1 (bug0+, "},
       {"run scenarios/paper.yaml", "dbugsim: --planner: is required"},
       {"", "dbugsim: a command is required"},
       {"experiment scenarios/paper.yaml --runs abc",

@@ -185,7 +185,7 @@ def test_a_bad_benchmark_request_raises_naming_the_parameter(tmp_path):
         dbugsim.benchmark(suite, str(tmp_path / "a"), shard="3/2")
     with pytest.raises(ValueError, match=r"^set planner\.orca\.nope: no setting"):
         dbugsim.benchmark(suite, str(tmp_path / "a"), settings={"planner.orca.nope": 1})
-    with pytest.raises(ValueError, match=r"^planners: no planner teleport$"):
+    with pytest.raises(ValueError, match=r"^planners: no planner teleport \(bug0\+, "):
         dbugsim.benchmark(suite, str(tmp_path / "a"), planners=["teleport"])
     dbugsim.benchmark(suite, str(tmp_path / "b"), planners=["bug0+"])
     before = (tmp_path / "b" / "episodes.csv").read_text()
@@ -217,6 +217,26 @@ def test_env_actions_are_two_finite_numbers_and_an_ended_episode_steps_no_more()
         env.step((0.0, 0.0))
     obs, info = env.reset(seed=1)
     assert obs["pose"] == (0.0, 0.0, 0.0) and info["outcome"] != "left_world"
+
+
+def test_a_holonomic_robot_is_driven_by_its_world_velocity(tmp_path):
+    scene = tmp_path / "holonomic.yaml"
+    scene.write_text("name: holonomic\ndt: 0.25\nduration: 10\n"
+                     "robot: {start: {x: 0, y: 0, theta: 0.5}, model: holonomic, radius: 0.3,\n"
+                     "        limits: {v_max: 1.0}}\n"
+                     "goal: {x: 5, y: 5}\nobstacles: []\n")
+    env = dbugsim.Env(dbugsim.load_scenario(str(scene)))
+    env.reset(seed=1)
+    with pytest.raises(TypeError, match=r"^the action must be \(vx, vy\), two numbers"):
+        env.step((1.0,))
+    # (3, 4) m/s is cut to 1 m/s along it: 0.25 s later the robot is at (0.15, 0.2), its
+    # heading as it started.
+    obs, info, done = env.step((3.0, 4.0))
+    assert obs["pose"] == pytest.approx((0.15, 0.2, 0.5), abs=1e-15)
+    assert obs["twist"] == pytest.approx((0.6, 0.8), abs=1e-15)
+    # A planner that drives no holonomic robot is refused, naming the scene.
+    with pytest.raises(dbugsim.InputError, match=r"planner dbug0 does not drive a holonomic"):
+        dbugsim.Env(dbugsim.load_scenario(str(scene)), "dbug0").reset(seed=1)
 
 
 def test_a_lidar_robot_sent_out_of_the_world_ends_its_episode(tmp_path):

@@ -172,10 +172,10 @@ std::vector<std::string> PlannersOf(const BenchmarkRequest& request) {
       }
     }
   }
-  const std::vector<std::string> known = PlannerNames();
   for (std::size_t p = 0; p < planners.size(); ++p) {
-    if (std::find(known.begin(), known.end(), planners[p]) == known.end()) {
-      throw RequestError("planners", "no planner " + planners[p]);
+    const auto entry = ParsePlannerEntry(planners[p]);
+    if (const auto* problem = std::get_if<std::string>(&entry)) {
+      throw RequestError("planners", *problem);
     }
     for (std::size_t q = 0; q < p; ++q) {
       if (planners[p] == planners[q]) {
@@ -248,7 +248,8 @@ BenchmarkResult RunBenchmark(const BenchmarkRequest& request, const BenchmarkHoo
     }
   }
   if (!plan.unlimitedWork) {
-    for (const auto& planner : plan.planners) {
+    for (const auto& name : plan.planners) {
+      const std::string planner = std::get<PlannerEntry>(ParsePlannerEntry(name)).planner;
       for (const Scenario& scene : scenes) {
         if (const auto problem = RunWorkProblem(scene, planner)) {
           throw engine::InputError(scene.path, 0, 0, *problem);

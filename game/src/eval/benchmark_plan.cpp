@@ -11,6 +11,7 @@
 #include "engine/printable.h"
 #include "game/core/request_error.h"
 #include "game/eval/benchmark.h"
+#include "game/planners/planner.h"
 
 namespace game {
 
@@ -67,6 +68,12 @@ std::vector<Scenario> ParseScenes(const Suite& suite, const BenchmarkPlan& plan)
     ApplyAssignments(plan.settings, parsed.planner);
     if (const auto problem = OracleProblem(parsed, parsed.planner)) {
       throw RequestError("set", problem->message);
+    }
+    // A planner that does not drive a scene's robot is refused before any episode runs.
+    for (const std::string& name : plan.planners) {
+      const auto entry = std::get<PlannerEntry>(ParsePlannerEntry(name));
+      CheckPlannerDrives(entry.model ? WithRobotModel(parsed, *entry.model) : parsed,
+                         entry.planner);
     }
     scenes.push_back(std::move(parsed));
   }

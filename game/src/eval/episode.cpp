@@ -10,6 +10,7 @@
 
 #include "engine/assert.h"
 #include "game/eval/comparison.h"
+#include "game/planners/planner.h"
 
 namespace game {
 
@@ -156,8 +157,7 @@ void EpisodeMeter::Observe(const std::vector<engine::Pose2>& obstacles, engine::
                            bool driven, const Twist& applied, double) {
   if (!driven) return;
   ++m_driven;
-  m_v.push_back(applied.v);
-  m_omega.push_back(applied.omega);
+  m_twists.push_back(applied);
   double nearest = INFINITY;
   for (const std::size_t k : m_agents) {
     nearest =
@@ -192,18 +192,23 @@ EpisodeRecord EpisodeMeter::Finish(const RunMetrics& m, double execTime) {
   if (!m_agents.empty() && m_driven > 0) {
     set(Metric::Discomfort, static_cast<double>(m_uncomfortable) / static_cast<double>(m_driven));
   }
-  if (!m_v.empty()) {
-    // From rest: the twist before the first driven tick, and before that, is zero.
+  if (!m_twists.empty()) {
+    // From rest: the twist before the first driven tick, and before that, is zero. A holonomic
+    // robot's jerk is the norm of its velocity's second difference; it does not turn.
+    const bool holonomic = m_scenario->robot.model == RobotModel::Holonomic;
     const double dt = m_scenario->dt;
     double angular = 0.0, jerk = 0.0;
-    for (std::size_t k = 0; k < m_v.size(); ++k) {
-      const double omega1 = k >= 1 ? m_omega[k - 1] : 0.0;
-      const double v1 = k >= 1 ? m_v[k - 1] : 0.0;
-      const double v2 = k >= 2 ? m_v[k - 2] : 0.0;
-      angular += std::abs(m_omega[k] - omega1) / dt;
-      jerk += std::abs(m_v[k] - 2.0 * v1 + v2) / (dt * dt);
+    for (std::size_t k = 0; k < m_twists.size(); ++k) {
+      const Twist& t0 = m_twists[k];
+      const Twist t1 = k >= 1 ? m_twists[k - 1] : Twist{};
+      const Twist t2 = k >= 2 ? m_twists[k - 2] : Twist{};
+      angular += std::abs(t0.omega - t1.omega) / dt;
+      const double change =
+          holonomic ? engine::Length({t0.vx - 2.0 * t1.vx + t2.vx, t0.vy - 2.0 * t1.vy + t2.vy})
+                    : std::abs(t0.v - 2.0 * t1.v + t2.v);
+      jerk += change / (dt * dt);
     }
-    const auto n = static_cast<double>(m_v.size());
+    const auto n = static_cast<double>(m_twists.size());
     set(Metric::AngularAcceleration, angular / n);
     set(Metric::Jerk, jerk / n);
   }
@@ -255,12 +260,22 @@ class TimedBrain final : public Brain {
 
 }  // namespace
 
-MeasuredEpisode MeasureEpisode(const Scenario& scenario, const std::string& planner,
+MeasuredEpisode MeasureEpisode(const Scenario& given, const std::string& planner,
                                std::uint64_t seed, const EpisodeOptions& options,
                                const StateObserver& observe) {
+  // NAME:MODEL runs NAME on the scene's robot made a robot of MODEL.
+  const auto parsed = ParsePlannerEntry(planner);
+  if (const auto* problem = std::get_if<std::string>(&parsed))
+    throw std::invalid_argument(*problem);
+  const PlannerEntry& entry = std::get<PlannerEntry>(parsed);
+  std::optional<Scenario> converted;
+  if (entry.model && *entry.model != given.robot.model) {
+    converted = WithRobotModel(given, *entry.model);
+  }
+  const Scenario& scenario = converted ? *converted : given;
   const auto start = std::chrono::steady_clock::now();
   EpisodeMeter meter(scenario, options);
-  std::vector<RobotSetup> robots = RobotsOf(scenario, planner, seed);
+  std::vector<RobotSetup> robots = RobotsOf(scenario, entry.planner, seed);
   robots.front().brain = std::make_unique<TimedBrain>(std::move(robots.front().brain), meter);
   std::uint64_t driven = 0;
   MeasuredEpisode measured;

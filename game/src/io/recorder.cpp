@@ -22,25 +22,38 @@ constexpr const char* kFormatName = "dbugsim recording";
 
 }  // namespace
 
+CommandColumns CommandColumnsOf(RobotModel model) {
+  if (model == RobotModel::Holonomic) {
+    return {"vx_mps", "vy_mps", "vx_applied_mps", "vy_applied_mps"};
+  }
+  return {"v_mps", "omega_radps", "v_applied_mps", "omega_applied_radps"};
+}
+
 std::string OtherRobotPrefix(std::size_t k) { return "robot" + std::to_string(k + 1) + "_"; }
 
 std::vector<engine::Field> RecordingFields(const PlannerDescriptor& planner,
                                            const Scenario& scenario) {
   const std::size_t obstacles = scenario.obstacles.size();
   using engine::FieldType;
+  const RobotModel model = scenario.robot.model;
+  const CommandColumns command = CommandColumnsOf(model);
   std::vector<engine::Field> fields = {
-      {"tick", FieldType::I64},        {"time_s", FieldType::F64},    {"x_m", FieldType::F64},
-      {"y_m", FieldType::F64},         {"theta_rad", FieldType::F64}, {"v_mps", FieldType::F64},
-      {"omega_radps", FieldType::F64},
+      {"tick", FieldType::I64},         {"time_s", FieldType::F64},
+      {"x_m", FieldType::F64},          {"y_m", FieldType::F64},
+      {"theta_rad", FieldType::F64},    {command.first, FieldType::F64},
+      {command.second, FieldType::F64},
   };
   // Without limits the applied twist is the commanded one: no columns for it (and recordings
   // of the paper's robot keep the layout they always had).
   if (scenario.robot.limits.Any()) {
-    fields.push_back({"v_applied_mps", FieldType::F64});
-    fields.push_back({"omega_applied_radps", FieldType::F64});
+    fields.push_back({command.firstApplied, FieldType::F64});
+    fields.push_back({command.secondApplied, FieldType::F64});
   }
-  fields.push_back({"wheel_left_radps", FieldType::F64});
-  fields.push_back({"wheel_right_radps", FieldType::F64});
+  // Only the differential drive robot has wheels.
+  if (model == RobotModel::DifferentialDrive) {
+    fields.push_back({"wheel_left_radps", FieldType::F64});
+    fields.push_back({"wheel_right_radps", FieldType::F64});
+  }
   for (const RecordedValue& value : planner.values) fields.push_back({value.name, value.type});
   fields.push_back({"d_obs_m", FieldType::F64});
   fields.push_back({"theta_obs_rad", FieldType::F64});
@@ -63,7 +76,8 @@ std::vector<engine::Field> RecordingFields(const PlannerDescriptor& planner,
   // The other robots: each one's pose and the twist it applied.
   for (std::size_t k = 1; k <= scenario.otherRobots.size(); ++k) {
     const std::string prefix = OtherRobotPrefix(k);
-    for (const char* name : {"x_m", "y_m", "theta_rad", "v_mps", "omega_radps"}) {
+    const CommandColumns its = CommandColumnsOf(scenario.otherRobots[k - 1].robot.model);
+    for (const char* name : {"x_m", "y_m", "theta_rad", its.first, its.second}) {
       fields.push_back({prefix + name, FieldType::F64});
     }
   }
@@ -85,16 +99,17 @@ std::vector<engine::Value> StateRow(const PlannerDescriptor& planner, Simulation
       Value::F64(state.pose.x),
       Value::F64(state.pose.y),
       Value::F64(state.pose.theta),
-      Value::F64(decision.twist.v),
-      Value::F64(decision.twist.omega),
   };
-  if (state.spec.limits.Any()) {
-    const Twist applied = initial ? Twist{} : state.applied;
-    row.push_back(Value::F64(applied.v));
-    row.push_back(Value::F64(applied.omega));
+  const RobotModel model = state.spec.model;
+  const auto pair = [&](const Twist& twist) {
+    for (const double value : CommandPair(model, twist)) row.push_back(Value::F64(value));
+  };
+  pair(decision.twist);
+  if (state.spec.limits.Any()) pair(initial ? Twist{} : state.applied);
+  if (model == RobotModel::DifferentialDrive) {
+    row.push_back(Value::F64(wheels.left));
+    row.push_back(Value::F64(wheels.right));
   }
-  row.push_back(Value::F64(wheels.left));
-  row.push_back(Value::F64(wheels.right));
   // Before the first command (row 0) every planner value is zero.
   const auto values = decision.values.View();
   for (std::size_t i = 0; i < planner.values.size(); ++i) {
@@ -114,9 +129,8 @@ std::vector<engine::Value> StateRow(const PlannerDescriptor& planner, Simulation
   for (const double range : state.scan) row.push_back(Value::F64(range));
   for (std::size_t k = 1; k < simulation.Robots().size(); ++k) {
     const RobotState& other = simulation.Robot(simulation.Robots()[k]);
-    const Twist applied = initial ? Twist{} : other.applied;
-    for (const double value :
-         {other.pose.x, other.pose.y, other.pose.theta, applied.v, applied.omega}) {
+    const auto [first, second] = CommandPair(other.spec.model, initial ? Twist{} : other.applied);
+    for (const double value : {other.pose.x, other.pose.y, other.pose.theta, first, second}) {
       row.push_back(Value::F64(value));
     }
   }

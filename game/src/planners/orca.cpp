@@ -29,7 +29,8 @@ const SettingsTable<O> kSettings(
 [[maybe_unused]] const bool kRegistered = RegisterPlanner({
     .variants = {{"orca",
                   "ORCA (van den Berg, Guy, Lin and Manocha 2011): the collision-free velocity "
-                  "nearest the preferred one, tracked by turning toward it",
+                  "nearest the preferred one, taken by a holonomic robot and tracked by turning "
+                  "toward it otherwise",
                   {}}},
     .settingsBlocks = {"planner.orca"},
     .values = {{"vx_chosen", engine::FieldType::F64, "chosen holonomic velocity, x, m/s", {}},
@@ -42,6 +43,7 @@ const SettingsTable<O> kSettings(
     .make = [](const PlannerContext& context) -> std::unique_ptr<Brain> {
       return std::make_unique<OrcaBrain>(OrcaSettingsFrom(context.settings));
     },
+    .models = {RobotModel::DifferentialDrive, RobotModel::Unicycle, RobotModel::Holonomic},
 });
 
 }  // namespace
@@ -56,14 +58,17 @@ Twist TrackVelocity(const engine::Pose2& pose, engine::Vec2 velocity, double gai
   return {speed * std::max(0.0, std::cos(error)), std::clamp(gain * error, -omegaMax, omegaMax)};
 }
 
+Twist DriveVelocity(const BrainInput& input, engine::Vec2 velocity, double gain, double omegaMax) {
+  if (input.model == RobotModel::Holonomic) return {0.0, 0.0, velocity.x, velocity.y};
+  return TrackVelocity(input.pose, velocity, gain, omegaMax);
+}
+
 BrainDecision OrcaBrain::Decide(const BrainInput& input) {
   const RobotLimits limits = input.limits.Or(m_settings.fallback);
   // Velocities over the next tick, from the scripts or as observed.
   Forecast(*input.obstacles, input.time, input.dt, m_settings.prediction, 1, m_forecast);
-  const OrcaBody self{
-      input.pose.Position(),
-      input.velocity.v * engine::Vec2{std::cos(input.pose.theta), std::sin(input.pose.theta)},
-      input.robotRadius + m_settings.safetyMargin};
+  const OrcaBody self{input.pose.Position(), input.velocity.Velocity(input.pose.theta),
+                      input.robotRadius + m_settings.safetyMargin};
   m_lines.clear();
   // ORCA's velocity obstacles of discs and of convex polygons. Polygons (a box, a concave
   // polygon's convex parts, a map's rectangles) come first and stay hard, as RVO2's static
@@ -105,8 +110,7 @@ BrainDecision OrcaBrain::Decide(const BrainInput& input) {
   m_chosen = solution.velocity;
 
   BrainDecision decision;
-  decision.twist =
-      TrackVelocity(input.pose, solution.velocity, m_settings.headingGain, limits.omegaMax);
+  decision.twist = DriveVelocity(input, solution.velocity, m_settings.headingGain, limits.omegaMax);
   decision.values.Push(engine::Value::F64(solution.velocity.x));
   decision.values.Push(engine::Value::F64(solution.velocity.y));
   decision.values.Push(engine::Value::I64(static_cast<std::int64_t>(m_lines.size())));

@@ -6,6 +6,9 @@
 #include <stdexcept>
 
 #include "engine/assert.h"
+#include "engine/input_error.h"
+#include "engine/printable.h"
+#include "game/scenario/scenario.h"
 
 namespace game {
 
@@ -77,6 +80,48 @@ std::vector<std::string> PaperPlanners() {
 bool PlannerOptimises(std::string_view name) {
   const PlannerDescriptor* descriptor = FindPlanner(name);
   return descriptor != nullptr && descriptor->optimises;
+}
+
+bool PlannerDrives(std::string_view planner, RobotModel model) {
+  const std::vector<RobotModel>& models = PlannerOf(planner).models;
+  return std::find(models.begin(), models.end(), model) != models.end();
+}
+
+std::variant<PlannerEntry, std::string> ParsePlannerEntry(std::string_view text) {
+  const auto colon = text.find(':');
+  PlannerEntry entry{std::string(text.substr(0, colon)), std::nullopt};
+  if (FindPlanner(entry.planner) == nullptr) {
+    return "no planner " + entry.planner + " (" + engine::Joined(PlannerNames(), ", ") + ")";
+  }
+  if (colon == std::string_view::npos) return entry;
+  const std::string_view model = text.substr(colon + 1);
+  entry.model = ParseRobotModel(model);
+  if (!entry.model) {
+    return std::string(text) + ": no robot model " + std::string(model) + " (" +
+           RobotModelList(RobotModels()) + ")";
+  }
+  return entry;
+}
+
+void CheckPlannerDrives(const Scenario& scenario, std::string_view planner, std::size_t from) {
+  const std::string given(planner);
+  for (std::size_t k = from; k <= scenario.otherRobots.size(); ++k) {
+    const std::string& name = PlannerOfRobot(scenario, k, given);
+    const RobotModel model =
+        k == 0 ? scenario.robot.model : scenario.otherRobots[k - 1].robot.model;
+    if (PlannerDrives(name, model)) continue;
+    std::vector<std::string> drivers;
+    for (const std::string& other : PlannerNames()) {
+      if (PlannerDrives(other, model)) drivers.push_back(other);
+    }
+    const std::string robot =
+        scenario.otherRobots.empty() ? "robot.model" : "robot " + std::to_string(k + 1);
+    std::string problem = robot + ": planner " + name + " does not drive a " +
+                          std::string(RobotModelName(model)) + " robot (it drives " +
+                          RobotModelList(PlannerOf(name).models) + ")";
+    if (!drivers.empty()) problem += "; " + engine::Joined(drivers, ", ") + " do";
+    throw engine::InputError(scenario.path, 0, 0, problem);
+  }
 }
 
 std::unique_ptr<Brain> MakeBrain(std::string_view name, const PlannerSettings& settings,

@@ -1,4 +1,4 @@
-// Differential drive kinematics (method §1).
+// Robot kinematics (method §1 for the differential drive).
 #include "game/robot/kinematics.h"
 
 #include <algorithm>
@@ -6,6 +6,57 @@
 #include <limits>
 
 namespace game {
+
+namespace {
+
+constexpr RobotModel kModels[] = {RobotModel::DifferentialDrive, RobotModel::Unicycle,
+                                  RobotModel::Holonomic};
+
+}  // namespace
+
+std::string_view RobotModelName(RobotModel model) {
+  switch (model) {
+    case RobotModel::DifferentialDrive:
+      return "differential_drive";
+    case RobotModel::Unicycle:
+      return "unicycle";
+    case RobotModel::Holonomic:
+      return "holonomic";
+  }
+  return "?";
+}
+
+std::optional<RobotModel> ParseRobotModel(std::string_view name) {
+  for (const RobotModel model : kModels) {
+    if (RobotModelName(model) == name) return model;
+  }
+  return std::nullopt;
+}
+
+std::span<const RobotModel> RobotModels() { return kModels; }
+
+std::array<double, 2> CommandPair(RobotModel model, const Twist& twist) {
+  if (model == RobotModel::Holonomic) return {twist.vx, twist.vy};
+  return {twist.v, twist.omega};
+}
+
+Twist CommandOf(RobotModel model, double first, double second) {
+  if (model == RobotModel::Holonomic) return {0.0, 0.0, first, second};
+  return {first, second};
+}
+
+std::string_view CommandName(RobotModel model) {
+  return model == RobotModel::Holonomic ? "(vx, vy)" : "(v, omega)";
+}
+
+std::string RobotModelList(std::span<const RobotModel> models) {
+  std::string list;
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    if (i > 0) list += i + 1 == models.size() ? " or " : ", ";
+    list += RobotModelName(models[i]);
+  }
+  return list;
+}
 
 Twist TwistFromWheels(const WheelSpeeds& wheels, const DriveGeometry& geometry) {
   const double vLeft = geometry.wheelRadius * wheels.left;    // method §1, eq. 2
@@ -78,6 +129,20 @@ Twist ApplyLimits(const Twist& commanded, const Twist& previous, const RobotLimi
              previous.omega + fraction * (twist.omega - previous.omega)};
   }
   return twist;
+}
+
+Twist ApplyHolonomicLimits(const Twist& commanded, const Twist& previous, const RobotLimits& limits,
+                           double dt) {
+  engine::Vec2 velocity{commanded.vx, commanded.vy};
+  if (const double speed = engine::Length(velocity); speed > limits.vMax) {
+    velocity = (limits.vMax / speed) * velocity;
+  }
+  const engine::Vec2 from{previous.vx, previous.vy};
+  const engine::Vec2 change = velocity - from;
+  if (const double length = engine::Length(change); length > limits.accelMax * dt) {
+    velocity = from + (limits.accelMax * dt / length) * change;
+  }
+  return {0.0, 0.0, velocity.x, velocity.y};
 }
 
 bool WithinLimits(const Twist& twist, const Twist& previous, const RobotLimits& limits,

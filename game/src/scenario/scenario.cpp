@@ -26,8 +26,9 @@ using engine::InputError;
 
 // The keys of `robot:`; an item of `robots:` has these and extra.
 std::vector<std::string> RobotKeys(const std::vector<std::string>& extra = {}) {
-  std::vector<std::string> keys = {"start",        "axle_length", "wheel_radius", "radius",
-                                   "sensor_range", "limits",      "lidar",        "sensing"};
+  std::vector<std::string> keys = {"start",        "model",  "axle_length",
+                                   "wheel_radius", "radius", "sensor_range",
+                                   "limits",       "lidar",  "sensing"};
   keys.insert(keys.end(), extra.begin(), extra.end());
   return keys;
 }
@@ -41,6 +42,23 @@ void ReadRobotSpec(const YAML::Node& node, const std::string& file, const std::s
   spec.start.y = start.Coordinate(start.Required("y"), "y");
   spec.start.theta = engine::WrapAngle(start.CoordinateOr("theta", 0.0));
 
+  if (const YAML::Node model = robot.Optional("model"); model.IsDefined()) {
+    std::vector<std::string> names;
+    for (const RobotModel each : RobotModels()) names.emplace_back(RobotModelName(each));
+    spec.model = *ParseRobotModel(robot.Choice(model, "model", names));
+  }
+  const std::string modelName(RobotModelName(spec.model));
+  // What a model does not have is refused, not ignored: a wheel setting on a robot without
+  // wheels, or a turn limit on one that does not turn, says the file means another robot.
+  const auto refuse = [&](const MapReader& reader, const std::string& key) {
+    if (const YAML::Node node = reader.Optional(key); node.IsDefined()) {
+      reader.Fail(node, "a " + modelName + " robot has no '" + key + "'");
+    }
+  };
+  if (spec.model != RobotModel::DifferentialDrive) {
+    refuse(robot, "axle_length");
+    refuse(robot, "wheel_radius");
+  }
   spec.drive.axleLength = robot.SizeOr("axle_length", spec.drive.axleLength);
   spec.drive.wheelRadius = robot.SizeOr("wheel_radius", spec.drive.wheelRadius);
   spec.radius = robot.SizeOr("radius", spec.drive.axleLength / 2.0);
@@ -54,6 +72,11 @@ void ReadRobotSpec(const YAML::Node& node, const std::string& file, const std::s
   if (const YAML::Node node = robot.Optional("limits"); node.IsDefined()) {
     MapReader limits(node, file, what + ".limits",
                      {"v_max", "omega_max", "accel_max", "alpha_max", "wheel_speed_max"});
+    if (spec.model != RobotModel::DifferentialDrive) refuse(limits, "wheel_speed_max");
+    if (spec.model == RobotModel::Holonomic) {
+      refuse(limits, "omega_max");
+      refuse(limits, "alpha_max");
+    }
     RobotLimits& l = spec.limits;
     l.vMax = limits.SizeOr("v_max", l.vMax);
     l.omegaMax = limits.SizeOr("omega_max", l.omegaMax);
@@ -215,6 +238,18 @@ const std::string& PlannerOfRobot(const Scenario& scenario, std::size_t k,
   if (k == 0) return planner;
   const auto& own = scenario.otherRobots[k - 1].planner;
   return own ? *own : planner;
+}
+
+Scenario WithRobotModel(Scenario scenario, RobotModel model) {
+  RobotSpec& robot = scenario.robot;
+  RobotLimits& l = robot.limits;
+  if (model != RobotModel::DifferentialDrive) {
+    l.wheelSpeedMax = INFINITY;
+    robot.drive = DriveGeometry{};
+  }
+  if (model == RobotModel::Holonomic) l.omegaMax = l.alphaMax = INFINITY;
+  robot.model = model;
+  return scenario;
 }
 
 bool HasUnscriptedMotion(const Scenario& scenario) {

@@ -151,8 +151,13 @@ void WriteRobotKeys(YAML::Emitter& out, const RobotSpec& robot) {
   Pair(out, "y", robot.start.y);
   Pair(out, "theta", robot.start.theta);
   out << YAML::EndMap;
-  Pair(out, "axle_length", robot.drive.axleLength);
-  Pair(out, "wheel_radius", robot.drive.wheelRadius);
+  if (robot.model == RobotModel::DifferentialDrive) {
+    // Written as scenes always were: the paper's robot names no model.
+    Pair(out, "axle_length", robot.drive.axleLength);
+    Pair(out, "wheel_radius", robot.drive.wheelRadius);
+  } else {
+    out << YAML::Key << "model" << YAML::Value << std::string(RobotModelName(robot.model));
+  }
   Pair(out, "radius", robot.radius);
   Pair(out, "sensor_range", robot.sensorRange);
   if (const RobotLimits& l = robot.limits; l.Any()) {

@@ -33,10 +33,9 @@ void Simulation::DecideAgents(const engine::TickInfo& tick) {
   std::vector<AgentNeighbour> robots;
   for (const engine::Entity entity : m_robots) {
     const RobotState& robot = m_registry.Get<RobotState>(entity);
-    const double v = robot.finished ? 0.0 : robot.applied.v;
-    robots.push_back({robot.pose.Position(),
-                      v * engine::Vec2{std::cos(robot.pose.theta), std::sin(robot.pose.theta)},
-                      robot.spec.radius, true});
+    const engine::Vec2 velocity =
+        robot.finished ? engine::Vec2{} : robot.applied.Velocity(robot.pose.theta);
+    robots.push_back({robot.pose.Position(), velocity, robot.spec.radius, true});
   }
   std::vector<AgentNeighbour> neighbours;
   for (std::size_t i = 0; i < deciding.size(); ++i) {

@@ -7,7 +7,8 @@
 namespace game {
 
 std::vector<RobotSetup> RobotsOf(const Scenario& scenario, const std::string& planner,
-                                 std::uint64_t seed) {
+                                 std::uint64_t seed, std::size_t checkFrom) {
+  CheckPlannerDrives(scenario, planner, checkFrom);
   std::vector<RobotSetup> robots;
   robots.push_back(
       {scenario.robot, scenario.goal, MakeBrain(planner, scenario.planner, seed), seed});

@@ -218,6 +218,7 @@ BrainInput Simulation::InputFor(engine::Entity entity, const RobotState& robot) 
   input.time = m_loop.Time();
   input.dt = m_loop.Dt();
   input.pose = robot.pose;
+  input.model = robot.spec.model;
   input.velocity = robot.applied;
   input.goal = robot.goal.position;
   input.goalTolerance = robot.goal.tolerance;
@@ -256,27 +257,30 @@ void Simulation::Decide(const engine::TickInfo&) {
 }
 
 void Simulation::Drive(const engine::TickInfo& tick) {
-  m_registry.Each<RobotState, MetricsAccumulator>([&](engine::Entity entity, RobotState& robot,
-                                                      MetricsAccumulator& metrics) {
-    if (robot.finished) return;
-    robot.applied =
-        Limited(robot.decision.twist, robot.applied, robot.spec.limits, robot.spec.drive, tick.dt);
-    robot.wheels = WheelsFromTwist(robot.applied, robot.spec.drive);
-    robot.previous = robot.pose;
-    robot.pose = IntegrateEuler(robot.pose, robot.applied, tick.dt);
-    if (!(engine::ExtentReach(robot.pose, robot.spec.radius) <= engine::kExactExtent)) {
-      const auto index = std::find(m_robots.begin(), m_robots.end(), entity) - m_robots.begin();
-      std::string problem = "robot ";
-      problem.append(std::to_string(index + 1)).append(" left the world at t = ");
-      problem.append(engine::ShortestDecimal(tick.nextTime)).append(" s, at (");
-      problem.append(engine::ShortestDecimal(robot.pose.x)).append(", ");
-      problem.append(engine::ShortestDecimal(robot.pose.y)).append("): beyond ");
-      problem.append(engine::ShortestDecimal(engine::kExactExtent));
-      problem.append(" m from the origin contacts are no longer exact");
-      throw LeftWorldError(problem);
-    }
-    metrics.CountTick(robot.decision.optimised);
-  });
+  m_registry.Each<RobotState, MetricsAccumulator>(
+      [&](engine::Entity entity, RobotState& robot, MetricsAccumulator& metrics) {
+        if (robot.finished) return;
+        const RobotModel model = robot.spec.model;
+        robot.applied = Limited(model, robot.decision.twist, robot.applied, robot.spec.limits,
+                                robot.spec.drive, tick.dt);
+        if (model == RobotModel::DifferentialDrive) {
+          robot.wheels = WheelsFromTwist(robot.applied, robot.spec.drive);
+        }
+        robot.previous = robot.pose;
+        robot.pose = Integrate(model, robot.pose, robot.applied, tick.dt);
+        if (!(engine::ExtentReach(robot.pose, robot.spec.radius) <= engine::kExactExtent)) {
+          const auto index = std::find(m_robots.begin(), m_robots.end(), entity) - m_robots.begin();
+          std::string problem = "robot ";
+          problem.append(std::to_string(index + 1)).append(" left the world at t = ");
+          problem.append(engine::ShortestDecimal(tick.nextTime)).append(" s, at (");
+          problem.append(engine::ShortestDecimal(robot.pose.x)).append(", ");
+          problem.append(engine::ShortestDecimal(robot.pose.y)).append("): beyond ");
+          problem.append(engine::ShortestDecimal(engine::kExactExtent));
+          problem.append(" m from the origin contacts are no longer exact");
+          throw LeftWorldError(problem);
+        }
+        metrics.CountTick(robot.decision.optimised);
+      });
 }
 
 void Simulation::MoveObstacles(const engine::TickInfo& tick) {

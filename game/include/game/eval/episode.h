@@ -164,7 +164,7 @@ class EpisodeMeter {
   EpisodeOptions m_options;
   std::vector<std::size_t> m_agents;  // indices of the scenario's agents
   std::uint64_t m_driven = 0, m_uncomfortable = 0;
-  std::vector<double> m_v, m_omega;  // applied twist per driven tick, from rest
+  std::vector<Twist> m_twists;  // applied per driven tick, from rest
   std::vector<double> m_cpu;
   std::vector<std::unique_ptr<EpisodeMeasure>> m_added;  // AddedEpisodeMetrics() order
 };
@@ -177,7 +177,9 @@ struct MeasuredEpisode {
 };
 
 /// Runs one episode: the scenario's robots with planner and seed (as RunScenario runs them),
-/// measured. The record names the planner and seed; its episode index and scene are the caller's.
+/// measured; planner may be NAME:MODEL (PlannerEntry). Throws std::invalid_argument for an
+/// unknown planner, engine::InputError for one that does not drive the robot's model. The record
+/// names the planner and seed; its episode index and scene are the caller's.
 MeasuredEpisode MeasureEpisode(const Scenario& scenario, const std::string& planner,
                                std::uint64_t seed, const EpisodeOptions& options = {},
                                const StateObserver& observe = {});

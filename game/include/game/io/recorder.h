@@ -2,6 +2,7 @@
 // the planner, its settings and seed, so that a replay can re-simulate it bit for bit.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <optional>
@@ -17,11 +18,22 @@ namespace game {
 
 /// Row k is the state at t_k = k dt: the robot's pose, the obstacles' poses and the contacts
 /// of that state, and the command that took the robot there from state k - 1 (v, omega as
-/// commanded; for a robot with limits also the twist applied within them; the wheel speeds
-/// applied), the planner's recorded values of that tick (its descriptor's `values`: Bug0's
-/// mode, s, g1, g2, optimised) and what the robot sensed at t_{k-1}. Row 0 has no command.
+/// commanded, or vx, vy for a holonomic robot; for a robot with limits also what it applied of
+/// them; a differential drive robot's wheel speeds applied), the planner's recorded values of that
+/// tick (its descriptor's `values`: Bug0's mode, s, g1, g2, optimised) and what the robot sensed at
+/// t_{k-1}. Row 0 has no command.
 std::vector<engine::Field> RecordingFields(const PlannerDescriptor& planner,
                                            const Scenario& scenario);
+
+/// The names of a model's command columns: commanded, then applied ("v_mps", "omega_radps",
+/// "v_applied_mps", "omega_applied_radps"; "vx_mps", ... for a holonomic robot).
+struct CommandColumns {
+  const char* first;
+  const char* second;
+  const char* firstApplied;
+  const char* secondApplied;
+};
+CommandColumns CommandColumnsOf(RobotModel model);
 
 /// The prefix of the columns and summary keys of the scenario's other robot k (from 1): robot
 /// k + 1 of the run, "robot2_" for the first of them.

@@ -31,6 +31,10 @@ OrcaSettings OrcaSettingsFrom(const PlannerSettings& settings);
 /// v = |velocity| max(0, cos e): it turns in place toward a velocity behind it.
 Twist TrackVelocity(const engine::Pose2& pose, engine::Vec2 velocity, double gain, double omegaMax);
 
+/// How a planner that chooses a world-frame velocity drives the robot it is given: a holonomic
+/// robot takes the velocity itself; the others track it (TrackVelocity).
+Twist DriveVelocity(const BrainInput& input, engine::Vec2 velocity, double gain, double omegaMax);
+
 /// The ORCA planner's brain.
 class OrcaBrain final : public Brain {
  public:

@@ -11,6 +11,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "engine/recording.h"
@@ -18,6 +19,8 @@
 #include "game/robot/brain.h"
 
 namespace game {
+
+struct Scenario;  // game/scenario/scenario.h
 
 /// One value a planner records each tick (a column of recordings and `replay --csv`).
 struct RecordedValue {
@@ -63,6 +66,8 @@ struct PlannerDescriptor {
   /// Full key of the setting its seed defaults to ("planner.dbug0.seed"), or empty (seed 1).
   std::string seedSetting = {};
   std::function<std::unique_ptr<Brain>(const PlannerContext&)> make = {};
+  /// The robot models it drives (docs/planners.md says how); a run of it on another is refused.
+  std::vector<RobotModel> models = {RobotModel::DifferentialDrive, RobotModel::Unicycle};
   /// Its worst-case cost per tick of dt; empty for one step per tick (a planner that only
   /// reacts).
   std::function<WorkEstimate(const PlannerSettings&, double dt)> work = {};
@@ -89,6 +94,26 @@ std::vector<std::string> PaperPlanners();
 
 /// True if the named planner runs an optimiser.
 bool PlannerOptimises(std::string_view name);
+
+/// True if the named planner drives robots of this model (its descriptor's models).
+bool PlannerDrives(std::string_view planner, RobotModel model);
+
+/// A planner as a benchmark names it: NAME, or NAME:MODEL for NAME driving a robot of that
+/// model in every scene (`orca:holonomic`; WithRobotModel), so that one benchmark holds a
+/// planner on two robots.
+struct PlannerEntry {
+  std::string planner;
+  std::optional<RobotModel> model;
+};
+/// The entry text names, or a message saying what is wrong with it (an unknown planner or
+/// model).
+std::variant<PlannerEntry, std::string> ParsePlannerEntry(std::string_view text);
+
+/// Refuses a run of the named planner on a scenario with a robot of a model it does not drive
+/// (robot 1's, planner; or another robot's, with its own planner, PlannerOfRobot), from robot
+/// index `from` (0: robot 1) on: throws engine::InputError naming the scenario's file, the
+/// robot, its model and the planner.
+void CheckPlannerDrives(const Scenario& scenario, std::string_view planner, std::size_t from = 0);
 
 /// A new brain for the named planner with these settings and seed. Throws
 /// std::invalid_argument for an unknown name.

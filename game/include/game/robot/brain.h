@@ -51,6 +51,7 @@ struct BrainInput {
   double time = 0.0;  ///< time of the robot's current state, s
   double dt = 0.0;
   engine::Pose2 pose;
+  RobotModel model = RobotModel::DifferentialDrive;  ///< what the command means (Twist)
   Twist velocity;  ///< the twist the robot applied on the last tick (zero at the start)
   engine::Vec2 goal;
   double goalTolerance = 0.0;  ///< the run ends once the robot is nearer the goal than this

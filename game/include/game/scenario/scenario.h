@@ -57,8 +57,9 @@ enum class Sensing {
 /// The robot: where it starts, its drive and its size.
 struct RobotSpec {
   engine::Pose2 start;
-  DriveGeometry drive;
-  double radius = 0.075;          ///< footprint radius for contacts; default axleLength / 2
+  RobotModel model = RobotModel::DifferentialDrive;  ///< the paper's robot by default
+  DriveGeometry drive;    ///< a differential drive robot's; the others keep the default's radius
+  double radius = 0.075;  ///< footprint radius for contacts; default axleLength / 2
   double sensorRange = INFINITY;  ///< obstacles farther than this are not sensed
   RobotLimits limits;             ///< none by default: the paper's robot (method §1)
   std::optional<LidarSpec> lidar;
@@ -169,6 +170,12 @@ const std::string& PlannerOfRobot(const Scenario& scenario, std::size_t k,
 /// The seed of robot k of a run given seed: seed + k, so that robots of one planner draw
 /// different numbers.
 inline std::uint64_t SeedOfRobot(std::uint64_t seed, std::size_t k) { return seed + k; }
+
+/// The scenario with its robot (robot 1) of another model, as a benchmark's NAME:MODEL planner
+/// runs it: the same start, radius, sensing, speed and acceleration limits; the limits the model
+/// has not are dropped (a holonomic robot's omega_max, alpha_max and wheel_speed_max, a
+/// unicycle's wheel_speed_max), and the wheels of a robot that has none.
+Scenario WithRobotModel(Scenario scenario, RobotModel model);
 
 /// True if something of the scenario moves by no script: an agent that reacts
 /// (ObstacleSpec::Reacts), or another robot, which its planner drives.

@@ -196,9 +196,11 @@ struct RunResult {
 using StateObserver = std::function<void(Simulation&, engine::Entity robot)>;
 
 /// The scenario's robots as a run given planner and seed sets them up: the first with that
-/// planner and seed, robot k with PlannerOfRobot and SeedOfRobot.
+/// planner and seed, robot k with PlannerOfRobot and SeedOfRobot. Refuses (CheckPlannerDrives)
+/// a planner that does not drive its robot's model, from robot `checkFrom` (1: the caller drives
+/// robot 1 itself).
 std::vector<RobotSetup> RobotsOf(const Scenario& scenario, const std::string& planner,
-                                 std::uint64_t seed);
+                                 std::uint64_t seed, std::size_t checkFrom = 0);
 
 /// Runs robots (the first is the one observed and measured in RunResult::metrics) until Done().
 RunResult RunRobots(const Scenario& scenario, std::vector<RobotSetup> robots,

@@ -35,8 +35,7 @@ class SarlBrain final : public Brain {
 
   BrainDecision Decide(const BrainInput& input) override {
     const RobotLimits limits = input.limits.Or(m_settings.fallback);
-    const engine::Vec2 heading{std::cos(input.pose.theta), std::sin(input.pose.theta)};
-    const engine::Vec2 velocity = input.velocity.v * heading;
+    const engine::Vec2 velocity = input.velocity.Velocity(input.pose.theta);
     sarl::RobotState robot{input.pose.x,      input.pose.y, velocity.x,   velocity.y,
                            input.robotRadius, input.goal.x, input.goal.y, m_settings.preferredSpeed,
                            input.pose.theta};
@@ -66,7 +65,7 @@ class SarlBrain final : public Brain {
       if (!choice.values.empty()) value = choice.values[choice.action];
     }
     m_chosen = chosen;
-    decision.twist = TrackVelocity(input.pose, chosen, m_settings.headingGain, limits.omegaMax);
+    decision.twist = DriveVelocity(input, chosen, m_settings.headingGain, limits.omegaMax);
     decision.values.Push(engine::Value::F64(chosen.x));
     decision.values.Push(engine::Value::F64(chosen.y));
     decision.values.Push(engine::Value::I64(action));
@@ -90,7 +89,7 @@ class SarlBrain final : public Brain {
     .variants = {{"sarl",
                   "SARL (Chen, Liu, Kreiss and Alahi 2019): CrowdNav's trained value network "
                   "over the discs about it, its best of 81 holonomic velocities one step ahead, "
-                  "tracked by turning toward it",
+                  "taken by a holonomic robot and tracked by turning toward it otherwise",
                   {}}},
     .settingsBlocks = {"planner.sarl"},
     .values = {{"vx_chosen", engine::FieldType::F64, "chosen holonomic velocity, x, m/s", {}},
@@ -103,6 +102,7 @@ class SarlBrain final : public Brain {
     .make = [](const PlannerContext& context) -> std::unique_ptr<Brain> {
       return std::make_unique<SarlBrain>(kSettings.Read(context.settings));
     },
+    .models = {RobotModel::DifferentialDrive, RobotModel::Unicycle, RobotModel::Holonomic},
 });
 
 }  // namespace
