@@ -103,13 +103,20 @@ add_library(game_agents STATIC
 )
 target_link_libraries(game_agents PUBLIC game)
 target_compile_options(game_agents PRIVATE -fno-math-errno)
+# Episode metrics beside the built-in ones (game/eval/episode.h). Each registers itself: adding
+# one is its own file and one line here.
+add_library(game_metrics STATIC
+  src/eval/crowdnav_metrics.cpp
+)
+target_link_libraries(game_metrics PUBLIC game)
 
-# What programs link: the core, every planner, generator and agent behaviour. Nothing names their
+# What programs link: the core, every planner, generator, agent behaviour and added metric. Nothing names their
 # symbols, so their archives are linked whole or the linker would drop their registrations.
 add_library(game_all INTERFACE)
 target_link_libraries(game_all INTERFACE game "$<LINK_LIBRARY:WHOLE_ARCHIVE,game_planners>"
                       "$<LINK_LIBRARY:WHOLE_ARCHIVE,game_generators>"
-                      "$<LINK_LIBRARY:WHOLE_ARCHIVE,game_agents>")
+                      "$<LINK_LIBRARY:WHOLE_ARCHIVE,game_agents>"
+                      "$<LINK_LIBRARY:WHOLE_ARCHIVE,game_metrics>")
 
 # The headless command line: its commands as objects and main, so that a test can build the
 # same program with a planner of its own (tests/CMakeLists.txt).

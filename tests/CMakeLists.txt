@@ -17,6 +17,7 @@ add_executable(dbugsim_tests
   game/agents/agents_test.cpp
   game/eval/benchmark_test.cpp
   game/eval/confidence_intervals_test.cpp
+  game/eval/crowdnav_metrics_test.cpp
   game/eval/experiment_test.cpp
   game/generators/generator_test.cpp
   game/io/recorder_test.cpp

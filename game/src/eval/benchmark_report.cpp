@@ -6,8 +6,11 @@
 #include <functional>
 #include <map>
 #include <sstream>
+#include <string_view>
+#include <tuple>
 
 #include "benchmark_files.h"
+#include "engine/assert.h"
 #include "engine/chart.h"
 #include "engine/decimal.h"
 #include "engine/file_input.h"
@@ -71,6 +74,26 @@ std::vector<double> Values(const std::vector<const EpisodeRecord*>& episodes, Me
   return values;
 }
 
+// A pooled metric's values and weights: one pair per episode that defines the weight (a value
+// it does not define weighs nothing).
+std::pair<std::vector<double>, std::vector<double>> Weighted(
+    const std::vector<const EpisodeRecord*>& episodes, const MetricColumn& column) {
+  const auto& columns = MetricColumns();
+  const auto weight = std::find_if(columns.begin(), columns.end(), [&](const MetricColumn& c) {
+    return std::string_view(c.key) == column.weight;
+  });
+  ENGINE_ASSERT(weight != columns.end());
+  std::vector<double> values, weights;
+  for (const auto* e : episodes) {
+    const auto w = (*e)[weight->metric];
+    if (!w) continue;
+    const auto value = (*e)[column.metric];
+    values.push_back(value.value_or(0.0));
+    weights.push_back(value ? *w : 0.0);
+  }
+  return {std::move(values), std::move(weights)};
+}
+
 std::vector<const EpisodeRecord*> EpisodesOf(const std::vector<EpisodeRecord>& all,
                                              const std::string& planner) {
   std::vector<const EpisodeRecord*> selected;
@@ -85,6 +108,7 @@ std::vector<PlannerResults> Results(const BenchmarkPlan& plan,
   std::vector<PlannerResults> results;
   const auto& summarised = Summarised();
   std::vector<std::vector<double>> samples;  // per planner, then metric; none for a maximum
+  std::vector<std::vector<double>> weights;  // the same, for a pooled metric
   for (std::size_t p = 0; p < plan.planners.size(); ++p) {
     PlannerResults r;
     r.planner = plan.planners[p];
@@ -99,7 +123,18 @@ std::vector<PlannerResults> Results(const BenchmarkPlan& plan,
           Values(selected, column->metric, column->summary == Summary::MeanOfSuccesses);
       Mean mean;
       mean.count = values.size();
-      if (column->summary == Summary::Max) {
+      std::vector<double> weighing;
+      if (column->summary == Summary::Pooled) {
+        std::tie(values, weighing) = Weighted(selected, *column);
+        double sum = 0.0, total = 0.0;
+        for (std::size_t i = 0; i < values.size(); ++i) {
+          sum += weighing[i] * values[i];
+          total += weighing[i];
+        }
+        mean.count = total > 0.0 ? values.size() : 0;
+        mean.mean = total > 0.0 ? sum / total : 0.0;
+        if (total == 0.0) values.clear();
+      } else if (column->summary == Summary::Max) {
         if (!values.empty()) mean.mean = *std::max_element(values.begin(), values.end());
         values.clear();
       } else {
@@ -108,6 +143,7 @@ std::vector<PlannerResults> Results(const BenchmarkPlan& plan,
         if (mean.count > 0) mean.mean = sum / static_cast<double>(mean.count);
       }
       samples.push_back(std::move(values));
+      weights.push_back(std::move(weighing));
       r.means.push_back(mean);
     }
     results.push_back(std::move(r));
@@ -116,9 +152,11 @@ std::vector<PlannerResults> Results(const BenchmarkPlan& plan,
   // and metric's places, so that a report made again (on any number of workers) is the same.
   engine::ForEachIndex(samples.size(), jobs, [&](std::size_t i) {
     const std::size_t p = i / summarised.size(), m = i % summarised.size();
-    if (!samples[i].empty()) {
-      results[p].means[m].interval = BootstrapMeanInterval(samples[i], 1000 * (p + 1) + m);
-    }
+    if (samples[i].empty()) return;
+    const std::uint64_t seed = 1000 * (p + 1) + m;
+    results[p].means[m].interval = weights[i].empty()
+                                       ? BootstrapMeanInterval(samples[i], seed)
+                                       : BootstrapPooledInterval(samples[i], weights[i], seed);
   });
   return results;
 }
@@ -177,13 +215,15 @@ nlohmann::ordered_json SummaryWith(const BenchmarkPlan& plan,
           entry[column.key] = mean.count ? nlohmann::ordered_json(mean.mean) : nullptr;
           continue;
         }
-        entry[column.key] = {
-            {"over", column.summary == Summary::MeanOfSuccesses ? "successes" : "episodes"},
-            {"count", mean.count},
-            {"mean",
-             mean.count ? nlohmann::ordered_json(mean.mean) : nlohmann::ordered_json(nullptr)},
-            {"bootstrap95",
-             mean.count ? IntervalJson(mean.interval) : nlohmann::ordered_json(nullptr)}};
+        const bool pooled = column.summary == Summary::Pooled;
+        entry[column.key] = {{"over", column.summary == Summary::MeanOfSuccesses ? "successes"
+                                      : pooled ? std::string("episodes pooled by ") + column.weight
+                                               : "episodes"},
+                             {"count", mean.count},
+                             {"mean", mean.count ? nlohmann::ordered_json(mean.mean)
+                                                 : nlohmann::ordered_json(nullptr)},
+                             {"bootstrap95", mean.count ? IntervalJson(mean.interval)
+                                                        : nlohmann::ordered_json(nullptr)}};
       }
       planners[r.planner] = std::move(entry);
     }
@@ -359,7 +399,20 @@ BenchmarkTexts WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, co
   sumsTable(ReportTable::Safety, nullptr, {});
   md << "¹ Of successful episodes. SPL: success x straight line / max(path, straight line) "
         "(Anderson et al. 2018). Discomfort: share of ticks with an agent nearer than "
-     << plan.discomfortDistance << " m (CrowdNav).\n\n"
+     << plan.discomfortDistance << " m (CrowdNav).\n\n";
+  const bool crowds = std::any_of(results.begin(), results.end(), [&](const PlannerResults& r) {
+    for (std::size_t m = 0; m < summarised.size(); ++m) {
+      if (summarised[m]->table == ReportTable::CrowdNav && r.means[m].count > 0) return true;
+    }
+    return false;
+  });
+  if (crowds) {
+    md << "CrowdNav's own measures (its test's explorer.py; docs/benchmark.md, CrowdNav's "
+          "metrics): the discounted return, and pooled over the episodes the share of steps "
+          "in danger and the mean least separation on them:\n\n";
+    sumsTable(ReportTable::CrowdNav, nullptr, {});
+  }
+  md << ""
      << "![Time to goal](figures/time_to_goal.png) ![Path length](figures/path_length.png)\n\n";
 
   md << "## Planner CPU time per tick (means over episodes, 95 % bootstrap intervals)\n\n";

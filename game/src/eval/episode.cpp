@@ -130,7 +130,8 @@ const std::vector<MetricColumn>& MetricColumns() {
     for (std::size_t i = 0; i < registry.specs.size(); ++i) {
       const EpisodeMetricSpec& spec = registry.specs[i];
       all.push_back({static_cast<Metric>(kMetricCount + i), spec.key.c_str(), spec.kind, false,
-                     nullptr, spec.summary, spec.table, spec.heading.c_str(), spec.digits, 1.0, i});
+                     nullptr, spec.summary, spec.table, spec.heading.c_str(), spec.digits, 1.0, i,
+                     spec.weight.empty() ? nullptr : spec.weight.c_str()});
     }
     for (const MetricColumn& column : builtIn) {
       if (column.timing) all.push_back(column);

@@ -30,4 +30,10 @@ Interval WilsonInterval(std::uint64_t successes, std::uint64_t n, double z = kZ9
 Interval BootstrapMeanInterval(std::span<const double> values, std::uint64_t seed,
                                int resamples = 10000, double level = 0.95);
 
+/// The same for a pooled mean, sum(w v) / sum(w) over pairs (values[i], weights[i]): each
+/// resample draws n pairs, and one whose weights sum to zero has no mean and is left out (so are
+/// the bounds, [0, 0], if every one is).
+Interval BootstrapPooledInterval(std::span<const double> values, std::span<const double> weights,
+                                 std::uint64_t seed, int resamples = 10000, double level = 0.95);
+
 }  // namespace game

@@ -49,10 +49,14 @@ enum class Summary {
   MeanOfSuccesses,  ///< the same over successes (a collision ends a run early: time and path
                     ///< over every episode would reward crashing)
   Max,              ///< the largest value
+  /// The episodes pooled: the mean of the values weighted by another column (the weight's sum
+  /// over the sum of the weights, a ratio of totals as CrowdNav reports its danger frequency),
+  /// with a bootstrap interval resampling the episodes that define the weight.
+  Pooled,
 };
 
 /// The report's tables of sums; a metric is in at most one.
-enum class ReportTable { None, Progress, Safety, Cost };
+enum class ReportTable { None, Progress, Safety, CrowdNav, Cost };
 
 /// One metric of an episode: its column of episodes.csv, where its value comes from, and how the
 /// report shows it. Every episode metric is one row of MetricColumns.
@@ -67,10 +71,11 @@ struct MetricColumn {
   const RunMetricColumn* run;
   Summary summary;
   ReportTable table;
-  const char* heading;  ///< in its report table
-  int digits;           ///< there; negative: that many significant digits
-  double scale;         ///< of the value there (seconds shown as microseconds)
-  std::size_t added;    ///< an added metric's place in AddedEpisodeMetrics(), or kBuiltIn
+  const char* heading;           ///< in its report table
+  int digits;                    ///< there; negative: that many significant digits
+  double scale;                  ///< of the value there (seconds shown as microseconds)
+  std::size_t added;             ///< an added metric's place in AddedEpisodeMetrics(), or kBuiltIn
+  const char* weight = nullptr;  ///< Summary::Pooled: the key of the column that weighs it
   static constexpr std::size_t kBuiltIn = SIZE_MAX;
 };
 /// Every episode metric, in the order of episodes.csv's columns: the built-in ones that do not
@@ -104,6 +109,7 @@ struct EpisodeMetricSpec {
   ReportTable table = ReportTable::None;
   std::string heading;  ///< in its report table
   int digits = 3;
+  std::string weight = {};  ///< Summary::Pooled: the key of the column that weighs it
   std::function<std::unique_ptr<EpisodeMeasure>(const Scenario&)> make;
 };
 
