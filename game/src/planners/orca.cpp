@@ -12,6 +12,18 @@ namespace game {
 namespace {
 
 using O = OrcaSettings;
+
+// Added after recordings were made with the robot taking all the avoidance (1).
+BoundSetting<O> Responsibility() {
+  BoundSetting<O> row = bind::Real<O>(
+      "responsibility", &O::responsibility, 0.0, 1.0,
+      "share of avoiding a disc the robot takes: 1 all of it (ours), 0.5 RVO2's reciprocal "
+      "half, as CrowdNav's ORCA robot takes (van den Berg et al. 2011, sec. 4)",
+      "", true);
+  row.spec.addedLater = true;
+  return row;
+}
+
 const SettingsTable<O> kSettings(
     "planner.orca",
     {bind::Real<O>("time_horizon", &O::timeHorizon, 0.0, 1e3,
@@ -22,7 +34,7 @@ const SettingsTable<O> kSettings(
      bind::Real<O>("heading_gain", &O::headingGain, 0.0, 1e6,
                    "omega = gain e_theta when tracking, 1/s"),
      bind::Real<O>("safety_margin", &O::safetyMargin, 0.0, 1e6, "added to the robot's radius, m"),
-     bind::PredictionOf<O>(&O::prediction),
+     Responsibility(), bind::PredictionOf<O>(&O::prediction),
      bind::FallbackLimit<O>("v_max", &O::fallback, &RobotLimits::vMax, "v, m/s"),
      bind::FallbackLimit<O>("omega_max", &O::fallback, &RobotLimits::omegaMax, "omega, rad/s")});
 
@@ -97,8 +109,10 @@ BrainDecision OrcaBrain::Decide(const BrainInput& input) {
     if (nearest.distance - self.radius > m_settings.neighbourDistance) continue;
     const OrcaBody other{now.Position(), (1.0 / input.dt) * (next.Position() - now.Position()),
                          radius};
-    // Scripted obstacles do not react: the robot takes all of the avoidance (responsibility 1).
-    m_lines.push_back(OrcaHalfPlane(self, other, m_settings.timeHorizon, input.dt, 1.0));
+    // Scripted obstacles do not react: by default the robot takes all of the avoidance
+    // (responsibility 1); RVO2 gives each of two agents half (van den Berg et al. 2011, sec. 4).
+    m_lines.push_back(
+        OrcaHalfPlane(self, other, m_settings.timeHorizon, input.dt, m_settings.responsibility));
   }
   const engine::Vec2 toGoal = input.goal - self.position;
   const double distance = engine::Length(toGoal);

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <tuple>
 #include <vector>
 
 #include "game/planners/orca.h"
@@ -124,6 +125,47 @@ TEST(Orca, AnInfeasibleSetFallsBackToTheLeastViolatingVelocity) {
 }
 
 // The robot's tracking law: turn toward the velocity, drive its projection on the heading.
+// A disc that reports its velocity, for a brain to decide against.
+struct OneDisc final : game::ObstacleView {
+  engine::Shape shape = engine::CircleShape{0.5};
+  engine::Pose2 pose{2.0, 0.0, 0.0};
+  Vec2 velocity{-1.0, 0.0};
+  std::size_t Count() const override { return 1; }
+  const engine::Shape& ShapeOf(std::size_t) const override { return shape; }
+  engine::Pose2 ScriptedPose(std::size_t, double) const override { return pose; }
+  engine::Pose2 ObservedPose(std::size_t) const override { return pose; }
+  Vec2 ObservedVelocity(std::size_t) const override { return velocity; }
+  double ObservedTurnRate(std::size_t) const override { return 0.0; }
+};
+
+// The head-on case above as the planner meets it: a holonomic robot of radius 0.5 at 1 m/s
+// toward its goal, the disc closing at 1 m/s. The preferred velocity (1, 0) projects onto the
+// line at its point (v - point is normal to the direction), so the robot takes the point:
+// (1, 0) + u / 2 = (0.75, -sqrt(3)/4) with RVO2's half, (1, 0) + u = (0.5, -sqrt(3)/2) taking
+// all of it (our default).
+TEST(Orca, ThePlannerTakesTheShareOfAvoidanceItsResponsibilitySays) {
+  const OneDisc disc;
+  game::BrainInput input;
+  input.dt = 0.1;
+  input.model = game::RobotModel::Holonomic;
+  input.velocity = {0.0, 0.0, 1.0, 0.0};
+  input.goal = {10.0, 0.0};
+  input.robotRadius = 0.5;
+  input.obstacles = &disc;
+  for (const auto& [share, x, y] :
+       {std::tuple{0.5, 0.75, -std::sqrt(3.0) / 4}, std::tuple{1.0, 0.5, -std::sqrt(3.0) / 2}}) {
+    game::PlannerSettings settings;
+    game::ApplyAssignments({"planner.orca.responsibility=" + std::to_string(share),
+                            "planner.orca.safety_margin=0", "planner.orca.preferred_speed=1",
+                            "planner.orca.v_max=2", "planner.orca.prediction=constant_velocity"},
+                           settings);
+    const game::BrainDecision decision = game::MakeBrain("orca", settings, 1)->Decide(input);
+    EXPECT_NEAR(decision.twist.vx, x, 1e-9) << share;
+    EXPECT_NEAR(decision.twist.vy, y, 1e-9) << share;
+    EXPECT_EQ(decision.twist.v, 0.0);
+  }
+}
+
 TEST(Orca, TheRobotTracksTheVelocityByTurningTowardIt) {
   const game::Twist ahead = game::TrackVelocity({0, 0, 0}, {0.4, 0.3}, 4.0, 3.0);
   const double error = std::atan2(0.3, 0.4);

@@ -21,6 +21,7 @@ struct OrcaSettings {
   double preferredSpeed = 0.5;     ///< m/s toward the goal
   double headingGain = 4.0;        ///< 1/s, omega = gain e_theta
   double safetyMargin = 0.01;      ///< m added to the robot's radius
+  double responsibility = 1.0;     ///< share of avoiding a disc the robot takes
   Prediction prediction = Prediction::Oracle;
   RobotLimits fallback{0.5, 3.0, INFINITY, INFINITY, INFINITY};  ///< where robot.limits has none
 };
