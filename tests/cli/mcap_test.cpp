@@ -39,8 +39,9 @@ std::vector<double> Times(const std::string& recording) {
   return times;
 }
 
-void ExpectConforms(const std::string& scenario, const std::string& planner, bool lidar) {
-  const Scratch scratch("mcap_" + planner);
+void ExpectConforms(const std::string& scenario, const std::string& planner, bool lidar,
+                    const std::string& model = "differential_drive") {
+  const Scratch scratch("mcap_" + planner.substr(0, planner.find(':')));
   const std::string recording = scratch / "run.rec", mcap = scratch / "run.mcap";
   const auto run = Dbugsim("run " + scenario + " --planner " + planner + " --record " + recording +
                            " --record-mcap " + (scratch / "direct.mcap"));
@@ -78,7 +79,9 @@ void ExpectConforms(const std::string& scenario, const std::string& planner, boo
     EXPECT_EQ(topic["first"], std::to_string(std::llround(times.front() * 1e9))) << topics[i];
     EXPECT_EQ(topic["last"], std::to_string(std::llround(times.back() * 1e9))) << topics[i];
   }
-  EXPECT_EQ(found["channels"][topics.size() - 1]["metadata"]["planner"], planner);
+  EXPECT_EQ(found["channels"][topics.size() - 1]["metadata"]["planner"],
+            planner.substr(0, planner.find(':')));
+  EXPECT_EQ(found["channels"][topics.size() - 1]["metadata"]["robot_model"], model);
   EXPECT_EQ(found["statistics"]["messageCount"], std::to_string(times.size() * topics.size()));
   EXPECT_EQ(found["statistics"]["end"], std::to_string(std::llround(times.back() * 1e9)));
   EXPECT_EQ(found["chunkIndexes"], found["statistics"]["chunkCount"]);
@@ -93,6 +96,10 @@ void ExpectConforms(const std::string& scenario, const std::string& planner, boo
 
 TEST(Mcap, ThePaperRunReadsWithTheOfficialReader) {
   ExpectConforms(DBUGSIM_SOURCE_DIR "/scenarios/paper.yaml", "dbug0", false);
+}
+
+TEST(Mcap, AHolonomicRunNamesItsModel) {
+  ExpectConforms(DBUGSIM_SOURCE_DIR "/scenarios/paper.yaml", "orca:holonomic", false, "holonomic");
 }
 
 TEST(Mcap, ALidarRunHasItsScans) {

@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <numbers>
 
 #include "engine/recording.h"
@@ -122,6 +123,41 @@ TEST_F(EditorTest, ScrubbingShowsTheRobotWhereAHeadlessRunPutsIt) {
   ScrubTo("2");
   ScrubTo("6");
   EXPECT_EQ(m_editor->RobotPose(), headless);
+}
+
+// A holonomic robot's scene opens with a planner that drives it (D-Bug0 does not: ORCA, the
+// first by name that does), and scrubbing shows it where a headless run of that planner puts it.
+TEST(EditorModels, AHolonomicRobotOpensWithAPlannerThatDrivesItAndPlaysAsARunDoes) {
+  ::setenv("SDL_VIDEODRIVER", "dummy", 0);
+  const fs::path scene =
+      fs::temp_directory_path() / ("dbugsim_holonomic_" + std::to_string(::getpid()) + ".yaml");
+  {
+    std::ofstream out(scene);
+    out << "name: holonomic\ndt: 0.25\nduration: 20\n"
+           "robot: {start: {x: 0, y: -4, theta: 0.5}, model: holonomic, radius: 0.3}\n"
+           "goal: {x: 0, y: 4, tolerance: 0.3}\nobstacles:\n"
+           "  - {shape: circle, radius: 0.3, pose: {x: 0.1, y: 0}}\n";
+  }
+  editor::EditorOptions options;
+  options.scenarioPath = scene.string();
+  options.frameSeconds = 1.0 / 60.0;
+  editor::Editor editor(options);
+  editor.Frame();
+  EXPECT_EQ(editor.Planner(), "orca");
+  EXPECT_EQ(editor.Scenario().robot.model, game::RobotModel::Holonomic);
+  editor::PlayScript(editor, editor::ParseScript("keydown Left Ctrl\nclick_widget time\nkeyup "
+                                                 "Left Ctrl\nkey ctrl+A\ntype 5\nkey "
+                                                 "Return\nframes 2\n",
+                                                 "test script"));
+  ASSERT_EQ(editor.Time(), 5.0);
+  engine::Pose2 headless;
+  game::RunScenario(game::LoadScenario(scene.string()), "orca", editor.Seed(),
+                    [&](game::Simulation& simulation, engine::Entity robot) {
+                      if (simulation.TickCount() == 20) headless = simulation.Robot(robot).pose;
+                    });
+  EXPECT_EQ(editor.RobotPose(), headless);
+  EXPECT_EQ(headless.theta, 0.5);  // a holonomic robot keeps its heading
+  fs::remove(scene);
 }
 
 int CountPixels(const engine::Image& image, engine::Vec2 centre, int radius, auto matches) {

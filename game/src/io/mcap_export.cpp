@@ -205,7 +205,9 @@ void WriteMcap(const std::filesystem::path& out, const engine::Recording& record
   }
   const auto planner = mcap.AddChannel(
       mcap.AddSchema("dbugsim.PlannerValues", "jsonschema", plannerSchema.dump()), kPlannerTopic,
-      "json", {{"planner", engine::Lookup(recording.header.metadata, "planner").value_or("")}});
+      "json",
+      {{"planner", engine::Lookup(recording.header.metadata, "planner").value_or("")},
+       {"robot_model", std::string(RobotModelName(scenario.robot.model))}});
 
   // Every row's state first: the first message carries the whole driven path.
   std::vector<SceneState> states;

@@ -23,8 +23,9 @@ inline constexpr const char* kPlannerTopic = "/planner";  ///< dbugsim.PlannerVa
 ///   robot drove, the map's occupied cells;
 /// - /tf: the robot's frame `robot` in `world`;
 /// - /lidar: the scan in the robot's frame, when the robot has a lidar;
-/// - /planner: every other recorded value of the state (twist, wheels, the planner's values,
-///   d_obs, theta_obs) by its column name.
+/// - /planner: every other recorded value of the state (the command, as the robot's model names
+///   it, wheels, the planner's values, d_obs, theta_obs) by its column name; the channel's
+///   metadata names the planner and the robot's model.
 /// Throws engine::InputError naming file if the recording lacks a column it needs, OutputError
 /// if out cannot be written (an earlier file there is then left as it was).
 void WriteMcap(const std::filesystem::path& out, const engine::Recording& recording,
