@@ -125,7 +125,7 @@ TEST_F(EditorTest, ScrubbingShowsTheRobotWhereAHeadlessRunPutsIt) {
   EXPECT_EQ(m_editor->RobotPose(), headless);
 }
 
-// A holonomic robot's scene opens with a planner that drives it (D-Bug0 does not: ORCA, the
+// A holonomic robot's scene opens with a planner that drives it (D-Bug0 does not: MPPI, the
 // first by name that does), and scrubbing shows it where a headless run of that planner puts it.
 TEST(EditorModels, AHolonomicRobotOpensWithAPlannerThatDrivesItAndPlaysAsARunDoes) {
   ::setenv("SDL_VIDEODRIVER", "dummy", 0);
@@ -143,7 +143,7 @@ TEST(EditorModels, AHolonomicRobotOpensWithAPlannerThatDrivesItAndPlaysAsARunDoe
   options.frameSeconds = 1.0 / 60.0;
   editor::Editor editor(options);
   editor.Frame();
-  EXPECT_EQ(editor.Planner(), "orca");
+  EXPECT_EQ(editor.Planner(), "mppi");
   EXPECT_EQ(editor.Scenario().robot.model, game::RobotModel::Holonomic);
   editor::PlayScript(editor, editor::ParseScript("keydown Left Ctrl\nclick_widget time\nkeyup "
                                                  "Left Ctrl\nkey ctrl+A\ntype 5\nkey "
@@ -151,7 +151,7 @@ TEST(EditorModels, AHolonomicRobotOpensWithAPlannerThatDrivesItAndPlaysAsARunDoe
                                                  "test script"));
   ASSERT_EQ(editor.Time(), 5.0);
   engine::Pose2 headless;
-  game::RunScenario(game::LoadScenario(scene.string()), "orca", editor.Seed(),
+  game::RunScenario(game::LoadScenario(scene.string()), editor.Planner(), editor.Seed(),
                     [&](game::Simulation& simulation, engine::Entity robot) {
                       if (simulation.TickCount() == 20) headless = simulation.Robot(robot).pose;
                     });

@@ -48,8 +48,14 @@ WorkEstimate MppiWork(const PlannerSettings& settings, double) {
                   {}}},
     .settingsBlocks = {"planner.mppi"},
     .optimises = true,
-    .values = {{"v_chosen", engine::FieldType::F64, "v of the plan's first control, m/s", {}},
-               {"omega_chosen", engine::FieldType::F64, "its omega, rad/s", {}},
+    .values = {{"v_chosen",
+                engine::FieldType::F64,
+                "v of the plan's first control, m/s (vx for a holonomic robot)",
+                {}},
+               {"omega_chosen",
+                engine::FieldType::F64,
+                "its omega, rad/s (vy, m/s, for a holonomic robot)",
+                {}},
                {"min_cost", engine::FieldType::F64, "cost of the best sample", {}},
                {"effective_samples",
                 engine::FieldType::F64,
@@ -59,6 +65,7 @@ WorkEstimate MppiWork(const PlannerSettings& settings, double) {
     .make = [](const PlannerContext& context) -> std::unique_ptr<Brain> {
       return std::make_unique<MppiBrain>(MppiSettingsFrom(context.settings), context.seed);
     },
+    .models = {RobotModel::DifferentialDrive, RobotModel::Unicycle, RobotModel::Holonomic},
     .work = MppiWork,
 });
 
@@ -86,8 +93,11 @@ ForecastRegion MppiForecastRegion(const BrainInput& input, const MppiSettings& s
   // (ApplyLimits never leaves the range of the previous twist and the command), so the robot
   // stays within horizon x dt x that of its position; rounded up a little.
   const RobotLimits bounds = input.limits.Or(settings.fallback);
+  const double speed = input.model == RobotModel::Holonomic
+                           ? engine::Length({input.velocity.vx, input.velocity.vy})
+                           : std::abs(input.velocity.v);
   const double travel = static_cast<double>(settings.horizon) * input.dt *
-                        std::max(std::abs(input.velocity.v), bounds.vMax) * (1.0 + 1e-12);
+                        std::max(speed, bounds.vMax) * (1.0 + 1e-12);
   const double radius = input.robotRadius;
   return {input.pose.Position(), [travel, radius](const engine::Shape& shape) {
             return RoundedUp(travel + radius + engine::BoundingRadius(shape));
@@ -115,6 +125,19 @@ BrainDecision MppiBrain::Decide(const BrainInput& input) {
     m_reaches.push_back(input.robotRadius + engine::BoundingRadius(shape));
   }
 
+  // A holonomic robot's controls are (vx, vy), each with noise sigma_v, kept within the speed
+  // bound's disc; the others' are (v, omega) within their boxes, v forward only.
+  const RobotModel model = input.model;
+  const bool holonomic = model == RobotModel::Holonomic;
+  const auto bounded = [&](const Twist& control) -> Twist {
+    if (!holonomic) {
+      return {std::clamp(control.v, 0.0, bounds.vMax),
+              std::clamp(control.omega, -bounds.omegaMax, bounds.omegaMax)};
+    }
+    const double speed = engine::Length({control.vx, control.vy});
+    const double scale = speed > bounds.vMax ? bounds.vMax / speed : 1.0;
+    return {0.0, 0.0, scale * control.vx, scale * control.vy};
+  };
   const bool keep = m_tracing;
   m_shown.clear();
   const int every = std::max(1, K / kShownRollouts);
@@ -127,18 +150,25 @@ BrainDecision MppiBrain::Decide(const BrainInput& input) {
     for (int t = 0; t < T; ++t) {
       const Twist mean = m_plan[static_cast<std::size_t>(t)];
       // Sampled around the plan, clipped to the bounds; the noise kept is what was applied.
-      const Twist sampled{
-          std::clamp(mean.v + m_settings.sigmaV * m_random.Gaussian(), 0.0, bounds.vMax),
-          std::clamp(mean.omega + m_settings.sigmaOmega * m_random.Gaussian(), -bounds.omegaMax,
-                     bounds.omegaMax)};
+      Twist sampled;
+      if (holonomic) {
+        const double vx = mean.vx + m_settings.sigmaV * m_random.Gaussian();
+        sampled = bounded({0.0, 0.0, vx, mean.vy + m_settings.sigmaV * m_random.Gaussian()});
+      } else {
+        const double v = mean.v + m_settings.sigmaV * m_random.Gaussian();
+        sampled = bounded({v, mean.omega + m_settings.sigmaOmega * m_random.Gaussian()});
+      }
       m_noise[static_cast<std::size_t>(k) * T + t] = {sampled.v - mean.v,
-                                                      sampled.omega - mean.omega};
+                                                      sampled.omega - mean.omega,
+                                                      sampled.vx - mean.vx, sampled.vy - mean.vy};
       // The live robot's kinematics and limits, as D-Bug0's rollouts.
-      applied = Limited(sampled, applied, input.limits, input.drive, input.dt);
-      pose = IntegrateEuler(pose, applied, input.dt);
+      applied = Limited(model, sampled, applied, input.limits, input.drive, input.dt);
+      pose = Integrate(model, pose, applied, input.dt);
       if (path != nullptr) path->push_back(pose.Position());
+      const double effort = holonomic ? sampled.vx * sampled.vx + sampled.vy * sampled.vy
+                                      : sampled.v * sampled.v + sampled.omega * sampled.omega;
       cost += m_settings.goalWeight * engine::Distance(pose.Position(), input.goal) +
-              m_settings.effortWeight * (sampled.v * sampled.v + sampled.omega * sampled.omega);
+              m_settings.effortWeight * effort;
       const auto row = m_forecast.Row(t + 1);
       for (std::size_t o = 0; o < row.size(); ++o) {
         // Beyond the bounding circles there is no contact, and no square root to take.
@@ -161,14 +191,17 @@ BrainDecision MppiBrain::Decide(const BrainInput& input) {
     if (w == 0.0) continue;
     for (int t = 0; t < T; ++t) {
       const Twist e = m_noise[static_cast<std::size_t>(k) * T + t];
-      m_plan[static_cast<std::size_t>(t)].v += w * e.v;
-      m_plan[static_cast<std::size_t>(t)].omega += w * e.omega;
+      Twist& control = m_plan[static_cast<std::size_t>(t)];
+      if (holonomic) {
+        control.vx += w * e.vx;
+        control.vy += w * e.vy;
+      } else {
+        control.v += w * e.v;
+        control.omega += w * e.omega;
+      }
     }
   }
-  for (Twist& control : m_plan) {
-    control = {std::clamp(control.v, 0.0, bounds.vMax),
-               std::clamp(control.omega, -bounds.omegaMax, bounds.omegaMax)};
-  }
+  for (Twist& control : m_plan) control = bounded(control);
   if (keep) {
     m_shownWeights.clear();
     for (int k = 0; k < K; k += every)
@@ -177,16 +210,17 @@ BrainDecision MppiBrain::Decide(const BrainInput& input) {
     engine::Pose2 pose = input.pose;
     Twist applied = input.velocity;
     for (const Twist& control : m_plan) {
-      applied = Limited(control, applied, input.limits, input.drive, input.dt);
-      pose = IntegrateEuler(pose, applied, input.dt);
+      applied = Limited(model, control, applied, input.limits, input.drive, input.dt);
+      pose = Integrate(model, pose, applied, input.dt);
       m_planPath.push_back(pose.Position());
     }
   }
   BrainDecision decision;
   decision.twist = m_plan.front();
   decision.optimised = true;
-  decision.values.Push(engine::Value::F64(decision.twist.v));
-  decision.values.Push(engine::Value::F64(decision.twist.omega));
+  for (const double value : CommandPair(model, decision.twist)) {
+    decision.values.Push(engine::Value::F64(value));
+  }
   decision.values.Push(engine::Value::F64(*std::min_element(m_costs.begin(), m_costs.end())));
   decision.values.Push(engine::Value::F64(1.0 / squares));
   return decision;

@@ -4,10 +4,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <numbers>
 
 #include "engine/input_error.h"
+#include "game/core/random.h"
+#include "game/core/settings.h"
 #include "game/io/recorder.h"
 #include "game/planners/orca.h"
 #include "game/planners/planner.h"
@@ -113,7 +117,7 @@ TEST(RobotModels, ARobotMadeHolonomicKeepsItsSceneAndDropsItsTurnLimits) {
 
 TEST(RobotModels, APlannerIsRefusedAModelItDoesNotDriveNamingTheSceneAndThePlanner) {
   const game::Scenario holonomic = Parse("{start: {x: 0.0, y: -4.0}, model: holonomic}");
-  for (const std::string planner : {"bug0+", "dbug0", "dbug0-safe", "dwa", "mppi"}) {
+  for (const std::string planner : {"bug0+", "dbug0", "dbug0-safe", "dwa"}) {
     EXPECT_FALSE(game::PlannerDrives(planner, RobotModel::Holonomic)) << planner;
     EXPECT_TRUE(game::PlannerDrives(planner, RobotModel::Unicycle)) << planner;
   }
@@ -123,9 +127,9 @@ TEST(RobotModels, APlannerIsRefusedAModelItDoesNotDriveNamingTheSceneAndThePlann
   } catch (const engine::InputError& error) {
     EXPECT_STREQ(error.what(),
                  "models.yaml: robot.model: planner dbug0 does not drive a holonomic robot (it "
-                 "drives differential_drive or unicycle); orca, sarl do");
+                 "drives differential_drive or unicycle); mppi, orca, sarl do");
   }
-  for (const std::string planner : {"orca", "sarl"}) {
+  for (const std::string planner : {"mppi", "orca", "sarl"}) {
     for (const RobotModel model : game::RobotModels()) {
       EXPECT_TRUE(game::PlannerDrives(planner, model));
     }
@@ -162,6 +166,45 @@ TEST(RobotModels, OrcaDrivesAHolonomicRobotByItsVelocity) {
   EXPECT_TRUE(result.metrics.reached);
   // 8 m less the 0.3 m tolerance at 0.5 m/s: 15.4 s, the 62nd tick.
   EXPECT_EQ(result.metrics.ticks, 62u);
+}
+
+// MPPI on a holonomic robot samples (vx, vy). With one sample its weight is 1, so the plan is
+// that sample: the first control is the first two Gaussians of the seed's engine times sigma_v,
+// scaled into the 0.5 m/s disc (the fallback bound) if they leave it.
+TEST(RobotModels, MppiSamplesAHolonomicRobotsVelocity) {
+  game::PlannerSettings settings;
+  game::ApplyAssignments(
+      {"planner.mppi.samples=1", "planner.mppi.horizon=3", "planner.mppi.sigma_v=0.4"}, settings);
+  struct None final : game::ObstacleView {
+    std::size_t Count() const override { return 0; }
+    const engine::Shape& ShapeOf(std::size_t) const override { std::abort(); }
+    engine::Pose2 ScriptedPose(std::size_t, double) const override { return {}; }
+    engine::Pose2 ObservedPose(std::size_t) const override { return {}; }
+    engine::Vec2 ObservedVelocity(std::size_t) const override { return {}; }
+    double ObservedTurnRate(std::size_t) const override { return 0.0; }
+  } none;
+  game::BrainInput input;
+  input.dt = 0.25;
+  input.model = RobotModel::Holonomic;
+  input.pose = {0.0, 0.0, 1.0};
+  input.goal = {5.0, 0.0};
+  input.robotRadius = 0.3;
+  input.obstacles = &none;
+  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+    game::Random random(seed);
+    double vx = 0.4 * random.Gaussian();
+    double vy = 0.4 * random.Gaussian();
+    if (const double speed = std::hypot(vx, vy); speed > 0.5) {
+      vx *= 0.5 / speed;
+      vy *= 0.5 / speed;
+    }
+    const game::BrainDecision decision = game::MakeBrain("mppi", settings, seed)->Decide(input);
+    EXPECT_NEAR(decision.twist.vx, vx, 1e-15) << seed;
+    EXPECT_NEAR(decision.twist.vy, vy, 1e-15) << seed;
+    EXPECT_EQ(decision.twist.v, 0.0);
+    EXPECT_EQ(decision.twist.omega, 0.0);
+    EXPECT_EQ(decision.values.values[0].AsF64(), decision.twist.vx);  // v_chosen holds vx
+  }
 }
 
 // SARL on a holonomic robot takes the velocity it chooses, and sees the robot moving at the
