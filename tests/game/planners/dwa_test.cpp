@@ -9,6 +9,7 @@
 #include "brain_canvas.h"
 #include "engine/geometry.h"
 #include "game/core/random.h"
+#include "given_obstacles.h"
 
 namespace {
 
@@ -103,14 +104,7 @@ namespace {
 TEST(Dwa, ItDrawsEveryArcColouredAndTheChosenOneBold) {
   game::DwaBrain brain(Settings());
   brain.SetTracing(true);
-  struct None final : game::ObstacleView {
-    std::size_t Count() const override { return 0; }
-    const engine::Shape& ShapeOf(std::size_t) const override { std::abort(); }
-    engine::Pose2 ScriptedPose(std::size_t, double) const override { return {}; }
-    engine::Pose2 ObservedPose(std::size_t) const override { return {}; }
-    engine::Vec2 ObservedVelocity(std::size_t) const override { return {}; }
-    double ObservedTurnRate(std::size_t) const override { return 0.0; }
-  } none;
+  const game_test::GivenObstacles none;
   game::BrainInput input = At({0.0, 0.0, 0.0}, {0.3, 0.0}, {4.0, 0.0});
   input.obstacles = &none;
   const game::BrainDecision decision = brain.Decide(input);

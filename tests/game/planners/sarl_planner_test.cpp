@@ -9,21 +9,11 @@
 #include "game/planners/planner.h"
 #include "game/planners/sarl_network.h"
 #include "game/scenario/scenario.h"
+#include "planners/given_obstacles.h"
 
 namespace {
 
-// Obstacles given outright: shapes, poses and velocities.
-struct Given final : game::ObstacleView {
-  std::vector<engine::Shape> shapes;
-  std::vector<engine::Pose2> poses;
-  std::vector<engine::Vec2> velocities;
-  std::size_t Count() const override { return shapes.size(); }
-  const engine::Shape& ShapeOf(std::size_t i) const override { return shapes[i]; }
-  engine::Pose2 ScriptedPose(std::size_t i, double) const override { return poses[i]; }
-  engine::Pose2 ObservedPose(std::size_t i) const override { return poses[i]; }
-  engine::Vec2 ObservedVelocity(std::size_t i) const override { return velocities[i]; }
-  double ObservedTurnRate(std::size_t) const override { return 0.0; }
-};
+using Given = game_test::GivenObstacles;
 
 game::BrainInput At(const engine::Pose2& pose, double v, const Given& obstacles) {
   game::BrainInput input;

@@ -15,6 +15,7 @@
 #include "game/scenario/scenario.h"
 #include "game/world/simulation.h"
 #include "planners/brain_canvas.h"
+#include "planners/given_obstacles.h"
 
 namespace {
 
@@ -125,26 +126,16 @@ TEST(Orca, AnInfeasibleSetFallsBackToTheLeastViolatingVelocity) {
 }
 
 // The robot's tracking law: turn toward the velocity, drive its projection on the heading.
-// A disc that reports its velocity, for a brain to decide against.
-struct OneDisc final : game::ObstacleView {
-  engine::Shape shape = engine::CircleShape{0.5};
-  engine::Pose2 pose{2.0, 0.0, 0.0};
-  Vec2 velocity{-1.0, 0.0};
-  std::size_t Count() const override { return 1; }
-  const engine::Shape& ShapeOf(std::size_t) const override { return shape; }
-  engine::Pose2 ScriptedPose(std::size_t, double) const override { return pose; }
-  engine::Pose2 ObservedPose(std::size_t) const override { return pose; }
-  Vec2 ObservedVelocity(std::size_t) const override { return velocity; }
-  double ObservedTurnRate(std::size_t) const override { return 0.0; }
-};
-
 // The head-on case above as the planner meets it: a holonomic robot of radius 0.5 at 1 m/s
 // toward its goal, the disc closing at 1 m/s. The preferred velocity (1, 0) projects onto the
 // line at its point (v - point is normal to the direction), so the robot takes the point:
 // (1, 0) + u / 2 = (0.75, -sqrt(3)/4) with RVO2's half, (1, 0) + u = (0.5, -sqrt(3)/2) taking
 // all of it (our default).
 TEST(Orca, ThePlannerTakesTheShareOfAvoidanceItsResponsibilitySays) {
-  const OneDisc disc;
+  game_test::GivenObstacles disc;
+  disc.shapes = {engine::CircleShape{0.5}};
+  disc.poses = {{2.0, 0.0, 0.0}};
+  disc.velocities = {{-1.0, 0.0}};
   game::BrainInput input;
   input.dt = 0.1;
   input.model = game::RobotModel::Holonomic;

@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <numbers>
 
@@ -20,6 +19,7 @@
 #include "game/scenario/scenario.h"
 #include "game/scenario/scenario_writer.h"
 #include "game/world/simulation.h"
+#include "planners/given_obstacles.h"
 
 namespace {
 
@@ -175,14 +175,7 @@ TEST(RobotModels, MppiSamplesAHolonomicRobotsVelocity) {
   game::PlannerSettings settings;
   game::ApplyAssignments(
       {"planner.mppi.samples=1", "planner.mppi.horizon=3", "planner.mppi.sigma_v=0.4"}, settings);
-  struct None final : game::ObstacleView {
-    std::size_t Count() const override { return 0; }
-    const engine::Shape& ShapeOf(std::size_t) const override { std::abort(); }
-    engine::Pose2 ScriptedPose(std::size_t, double) const override { return {}; }
-    engine::Pose2 ObservedPose(std::size_t) const override { return {}; }
-    engine::Vec2 ObservedVelocity(std::size_t) const override { return {}; }
-    double ObservedTurnRate(std::size_t) const override { return 0.0; }
-  } none;
+  const game_test::GivenObstacles none;
   game::BrainInput input;
   input.dt = 0.25;
   input.model = RobotModel::Holonomic;
