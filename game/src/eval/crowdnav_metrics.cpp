@@ -18,6 +18,7 @@
 #include <cmath>
 #include <memory>
 
+#include "engine/geometry.h"
 #include "game/eval/episode.h"
 
 namespace game {
@@ -31,15 +32,6 @@ constexpr double kCollisionPenalty = -0.25;  // env.config, [reward] collision_p
 constexpr double kGamma = 0.9;               // policy.config, [rl] gamma
 constexpr double kPreferredSpeed = 1.0;      // env.config, [robot] v_pref, m/s
 constexpr double kTimeoutExtra = 1.0;        // crowd_sim.py: timeout at time_limit - 1, s
-
-// The least distance from the origin to the segment from a to b (utils.py,
-// point_to_segment_dist).
-double SegmentDistance(engine::Vec2 a, engine::Vec2 b) {
-  const engine::Vec2 d = b - a;
-  if (d.x == 0.0 && d.y == 0.0) return engine::Length(a);
-  const double u = std::clamp(-(a.x * d.x + a.y * d.y) / (d.x * d.x + d.y * d.y), 0.0, 1.0);
-  return engine::Length(a + u * d);
-}
 
 // What CrowdNav's test counts of one episode.
 struct CrowdNavCounts {
@@ -98,7 +90,9 @@ class CrowdNavMeasure final : public EpisodeMeasure {
         const engine::Vec2 end = at + dt * (m_velocity[i] - velocity);
         const double radii =
             m_scenario.obstacles[m_agents[i]].agent->radius + m_scenario.robot.radius;
-        dmin = std::min(dmin, SegmentDistance(at, end) - radii);
+        // utils.py, point_to_segment_dist: the robot (the origin) to the relative motion.
+        const double closest = engine::Length(engine::NearestOnSegment({}, at, end));
+        dmin = std::min(dmin, closest - radii);
       }
       m_counts.dmin.push_back(dmin);
       for (std::size_t i = 0; i < m_agents.size(); ++i) {
