@@ -19,6 +19,7 @@ add_library(game STATIC
   src/io/mcap_export.cpp
   src/io/recorder.cpp
   src/planners/planner.cpp
+  src/planners/global_planner.cpp
   src/planners/planner_settings.cpp
   src/render/scene_drawing.cpp
   src/render/scene_figures.cpp
@@ -38,6 +39,7 @@ add_library(game STATIC
   src/world/agent_systems.cpp
   src/world/expression.cpp
   src/world/metrics.cpp
+  src/world/navigation.cpp
   src/world/obstacle_view.cpp
   src/world/run_scenario.cpp
   src/world/simulation.cpp

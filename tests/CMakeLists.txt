@@ -28,6 +28,7 @@ add_executable(dbugsim_tests
   game/planners/bug0_test.cpp
   game/planners/dbug0_test.cpp
   game/planners/differential_evolution_test.cpp
+  game/planners/global_planner_test.cpp
   game/planners/dwa_test.cpp
   game/planners/mppi_test.cpp
   game/planners/sarl_planner_test.cpp
@@ -44,6 +45,7 @@ add_executable(dbugsim_tests
   game/scenario/scenario_writer_test.cpp
   game/scenario/track_file_test.cpp
   game/world/lidar_test.cpp
+  game/world/navigation_test.cpp
   game/world/robots_test.cpp
   game/world/simulation_test.cpp
   game/world/waypoints_test.cpp

@@ -263,6 +263,8 @@ std::string RunSummary(const std::string& scenarioName, const std::string& plann
   out << "\n";
   if (m.reached) {
     out << "reached goal    yes, at t = " << Fixed(*m.arrivalTime, 2) << " s\n";
+  } else if (m.noPath) {
+    out << "reached goal    no (no path: " << result.noPath << ")\n";
   } else {
     out << "reached goal    no (time limit after " << m.ticks << " ticks)\n";
   }
@@ -285,6 +287,13 @@ std::string RunSummary(const std::string& scenarioName, const std::string& plann
   out << "outcome         " << game::OutcomeNames()[static_cast<int>(m.Result())] << "\n";
   out << "ticks           " << m.ticks << "\n";
   if (game::PlannerOptimises(planner)) out << "optimisations   " << m.optimisations << " ticks\n";
+  if (!result.planningTimes.empty()) {
+    double total = 0.0;
+    for (const double t : result.planningTimes) total += t;
+    out << "global plans    " << result.planningTimes.size() << ", "
+        << Fixed(1e3 * total / static_cast<double>(result.planningTimes.size()), 3)
+        << " ms each on average\n";
+  }
   out << "execution time  " << Fixed(result.execTime, 4) << " s (planning + simulation)\n";
   return out.str();
 }

@@ -95,6 +95,10 @@ int Run(const RunOptions& options) {
         progress.Update(simulation.TickCount());
       });
   progress.Done();
+  if (result.metrics.noPath) {
+    std::cerr << options.scenario
+              << ": no path from the robot's start to its goal: " << result.noPath << "\n";
+  }
   if (recorder) recorder->Finish(game::SummaryOf(result));
   if (options.recordMcap) game::WriteMcap(*options.recordMcap, rows, scenario, options.scenario);
   if (scenario.otherRobots.empty()) {

@@ -39,11 +39,12 @@ void Table(std::ostream& out, const std::string& prefix,
   }
 }
 
-// The planners that read a block, as "dbug0, bug0+".
+// The planners that read a block, as "dbug0, bug0+" (or "every planner").
 std::string Readers(const std::string& path) {
+  if (game::FindSettingsBlock(path)->everyPlanner) return "every planner";
   std::string names;
   for (const std::string& name : game::PlannerNames()) {
-    for (const std::string& block : game::PlannerOf(name).settingsBlocks) {
+    for (const std::string& block : game::SettingsBlocksOf(game::PlannerOf(name))) {
       if (block == path) names += (names.empty() ? "" : ", ") + name;
     }
   }

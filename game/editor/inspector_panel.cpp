@@ -472,7 +472,7 @@ void Editor::DrawInspector() {
     ImGui::InputScalar("seed", ImGuiDataType_U64, &next.seed);
     if (ImGui::IsItemDeactivatedAfterEdit()) changed = true;
     // Every setting of the blocks this planner reads, as their tables describe them.
-    for (const std::string& path : game::PlannerOf(next.planner).settingsBlocks) {
+    for (const std::string& path : game::SettingsBlocksOf(game::PlannerOf(next.planner))) {
       const game::SettingsBlock& block = *game::FindSettingsBlock(path);
       ImGui::Separator();
       ImGui::TextDisabled("%s", path.c_str());

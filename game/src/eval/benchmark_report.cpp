@@ -59,10 +59,19 @@ const std::vector<const MetricColumn*>& Summarised() {
 struct PlannerResults {
   std::string planner;
   std::size_t episodes = 0;
-  std::array<std::size_t, 3> outcomes{};
-  std::array<Interval, 3> wilson{};
+  std::array<std::size_t, kOutcomeCount> outcomes{};
+  std::array<Interval, kOutcomeCount> wilson{};
   std::vector<Mean> means;  // Summarised() order
 };
+
+// The outcomes a report shows: success, collision and timeout always, no path where an episode
+// had it (so that reports of benchmarks without a global planner read as they always did).
+std::size_t ShownOutcomes(const std::vector<PlannerResults>& results) {
+  for (const PlannerResults& r : results) {
+    if (r.outcomes[static_cast<std::size_t>(Outcome::NoPath)] > 0) return kOutcomeCount;
+  }
+  return 3;
+}
 
 std::vector<double> Values(const std::vector<const EpisodeRecord*>& episodes, Metric metric,
                            bool successesOnly) {
@@ -115,7 +124,7 @@ std::vector<PlannerResults> Results(const BenchmarkPlan& plan,
     const auto selected = EpisodesOf(episodes, r.planner);
     r.episodes = selected.size();
     for (const auto* e : selected) ++r.outcomes[static_cast<std::size_t>(e->outcome)];
-    for (std::size_t o = 0; o < 3; ++o) {
+    for (std::size_t o = 0; o < kOutcomeCount; ++o) {
       r.wilson[o] = WilsonInterval(r.outcomes[o], r.episodes);
     }
     for (const MetricColumn* column : summarised) {
@@ -201,7 +210,7 @@ nlohmann::ordered_json SummaryWith(const BenchmarkPlan& plan,
     for (const PlannerResults& r : results) {
       nlohmann::ordered_json entry;
       entry["episodes"] = r.episodes;
-      for (std::size_t o = 0; o < 3; ++o) {
+      for (std::size_t o = 0; o < ShownOutcomes(results); ++o) {
         entry[OutcomeNames()[o]] = {
             {"count", r.outcomes[o]},
             {"rate", r.episodes ? static_cast<double>(r.outcomes[o]) / r.episodes : 0.0},
@@ -354,11 +363,12 @@ BenchmarkTexts WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, co
   md << " Discomfort distance " << plan.discomfortDistance << " m.\n\n";
 
   md << "## Outcomes (95 % Wilson intervals)\n\n"
-     << "| Planner | Episodes | Success (%) | Collision (%) | Timeout (%) |\n"
-     << "|---|---|---|---|---|\n";
+     << "| Planner | Episodes | Success (%) | Collision (%) | Timeout (%) |"
+     << (ShownOutcomes(results) > 3 ? " No path (%) |" : "") << "\n"
+     << "|---|---|---|---|---|" << (ShownOutcomes(results) > 3 ? "---|" : "") << "\n";
   for (const PlannerResults& r : results) {
     md << "| " << r.planner << " | " << r.episodes;
-    for (std::size_t o = 0; o < 3; ++o) {
+    for (std::size_t o = 0; o < ShownOutcomes(results); ++o) {
       const double rate =
           r.episodes ? 100.0 * r.outcomes[o] / static_cast<double>(r.episodes) : 0.0;
       md << " | " << Fixed(rate, 1) << " [" << Fixed(100.0 * r.wilson[o].lower, 1) << ", "

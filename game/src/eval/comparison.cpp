@@ -61,6 +61,8 @@ std::optional<std::size_t> WorstEpisode(std::span<const EpisodeRecord> episodes,
         return {2, e[Metric::CollisionTicks].value_or(0.0), -e[Metric::MinClearance].value_or(0.0)};
       case Outcome::Timeout:
         return {1, e[Metric::PathLength].value_or(0.0), 0.0};
+      case Outcome::NoPath:  // the scene's fault, not the planner's: no worse than a timeout
+        return {1, 0.0, 0.0};
       case Outcome::Success:
         break;
     }

@@ -57,6 +57,13 @@ std::vector<engine::Field> RecordingFields(const PlannerDescriptor& planner,
     fields.push_back({"wheel_right_radps", FieldType::F64});
   }
   for (const RecordedValue& value : planner.values) fields.push_back({value.name, value.type});
+  // With a global planner: the sub-goal the brain was given in each state, and how many plans
+  // have found a path so far (a replan is where it grows).
+  if (NavigationConfigFrom(scenario.planner).On()) {
+    fields.push_back({"subgoal_x_m", FieldType::F64});
+    fields.push_back({"subgoal_y_m", FieldType::F64});
+    fields.push_back({"plans", FieldType::I64});
+  }
   fields.push_back({"d_obs_m", FieldType::F64});
   fields.push_back({"theta_obs_rad", FieldType::F64});
   for (std::size_t k = 1; k <= obstacles; ++k) {
@@ -120,6 +127,12 @@ std::vector<engine::Value> StateRow(const PlannerDescriptor& planner, Simulation
   const auto values = decision.values.View();
   for (std::size_t i = 0; i < planner.values.size(); ++i) {
     row.push_back(i < values.size() ? values[i] : Value{});
+  }
+  if (const Navigator* navigator = simulation.NavigatorOf(robot)) {
+    const engine::Vec2 subGoal = state.subGoal.value_or(state.goal.position);
+    row.push_back(Value::F64(subGoal.x));
+    row.push_back(Value::F64(subGoal.y));
+    row.push_back(Value::I64(static_cast<std::int64_t>(navigator->Plans())));
   }
   row.push_back(Value::F64(sensed.distance));
   row.push_back(Value::F64(sensed.bearing));

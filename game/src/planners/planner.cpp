@@ -30,6 +30,14 @@ bool RegisterPlanner(PlannerDescriptor descriptor) {
   return true;
 }
 
+std::vector<std::string> SettingsBlocksOf(const PlannerDescriptor& planner) {
+  std::vector<std::string> blocks = planner.settingsBlocks;
+  for (const SettingsBlock* block : SettingsBlocks()) {
+    if (block->everyPlanner) blocks.push_back(block->path);
+  }
+  return blocks;
+}
+
 const PlannerDescriptor* FindPlanner(std::string_view name) {
   for (const PlannerDescriptor& descriptor : Descriptors()) {
     for (const PlannerVariant& variant : descriptor.variants) {

@@ -16,7 +16,7 @@ constexpr std::string_view kLower = ".lower";
 constexpr std::string_view kUpper = ".upper";
 
 bool Reads(const PlannerDescriptor& planner, const std::string& blockPath) {
-  const auto& blocks = planner.settingsBlocks;
+  const auto blocks = SettingsBlocksOf(planner);
   return std::find(blocks.begin(), blocks.end(), blockPath) != blocks.end();
 }
 
@@ -36,7 +36,7 @@ std::optional<SettingRef> SettingOfEntry(std::string_view key) {
 engine::Metadata EncodePlannerSettings(const PlannerDescriptor& planner,
                                        const PlannerSettings& settings) {
   engine::Metadata metadata;
-  for (const std::string& path : planner.settingsBlocks) {
+  for (const std::string& path : SettingsBlocksOf(planner)) {
     const SettingsBlock* block = FindSettingsBlock(path);
     for (const SettingSpec& spec : block->settings) {
       const std::string key = path + "." + spec.key;
@@ -80,7 +80,7 @@ void DecodePlannerSettings(const engine::Metadata& metadata, const std::string& 
     }
     settings.Set(fullKey, std::get<SettingValue>(parsed));
   }
-  for (const std::string& path : planner.settingsBlocks) {
+  for (const std::string& path : SettingsBlocksOf(planner)) {
     for (const SettingSpec& spec : FindSettingsBlock(path)->settings) {
       const std::string key = path + "." + spec.key;
       if (texts.contains(key)) continue;

@@ -6,7 +6,7 @@
 namespace game {
 
 const std::vector<std::string>& OutcomeNames() {
-  static const std::vector<std::string> names = {"success", "collision", "timeout"};
+  static const std::vector<std::string> names = {"success", "collision", "timeout", "no_path"};
   return names;
 }
 

@@ -46,6 +46,10 @@ RunResult RunRobots(const Scenario& scenario, std::vector<RobotSetup> robots,
   for (std::size_t k = 1; k < simulation.Robots().size(); ++k) {
     result.others.push_back(simulation.Metrics(simulation.Robots()[k]));
   }
+  if (const Navigator* navigator = simulation.NavigatorOf(robot)) {
+    if (result.metrics.noPath) result.noPath = navigator->Problem();
+    result.planningTimes = navigator->PlanningTimes();
+  }
   result.execTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

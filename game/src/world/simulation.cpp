@@ -29,6 +29,11 @@ struct ContactTally {
 
 }  // namespace
 
+struct NavigationSlot {
+  Navigator navigator;
+  std::uint64_t retryAt = 0;  // a plan from where the robot lost its path failed: not before this
+};
+
 Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
     : m_loop(scenario.dt),
       m_tickLimit(scenario.TickLimit()),
@@ -127,6 +132,26 @@ Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
     m_views.push_back(std::make_unique<Obstacles>(*this, robot));
   }
   PlaceObstacles(0.0);
+  m_navigation = NavigationConfigFrom(scenario.planner);
+  if (m_navigation.On()) {
+    m_replanTicks =
+        static_cast<std::uint64_t>(std::llround(m_navigation.replanPeriod / scenario.dt));
+    if (m_navigation.replanPeriod > 0.0) m_replanTicks = std::max<std::uint64_t>(m_replanTicks, 1);
+    for (const engine::Entity entity : m_robots) {
+      RobotState& robot = m_registry.Get<RobotState>(entity);
+      Navigator navigator(scenario, m_navigation, robot.spec.radius, robot.pose.Position(),
+                          robot.goal.position);
+      // The first plan sees only what never moves: a crowd that has not begun to walk does not
+      // stand in the way. With no path the robot is not driven at all (Outcome::NoPath).
+      if (navigator.Plan(robot.pose.Position())) {
+        robot.subGoal = navigator.SubGoal(robot.pose.Position()).value_or(navigator.Progress());
+      } else {
+        robot.finished = true;
+        m_registry.Get<MetricsAccumulator>(entity).MarkNoPath();
+      }
+      m_registry.Emplace<NavigationSlot>(entity, std::move(navigator));
+    }
+  }
 
   m_loop.AddSystem("sensing", [this](const engine::TickInfo& tick) { Sense(tick); });
   m_loop.AddSystem("brains", [this](const engine::TickInfo& tick) { Decide(tick); });
@@ -246,7 +271,7 @@ BrainInput Simulation::InputFor(engine::Entity entity, const RobotState& robot) 
   input.pose = robot.pose;
   input.model = robot.spec.model;
   input.velocity = robot.applied;
-  input.goal = robot.goal.position;
+  input.goal = robot.subGoal.value_or(robot.goal.position);
   input.goalTolerance = robot.goal.tolerance;
   input.nearest = robot.nearest;
   input.robotRadius = robot.spec.radius;
@@ -274,7 +299,55 @@ void Simulation::Sense(const engine::TickInfo&) {
   });
 }
 
+std::vector<PlacedShape> Simulation::Standing(engine::Entity robot) {
+  std::vector<PlacedShape> standing;
+  const ObstacleView& view = *m_views[RobotIndex(robot)];
+  for (std::size_t i = 0; i < view.Count(); ++i) {
+    if (i < m_obstacles.size()) {
+      const ObstacleState& obstacle = m_registry.Get<ObstacleState>(m_obstacles[i]);
+      // What never moves is in the grid already.
+      if (obstacle.map || (!obstacle.motion.Moves() && !obstacle.agent)) continue;
+    }
+    if (!view.Present(i) || engine::Length(view.ObservedVelocity(i)) >= kStandingSpeed) continue;
+    standing.push_back({&view.ShapeOf(i), view.ObservedPose(i)});
+  }
+  return standing;
+}
+
+// The navigation layer's part of a tick, before the brain decides: replan if the robot strayed
+// from its path or, at the replanning period, something stands on it; then the sub-goal.
+void Simulation::Navigate(engine::Entity entity, RobotState& robot, NavigationSlot& slot) {
+  Navigator& navigator = slot.navigator;
+  const engine::Vec2 position = robot.pose.Position();
+  const std::uint64_t tick = m_loop.TickCount();
+  const bool check = m_replanTicks > 0 && tick > 0 && tick % m_replanTicks == 0;
+  const bool strayed = navigator.Deviation(position) > m_navigation.strayDistance;
+  if (strayed || check) {
+    const std::vector<PlacedShape> standing = Standing(entity);
+    if (strayed || navigator.Blocked(standing)) navigator.Plan(position, standing);
+  }
+  std::optional<engine::Vec2> subGoal = navigator.SubGoal(position);
+  if (!subGoal && tick >= slot.retryAt) {
+    // No point of its path in sight (it was pushed or drove where the path does not go): a path
+    // from here, tried again after a replanning period (at least a second) if there is none.
+    if (navigator.Plan(position, Standing(entity))) {
+      subGoal = navigator.SubGoal(position);
+    } else {
+      slot.retryAt =
+          tick + std::max<std::uint64_t>(m_replanTicks,
+                                         static_cast<std::uint64_t>(std::ceil(1.0 / m_loop.Dt())));
+    }
+  }
+  robot.subGoal = subGoal.value_or(navigator.Progress());
+}
+
 void Simulation::Decide(const engine::TickInfo&) {
+  if (m_navigation.On()) {
+    m_registry.Each<RobotState, NavigationSlot>(
+        [&](engine::Entity entity, RobotState& robot, NavigationSlot& slot) {
+          if (!robot.finished) Navigate(entity, robot, slot);
+        });
+  }
   m_registry.Each<RobotState, BrainSlot>(
       [&](engine::Entity entity, RobotState& robot, BrainSlot& slot) {
         if (robot.finished) return;
@@ -461,6 +534,11 @@ const ObstacleState& Simulation::Obstacle(std::size_t k) {
 }
 
 Brain& Simulation::BrainOf(engine::Entity robot) { return *m_registry.Get<BrainSlot>(robot).brain; }
+
+const Navigator* Simulation::NavigatorOf(engine::Entity robot) const {
+  if (!m_registry.Has<NavigationSlot>(robot)) return nullptr;
+  return &m_registry.Get<NavigationSlot>(robot).navigator;
+}
 
 std::size_t Simulation::RobotIndex(engine::Entity robot) const {
   return static_cast<std::size_t>(std::find(m_robots.begin(), m_robots.end(), robot) -

@@ -88,6 +88,9 @@ std::string SettingRange(const SettingSpec& spec);
 struct SettingsBlock {
   std::string path;  ///< "planner", "planner.bug0", ...
   std::vector<SettingSpec> settings;
+  /// Read by every run whatever its planner (the navigation layer's, game/world/navigation.h),
+  /// so that every planner's recordings carry it; otherwise read by the planners that list it.
+  bool everyPlanner = false;
 };
 
 /// Adds a block (at static initialisation, next to the planner that owns it). Returns true so

@@ -119,9 +119,10 @@ BoundSetting<S> ByKey(SettingSpec spec) {
 template <class S>
 class SettingsTable {
  public:
-  SettingsTable(std::string path, std::vector<BoundSetting<S>> rows)
+  /// everyPlanner: see SettingsBlock.
+  SettingsTable(std::string path, std::vector<BoundSetting<S>> rows, bool everyPlanner = false)
       : m_path(std::move(path)), m_rows(std::move(rows)) {
-    SettingsBlock block{m_path, {}};
+    SettingsBlock block{m_path, {}, everyPlanner};
     for (const BoundSetting<S>& row : m_rows) block.settings.push_back(row.spec);
     RegisterSettingsBlock(std::move(block));
   }

@@ -77,6 +77,10 @@ struct PlannerDescriptor {
 /// initialise a static: `static const bool kRegistered = RegisterPlanner(...);`.
 bool RegisterPlanner(PlannerDescriptor descriptor);
 
+/// The settings blocks a run of the planner reads, in the order recordings list them: its own
+/// (settingsBlocks), then those every planner reads (SettingsBlock::everyPlanner).
+std::vector<std::string> SettingsBlocksOf(const PlannerDescriptor& planner);
+
 /// The descriptor of a planner name, or nullptr.
 const PlannerDescriptor* FindPlanner(std::string_view name);
 

@@ -13,8 +13,10 @@
 namespace game {
 
 /// How a run ended: success (reached the goal without a contact of either kind), collision
-/// (touched an obstacle, at a tick or between two), timeout (neither, when time ran out).
-enum class Outcome { Success, Collision, Timeout };
+/// (touched an obstacle, at a tick or between two), timeout (neither, when time ran out),
+/// no path (the global planner found none at the start, so the robot was never driven).
+enum class Outcome { Success, Collision, Timeout, NoPath };
+inline constexpr std::size_t kOutcomeCount = 4;
 
 /// The outcomes' names, in the enum's order (runs.csv, JSON, reports).
 const std::vector<std::string>& OutcomeNames();
@@ -33,10 +35,13 @@ struct RunMetrics {
   /// separately; a contact at a tick counts too), which sees what passes between two ticks.
   std::uint64_t sweptContactEvents = 0;
   double minClearanceSwept = INFINITY;  ///< m, least gap over every moment of the run
+  /// The global planner found no path from the start (planner.navigation): never driven.
+  bool noPath = false;
 
   /// Collision-free: no contact at a tick and none between ticks.
   bool CollisionFree() const { return collisionTicks == 0 && sweptContactEvents == 0; }
   Outcome Result() const {
+    if (noPath) return Outcome::NoPath;
     if (!CollisionFree()) return Outcome::Collision;
     return reached ? Outcome::Success : Outcome::Timeout;
   }
@@ -91,6 +96,8 @@ class MetricsAccumulator {
     if (optimised) ++m_metrics.optimisations;
   }
 
+  /// Marks the run as one the global planner found no path for.
+  void MarkNoPath() { m_metrics.noPath = true; }
   /// Marks the goal reached at time t (first call wins).
   void MarkArrived(double t);
 

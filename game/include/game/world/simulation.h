@@ -16,8 +16,11 @@
 #include "game/robot/brain.h"
 #include "game/scenario/scenario.h"
 #include "game/world/metrics.h"
+#include "game/world/navigation.h"
 
 namespace game {
+
+struct NavigationSlot;  // a robot's Navigator, in simulation.cpp
 
 /// A robot to put in the world.
 struct RobotSetup {
@@ -46,6 +49,9 @@ struct RobotState {
   /// Per obstacle (scenario order, the map last), then per robot (itself never): touching at the
   /// current state, and in contact at some moment of the last tick interval (the swept check).
   std::vector<std::uint8_t> touching, sweptTouching;
+  /// With a global planner (planner.navigation): the sub-goal its brain is given instead of the
+  /// goal, as of the current state.
+  std::optional<engine::Vec2> subGoal;
   std::vector<double> scan;          ///< the lidar's last ranges (robot.lidar), m
   std::optional<Random> lidarNoise;  ///< seeded from the run's seed
 };
@@ -146,6 +152,9 @@ class Simulation {
   /// The robot's brain.
   Brain& BrainOf(engine::Entity robot);
 
+  /// The robot's global path and its plans (planner.navigation), or nullptr without one.
+  const Navigator* NavigatorOf(engine::Entity robot) const;
+
   /// Indices (scenario order) of the obstacles the robot touches in the current state; the map,
   /// if any, is index obstacles.size().
   std::vector<std::size_t> ObstaclesTouching(engine::Entity robot);
@@ -175,6 +184,8 @@ class Simulation {
   void SetPresent(ObstacleState& obstacle, bool present);
   void RespawnAgents();
   void Scan(RobotState& robot);
+  void Navigate(engine::Entity entity, RobotState& robot, NavigationSlot& slot);
+  std::vector<PlacedShape> Standing(engine::Entity robot);
 
   // What a robot's brain may know of the obstacles and the other robots (after the obstacles,
   // in order, itself left out), over this simulation's own state.
@@ -204,8 +215,10 @@ class Simulation {
   std::uint64_t m_tickLimit;
   bool m_endOnCollision = false;
   bool m_hasMap = false;
-  bool m_agentsReact = false;   // some agent decides its own velocity: DecideAgents has work
-  std::size_t m_handovers = 0;  // agents that may yet be handed over: HandOver has work
+  NavigationConfig m_navigation;
+  std::uint64_t m_replanTicks = 0;  // ticks between checks that a path is clear; 0: never
+  bool m_agentsReact = false;       // some agent decides its own velocity: DecideAgents has work
+  std::size_t m_handovers = 0;      // agents that may yet be handed over: HandOver has work
   // `respawn:`: its spec, its rule and the stream it draws from, or none.
   std::optional<RespawnSpec> m_respawn;
   const RespawnRuleDescriptor* m_respawnRule = nullptr;
@@ -220,6 +233,10 @@ struct RunResult {
   RunMetrics metrics;
   std::vector<RunMetrics> others;  ///< the scenario's other robots', in order
   double execTime = 0.0;           ///< wall clock of planning plus simulation, s
+  /// Why the global planner found no path for the first robot (Outcome::NoPath), or empty.
+  std::string noPath;
+  /// The wall clock of each of the first robot's global plans, s (planner.navigation).
+  std::vector<double> planningTimes;
 };
 
 /// Called with the simulation and its robot on the initial state and after every tick.
