@@ -116,6 +116,17 @@ std::vector<std::vector<engine::Vec2>> Playback::AgentTrails() const {
   return {};
 }
 
+std::vector<engine::Vec2> Playback::GlobalPath() const {
+  if (m_recording) return {};
+  const game::Navigator* navigator = m_simulation->NavigatorOf(m_robot);
+  return navigator ? navigator->Path() : std::vector<engine::Vec2>{};
+}
+
+std::optional<engine::Vec2> Playback::SubGoal() const {
+  if (m_recording) return m_recordedRun->StateAt(m_recordingTime).subGoal;
+  return m_simulation->Robot(m_robot).subGoal;
+}
+
 std::vector<engine::Pose2> Playback::OtherRobots() const {
   if (m_recording) return m_recordedRun->StateAt(m_recordingTime).others;
   std::vector<engine::Pose2> poses;

@@ -320,6 +320,7 @@ void Editor::DrawWorld() {
   const std::vector<engine::Vec2> trail = m_playback.Trail();
   const std::vector<double> scan = m_playback.Scan();
   const std::vector<std::vector<engine::Vec2>> otherTrails = m_playback.OtherTrails();
+  const std::vector<engine::Vec2> globalPath = m_playback.GlobalPath();
   game::SceneState state;
   state.time = m_playback.Time();
   state.robot = m_playback.RobotPose();
@@ -327,6 +328,8 @@ void Editor::DrawWorld() {
   state.obstacles = m_playback.Obstacles();
   state.present = m_playback.ObstaclesPresent();
   state.trails = m_playback.AgentTrails();
+  state.globalPath = globalPath;
+  state.subGoal = m_playback.SubGoal();
   state.scan = scan;
   state.others = m_playback.OtherRobots();
   for (const auto& path : otherTrails) state.otherPaths.emplace_back(path);

@@ -12,6 +12,8 @@
 
 #include "engine/recording.h"
 #include "game/io/recorder.h"
+#include "game/render/scene_drawing.h"
+#include "game/world/navigation.h"
 #include "game/scenario/scenario_writer.h"
 #include "game/world/simulation.h"
 #include "script.h"
@@ -501,6 +503,48 @@ TEST_F(EditorTest, ScrubbingShowsARecordedPersonOnlyWhileTheyAreThere) {
   EXPECT_FALSE(shown({1, 1}));
   ScrubTo("7");
   EXPECT_FALSE(shown({3, 1}));  // gone after their last sample
+}
+
+TEST_F(EditorTest, TheGlobalPathAndTheSubGoalAreDrawnLive) {
+  const std::string path = std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/u_trap.yaml";
+  game::Scenario scenario = game::LoadScenario(path);
+  ASSERT_FALSE(game::AssignSetting("planner.navigation.global_planner", "astar", scenario.planner));
+  const fs::path scene =
+      fs::temp_directory_path() / ("dbugsim_editor_nav_" + std::to_string(::getpid()) + ".yaml");
+  game::SaveScenario(scenario, scene.string());
+  editor::EditorOptions options;
+  options.scenarioPath = scene.string();
+  options.frameSeconds = 1.0 / 60.0;
+  m_editor.reset();  // one window at a time
+  m_editor = std::make_unique<editor::Editor>(options);
+  m_editor->Frame();
+  m_editor->Frame();
+  fs::remove(scene);
+  // The path the run starts with, as the layer plans it headless.
+  game::Navigator navigator(scenario, game::NavigationConfigFrom(scenario.planner),
+                            scenario.robot.radius, scenario.robot.start.Position(),
+                            scenario.goal.position);
+  ASSERT_TRUE(navigator.Plan(scenario.robot.start.Position()));
+  const auto& points = navigator.Path();
+  std::size_t longest = 1;
+  for (std::size_t k = 1; k < points.size(); ++k) {
+    if (engine::Distance(points[k - 1], points[k]) >
+        engine::Distance(points[longest - 1], points[longest])) {
+      longest = k;
+    }
+  }
+  const engine::Colour colour = game::palette::kGlobalPath;
+  const auto drawn = [&](engine::Vec2 at) {
+    const engine::Vec2 pixel = Screen(at);
+    return m_editor->Window().Screenshot().At(static_cast<int>(pixel.x),
+                                              static_cast<int>(pixel.y)) == colour;
+  };
+  EXPECT_TRUE(drawn(0.5 * (points[longest - 1] + points[longest])));
+  const auto subGoal = navigator.SubGoal(scenario.robot.start.Position());
+  ASSERT_TRUE(subGoal);
+  EXPECT_TRUE(drawn(*subGoal));
+  // Off the path, the background.
+  EXPECT_FALSE(drawn({5.0, -2.5}));
 }
 
 }  // namespace

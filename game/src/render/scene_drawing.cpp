@@ -43,6 +43,9 @@ void DrawScene(SceneCanvas& canvas, const Scenario& scenario, const SceneMarks& 
     if (k < state.otherPaths.size()) canvas.Path(state.otherPaths[k], kPath, 2.0);
     if (k < marks.otherStarts.size()) canvas.FillCircle(marks.otherStarts[k], radius, kStart);
   }
+  // The global path and the sub-goal on it, under what moves.
+  canvas.Path(state.globalPath, kGlobalPath, 3.0);
+  if (state.subGoal) canvas.FillCircle(*state.subGoal, 4.0 / canvas.PixelsPerMetre(), kGlobalPath);
   if (layers.underObstacles) layers.underObstacles(canvas);
   for (std::size_t k = 0; k < state.trails.size() && k < scenario.obstacles.size(); ++k) {
     canvas.Path(state.trails[k], kAgentTrail, 2.0);

@@ -220,8 +220,19 @@ RecordedRun::RecordedRun(const engine::Recording& recording, const Scenario& sce
                            engine::FieldIndex(recording, prefix + "theta_rad", file)});
   }
   m_otherPaths.resize(robotFields.size());
+  // A run with a global planner recorded its sub-goal (game/io/recorder.h).
+  const auto& fields = recording.header.fields;
+  const auto named = [&](const char* name) {
+    return std::find_if(fields.begin(), fields.end(), [&](const engine::Field& f) {
+      return f.name == name;
+    }) - fields.begin();
+  };
+  const auto subGoalX = static_cast<std::size_t>(named("subgoal_x_m"));
+  const auto subGoalY = static_cast<std::size_t>(named("subgoal_y_m"));
+  const bool subGoals = subGoalX < fields.size() && subGoalY < fields.size();
   for (std::size_t row = 0; row < recording.RowCount(); ++row) {
     const auto values = recording.Row(row);
+    if (subGoals) m_subGoals.push_back({values[subGoalX].AsF64(), values[subGoalY].AsF64()});
     for (std::size_t k = 0; k < robotFields.size(); ++k) {
       const PoseFields& f = robotFields[k];
       m_others.push_back({values[f.x].AsF64(), values[f.y].AsF64(), values[f.theta].AsF64()});
@@ -251,6 +262,7 @@ SceneState RecordedRun::StateAt(double t) const {
   state.time = t;
   state.path = std::span(m_path).first(row + 1);
   state.robot = m_poses[row];
+  if (!m_subGoals.empty()) state.subGoal = m_subGoals[row];
   if (const auto& lidar = scenario.robot.lidar) {
     const auto beams = static_cast<std::size_t>(lidar->beams);
     state.scan = std::span(m_scans).subspan(row * beams, beams);

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -29,6 +30,7 @@ inline constexpr engine::Colour kGoal{44, 160, 44};
 inline constexpr engine::Colour kRobot{0, 0, 0};
 inline constexpr engine::Colour kOtherRobot{110, 50, 170};  ///< robots after the first
 inline constexpr engine::Colour kStart{31, 90, 220};
+inline constexpr engine::Colour kGlobalPath{0, 170, 170};  ///< the global planner's path, sub-goal
 inline constexpr engine::Colour kPath{110, 110, 110};
 inline constexpr engine::Colour kAxis{60, 60, 60};
 inline constexpr engine::Colour kGrid{225, 225, 225};
@@ -64,6 +66,10 @@ struct SceneState {
   std::span<const double> scan;       ///< the lidar's ranges by beam, if it has one
   std::vector<engine::Pose2> others;  ///< the other robots (scenario.otherRobots order)
   std::vector<std::span<const engine::Vec2>> otherPaths;  ///< theirs, from the start to now
+  /// With a global planner (planner.navigation): the robot's path now, and the sub-goal its
+  /// brain was given; empty and none without one.
+  std::span<const engine::Vec2> globalPath;
+  std::optional<engine::Vec2> subGoal;
 };
 
 /// How far back an agent's trail goes in pictures of a recording, s.

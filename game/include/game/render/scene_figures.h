@@ -73,6 +73,7 @@ class RecordedRun {
   std::vector<double> m_scans;                          // per row, the lidar's beams each (if any)
   std::vector<engine::Pose2> m_others;                  // per row, otherRobots.size() each
   std::vector<std::vector<engine::Vec2>> m_otherPaths;  // per other robot, per row
+  std::vector<engine::Vec2> m_subGoals;  // per row, if it was recorded (planner.navigation)
 };
 
 /// Sizes of one panel: the plot of box in the middle, room for tick labels and the caption.
