@@ -13,8 +13,8 @@
 #include "engine/recording.h"
 #include "game/io/recorder.h"
 #include "game/render/scene_drawing.h"
-#include "game/world/navigation.h"
 #include "game/scenario/scenario_writer.h"
+#include "game/world/navigation.h"
 #include "game/world/simulation.h"
 #include "script.h"
 

@@ -2,10 +2,11 @@
 #include "game/planners/global_planner.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <numbers>
-#include <queue>
+#include <tuple>
 
 #include "engine/assert.h"
 #include "engine/occupancy_grid.h"
@@ -152,22 +153,69 @@ double GridPlan::Length() const {
 
 namespace {
 
-constexpr std::uint8_t kOpen = 1, kClosed = 2;
+// An open list entry as one 128-bit key, so that the heap compares with one branch-free integer
+// comparison (its comparisons' mispredictions were most of a search's time): f's bits (f >= 0,
+// so they order as f does) with their lowest 20 replaced by the complement of g / f in 20 bits
+// (among f equal to 2^-32 of itself, the deeper first, which reaches the goal with fewer
+// expansions), then the cell, so that ties never depend on the heap. An entry whose cell was
+// reached more cheaply since is left in and skipped when it comes out after the cheaper one,
+// which closed the cell.
+__extension__ typedef unsigned __int128 Entry;
 
-struct Entry {
-  double f;
-  double g;
-  std::uint32_t cell;
-};
+constexpr std::uint64_t kTieBits = 20;
 
-// The open list's order: least f first; among equals the deeper (greater g), which reaches the
-// goal with fewer expansions; then the lower cell, so that ties never depend on the heap.
-struct LaterEntry {
-  bool operator()(const Entry& a, const Entry& b) const {
-    if (a.f != b.f) return a.f > b.f;
-    if (a.g != b.g) return a.g < b.g;
-    return a.cell > b.cell;
+Entry MakeEntry(double f, double g, std::uint32_t cell) {
+  const std::uint64_t mask = (std::uint64_t{1} << kTieBits) - 1;
+  const std::uint64_t depth =
+      f > 0.0 ? static_cast<std::uint64_t>(std::clamp(g / f, 0.0, 1.0) * static_cast<double>(mask))
+              : 0;
+  const std::uint64_t key = (std::bit_cast<std::uint64_t>(f) & ~mask) | (mask - depth);
+  return (static_cast<Entry>(key) << 64) | cell;
+}
+
+std::uint32_t CellOf(Entry entry) { return static_cast<std::uint32_t>(entry); }
+
+// A 4-ary heap: half the levels of a binary one and each node's children side by side, which is
+// most of a search's time on a large grid.
+class OpenList {
+ public:
+  bool Empty() const { return m_entries.empty(); }
+  void Push(const Entry& entry) {
+    std::size_t at = m_entries.size();
+    m_entries.push_back(entry);
+    while (at > 0) {
+      const std::size_t parent = (at - 1) / 4;
+      if (m_entries[parent] <= entry) break;
+      m_entries[at] = m_entries[parent];
+      at = parent;
+    }
+    m_entries[at] = entry;
   }
+  Entry Pop() {
+    const Entry top = m_entries.front();
+    const Entry last = m_entries.back();
+    m_entries.pop_back();
+    const std::size_t n = m_entries.size();
+    if (n == 0) return top;
+    std::size_t at = 0;
+    for (;;) {
+      const std::size_t first = 4 * at + 1;
+      if (first >= n) break;
+      std::size_t best = first;
+      const std::size_t end = std::min(first + 4, n);
+      for (std::size_t c = first + 1; c < end; ++c) {
+        best = m_entries[c] < m_entries[best] ? c : best;
+      }
+      if (last <= m_entries[best]) break;
+      m_entries[at] = m_entries[best];
+      at = best;
+    }
+    m_entries[at] = last;
+    return top;
+  }
+
+ private:
+  std::vector<Entry> m_entries;
 };
 
 class Search {
@@ -184,56 +232,62 @@ class Search {
       m_space.nodes.assign(grid.Width() * grid.Height(), {});
       m_space.search = 0;
     }
-    if (++m_space.search == 0) {  // the counter wrapped: forget every earlier search
+    if (++m_space.search >= (1u << 31)) {  // the tags would wrap: forget every earlier search
       for (auto& node : m_space.nodes) node = {};
       m_space.search = 1;
     }
-    m_id = m_space.search;
+    m_open = 2 * m_space.search;
+    m_closed = m_open + 1;
+    std::tie(m_goalI, m_goalJ) = Coordinates(goal);
   }
 
   GridPlan Run(GridSearch kind) {
     GridPlan plan;
-    GridSearchSpace::Node& first = Touch(m_start);
+    GridSearchSpace::Node& first = m_space.nodes[m_start];
     first.g = 0.0;
     first.parent = m_start;
-    first.state = kOpen;
-    std::priority_queue<Entry, std::vector<Entry>, LaterEntry> open;
-    open.push({Heuristic(kind, m_start), 0.0, m_start});
+    first.tag = m_open;
+    OpenList open;
+    const auto [si, sj] = Coordinates(m_start);
+    open.Push(MakeEntry(Heuristic(kind, si, sj), 0.0, m_start));
     const long width = static_cast<long>(m_grid.Width());
     const long height = static_cast<long>(m_grid.Height());
-    while (!open.empty()) {
-      const Entry entry = open.top();
-      open.pop();
-      GridSearchSpace::Node& node = m_space.nodes[entry.cell];
-      if (node.state == kClosed || entry.g > node.g) continue;  // a stale entry
-      if (kind == GridSearch::ThetaStar) SetVertex(entry.cell, node);
-      node.state = kClosed;
+    while (!open.Empty()) {
+      const std::uint32_t cell = CellOf(open.Pop());
+      GridSearchSpace::Node& node = m_space.nodes[cell];
+      if (node.tag == m_closed) continue;  // a stale entry
+      if (kind == GridSearch::ThetaStar) SetVertex(cell, node);
+      node.tag = m_closed;
       ++plan.expanded;
-      if (entry.cell == m_goal) break;
-      const auto [ci, cj] = Coordinates(entry.cell);
+      if (cell == m_goal) break;
+      const auto [ci, cj] = Coordinates(cell);
+      // Lazy Theta*'s path 2: from the parent straight on, priced as if the way were as dear as
+      // its ends; SetVertex prices it when it is expanded. A*: from this cell a step.
+      const std::uint32_t from = kind == GridSearch::ThetaStar ? node.parent : cell;
+      const auto [fi, fj] = Coordinates(from);
+      const double fromG = m_space.nodes[from].g, fromWeight = Weight(from);
       for (long dj = -1; dj <= 1; ++dj) {
+        if (cj + dj < 0 || cj + dj >= height) continue;
         for (long di = -1; di <= 1; ++di) {
           const long ni = ci + di, nj = cj + dj;
-          if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= width || nj >= height) continue;
-          const auto next = static_cast<std::uint32_t>(nj * width + ni);
+          if ((di == 0 && dj == 0) || ni < 0 || ni >= width) continue;
+          const auto next = static_cast<std::uint32_t>(static_cast<long>(cell) + dj * width + di);
           if (!Passable(next)) continue;
-          GridSearchSpace::Node& neighbour = Touch(next);
-          if (neighbour.state == kClosed) continue;
-          // Lazy Theta*'s path 2: from the parent straight on, priced as if the way were as dear
-          // as its ends; SetVertex prices it when it is expanded.
-          const std::uint32_t from = kind == GridSearch::ThetaStar ? node.parent : entry.cell;
-          const double g = m_space.nodes[from].g +
-                           (kind == GridSearch::ThetaStar ? Euclid(from, next) : Step(di, dj)) *
-                               0.5 * (Weight(from) + Weight(next));
-          if (neighbour.state == kOpen && g >= neighbour.g) continue;
+          GridSearchSpace::Node& neighbour = m_space.nodes[next];
+          if (neighbour.tag == m_closed) continue;
+          const double length = kind == GridSearch::ThetaStar
+                                    ? m_h * std::hypot(double(ni - fi), double(nj - fj))
+                                    : Step(di, dj);
+          const double g = fromG + length * 0.5 * (fromWeight + Weight(next));
+          if (neighbour.tag == m_open && g >= neighbour.g) continue;
           neighbour.g = g;
           neighbour.parent = from;
-          neighbour.state = kOpen;
-          open.push({g + Heuristic(kind, next), g, next});
+          neighbour.tag = m_open;
+          open.Push(MakeEntry(g + Heuristic(kind, ni, nj), g, next));
         }
       }
     }
-    if (m_space.nodes[m_goal].visit != m_id || m_space.nodes[m_goal].state != kClosed) return plan;
+    if (m_space.nodes[m_goal].tag != m_closed) return plan;
     std::vector<std::uint32_t> cells;
     for (std::uint32_t c = m_goal;; c = m_space.nodes[c].parent) {
       cells.push_back(c);
@@ -267,12 +321,10 @@ class Search {
 
   // Admissible, as no metre costs less than 1: the octile distance for A* (the cheapest
   // 8-connected way on an empty grid), the straight line for Theta*.
-  double Heuristic(GridSearch kind, std::uint32_t cell) const {
-    if (kind == GridSearch::ThetaStar) return Euclid(cell, m_goal);
-    const auto [ai, aj] = Coordinates(cell);
-    const auto [bi, bj] = Coordinates(m_goal);
-    const double dx = std::abs(static_cast<double>(ai - bi));
-    const double dy = std::abs(static_cast<double>(aj - bj));
+  double Heuristic(GridSearch kind, long i, long j) const {
+    const double dx = std::abs(static_cast<double>(i - m_goalI));
+    const double dy = std::abs(static_cast<double>(j - m_goalJ));
+    if (kind == GridSearch::ThetaStar) return m_h * std::hypot(dx, dy);
     return m_h * (std::max(dx, dy) + (std::numbers::sqrt2 - 1.0) * std::min(dx, dy));
   }
 
@@ -312,16 +364,6 @@ class Search {
     return Euclid(a, b) * weights / static_cast<double>(cells);
   }
 
-  GridSearchSpace::Node& Touch(std::uint32_t cell) {
-    GridSearchSpace::Node& node = m_space.nodes[cell];
-    if (node.visit != m_id) {
-      node.visit = m_id;
-      node.state = 0;
-      node.g = INFINITY;
-    }
-    return node;
-  }
-
   // Lazy Theta*'s SetVertex: the way from the parent priced for what it crosses, and replaced by
   // the best closed neighbour's where that is cheaper (where the parent is out of sight, always).
   void SetVertex(std::uint32_t cell, GridSearchSpace::Node& node) {
@@ -336,7 +378,7 @@ class Search {
         if ((di == 0 && dj == 0) || ni < 0 || nj < 0 || ni >= width || nj >= height) continue;
         const auto next = static_cast<std::uint32_t>(nj * width + ni);
         const GridSearchSpace::Node& neighbour = m_space.nodes[next];
-        if (neighbour.visit != m_id || neighbour.state != kClosed) continue;
+        if (neighbour.tag != m_closed) continue;
         const double g = neighbour.g + Step(di, dj) * 0.5 * (Weight(next) + Weight(cell));
         if (g < node.g) {
           node.g = g;
@@ -360,7 +402,8 @@ class Search {
 
   const NavigationGrid& m_grid;
   GridSearchSpace& m_space;
-  std::uint32_t m_start, m_goal, m_id = 0;
+  std::uint32_t m_start, m_goal, m_open = 0, m_closed = 0;
+  long m_goalI = 0, m_goalJ = 0;
   double m_h, m_perLevel;
 };
 

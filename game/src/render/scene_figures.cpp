@@ -223,9 +223,9 @@ RecordedRun::RecordedRun(const engine::Recording& recording, const Scenario& sce
   // A run with a global planner recorded its sub-goal (game/io/recorder.h).
   const auto& fields = recording.header.fields;
   const auto named = [&](const char* name) {
-    return std::find_if(fields.begin(), fields.end(), [&](const engine::Field& f) {
-      return f.name == name;
-    }) - fields.begin();
+    return std::find_if(fields.begin(), fields.end(),
+                        [&](const engine::Field& f) { return f.name == name; }) -
+           fields.begin();
   };
   const auto subGoalX = static_cast<std::size_t>(named("subgoal_x_m"));
   const auto subGoalY = static_cast<std::size_t>(named("subgoal_y_m"));

@@ -92,8 +92,8 @@ class GridSearchSpace {
   struct Node {
     double g = 0.0;
     std::uint32_t parent = 0;
-    std::uint32_t visit = 0;  // the search that last touched it
-    std::uint8_t state = 0;   // 0 unseen, 1 open, 2 closed (for search `visit`)
+    /// 2 s if open in search s, 2 s + 1 if closed in it; anything less: not seen in it.
+    std::uint32_t tag = 0;
   };
   std::vector<Node> nodes;
   std::uint32_t search = 0;
