@@ -114,8 +114,18 @@ class Env {
     obs["pose"] = py::make_tuple(input.pose.x, input.pose.y, input.pose.theta);
     const auto twist = game::CommandPair(input.model, input.velocity);
     obs["twist"] = py::make_tuple(twist[0], twist[1]);
-    obs["goal"] = py::make_tuple(input.goal.x, input.goal.y);
+    const engine::Vec2 goal = sim.Robot(robot).goal.position;
+    obs["goal"] = py::make_tuple(goal.x, goal.y);
     obs["goal_tolerance"] = input.goalTolerance;
+    // With a global planner the brain steers for the sub-goal on its path (planner.navigation).
+    if (const game::Navigator* navigator = sim.NavigatorOf(robot)) {
+      obs["subgoal"] = py::make_tuple(input.goal.x, input.goal.y);
+      const auto& path = navigator->Path();
+      py::array_t<double> points({static_cast<py::ssize_t>(path.size()), py::ssize_t{2}});
+      auto at = points.mutable_unchecked<2>();
+      for (std::size_t k = 0; k < path.size(); ++k) at(k, 0) = path[k].x, at(k, 1) = path[k].y;
+      obs["global_path"] = points;
+    }
     obs["nearest"] = py::make_tuple(input.nearest.distance, input.nearest.bearing);
     const std::size_t count = input.obstacles->Count();
     py::array_t<double> poses({static_cast<py::ssize_t>(count), py::ssize_t{3}});
@@ -202,7 +212,9 @@ void AddEnv(py::module_& m) {
            "twist (the applied v, omega; vx, vy for a holonomic robot), goal, goal_tolerance, "
            "nearest (d_obs, theta_obs), "
            "obstacles (K x 3 poses: obstacles, agents, other robots), obstacle_velocities "
-           "(K x 2), obstacles_present (K: false for a recorded person not in the world now) "
+           "(K x 2), obstacles_present (K: false for a recorded person not in the world now), "
+           "with a global planner (planner.navigation) subgoal (what the planner steers for) and "
+           "global_path (N x 2, the path now), "
            "and, with a lidar, lidar (its ranges). info: the metrics so far, as run()'s "
            "summary, and tick.")
       .def("step", &Env::Step, py::arg("action") = py::none(),

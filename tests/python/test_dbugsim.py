@@ -301,3 +301,21 @@ def test_a_replayed_person_is_observed_only_while_the_recording_has_them(tmp_pat
                 drawn[round(stamp["sec"] + stamp["nsec"] * 1e-9, 6)] = len(entity["cylinders"])
         at = data.find(b'{"deletions":[', at + 1)
     assert drawn[0.5] == 0 and drawn[2.0] == 1 and drawn[3.5] == 0
+
+
+def test_with_a_global_planner_the_env_shows_the_path_and_the_subgoal():
+    # The U-trap with A*: the path runs from the start round an arm of the U to the goal, and
+    # the sub-goal is on it, a lookahead (1 m) from the start; goal stays the goal.
+    scenario = dbugsim.load_scenario(os.path.join(SOURCE, "scenarios", "u_trap.yaml"))
+    env = dbugsim.Env(scenario, "orca", {"planner.navigation.global_planner": "astar"})
+    obs, _ = env.reset()
+    assert obs["goal"] == (6.0, 0.0)
+    path = obs["global_path"]
+    assert path.shape[1] == 2 and len(path) >= 3
+    assert tuple(path[0]) == (0.0, 0.0) and tuple(path[-1]) == (6.0, 0.0)
+    assert abs(path[:, 1]).max() > 1.5  # round the U's arm, which is 1.5 m off the line
+    sub = np.array(obs["subgoal"])
+    assert np.linalg.norm(sub) == pytest.approx(1.0)
+    # Without it, neither.
+    plain, _ = dbugsim.Env(scenario, "orca").reset()
+    assert "global_path" not in plain and "subgoal" not in plain
