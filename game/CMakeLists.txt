@@ -132,6 +132,7 @@ target_compile_options(game_agents PRIVATE -fno-math-errno)
 # one is its own file and one line here.
 add_library(game_metrics STATIC
   src/eval/crowdnav_metrics.cpp
+  src/eval/navigation_metrics.cpp
   src/eval/social_metrics.cpp
 )
 target_link_libraries(game_metrics PUBLIC game)

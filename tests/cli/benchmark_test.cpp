@@ -64,10 +64,10 @@ TEST(Benchmark, WritesEpisodesSummaryReportAndPictures) {
             "collision_events,swept_contact_events,discomfort_frequency,"
             "angular_acceleration_radps2,jerk_mps3,jerk_peak_mps3,ticks,optimisations,"
             "crowdnav_danger_distance_m,crowdnav_danger_frequency,crowdnav_danger_steps,"
-            "crowdnav_return,crowdnav_steps,social_intrusion_time_s,social_intrusions,"
+            "crowdnav_return,crowdnav_steps,path_length_ratio,social_intrusion_time_s,social_intrusions,"
             "social_min_person_distance_m,social_min_time_to_collision_s,"
             "social_path_irregularity_radpm,social_personal_space_compliance,"
-            "social_stalled_time_s,exec_time_s,"
+            "social_stalled_time_s,spl_geodesic,exec_time_s,"
             "planner_cpu_mean_s,planner_cpu_p50_s,planner_cpu_p99_s,planner_cpu_max_s");
   // The summary counts what the rows say.
   const auto summary = nlohmann::json::parse(Slurp(scratch / "out/summary.json"));

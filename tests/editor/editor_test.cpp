@@ -506,7 +506,7 @@ TEST_F(EditorTest, ScrubbingShowsARecordedPersonOnlyWhileTheyAreThere) {
 }
 
 TEST_F(EditorTest, TheGlobalPathAndTheSubGoalAreDrawnLive) {
-  const std::string path = std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/u_trap.yaml";
+  const std::string path = std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/navigation/u_trap.yaml";
   game::Scenario scenario = game::LoadScenario(path);
   ASSERT_FALSE(game::AssignSetting("planner.navigation.global_planner", "astar", scenario.planner));
   const fs::path scene =

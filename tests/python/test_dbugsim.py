@@ -306,7 +306,7 @@ def test_a_replayed_person_is_observed_only_while_the_recording_has_them(tmp_pat
 def test_with_a_global_planner_the_env_shows_the_path_and_the_subgoal():
     # The U-trap with A*: the path runs from the start round an arm of the U to the goal, and
     # the sub-goal is on it, a lookahead (1 m) from the start; goal stays the goal.
-    scenario = dbugsim.load_scenario(os.path.join(SOURCE, "scenarios", "u_trap.yaml"))
+    scenario = dbugsim.load_scenario(os.path.join(SOURCE, "scenarios", "navigation", "u_trap.yaml"))
     env = dbugsim.Env(scenario, "orca", {"planner.navigation.global_planner": "astar"})
     obs, _ = env.reset()
     assert obs["goal"] == (6.0, 0.0)

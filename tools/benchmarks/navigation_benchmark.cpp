@@ -82,7 +82,7 @@ BENCHMARK(BM_Plan)
 // check of the path every second (1), with a check every tick (2, the dearest replanning).
 void BM_TickWithLayer(benchmark::State& state) {
   game::Scenario scenario =
-      game::LoadScenario(std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/u_trap.yaml");
+      game::LoadScenario(std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/navigation/u_trap.yaml");
   const int mode = static_cast<int>(state.range(0));
   if (mode > 0) game::AssignSetting("planner.navigation.global_planner", "astar", scenario.planner);
   if (mode == 2) game::AssignSetting("planner.navigation.replan_period", "0.03", scenario.planner);

@@ -12,6 +12,7 @@
 #include <filesystem>
 
 #include "engine/input_error.h"
+#include "game/eval/episode.h"
 #include "game/io/recorder.h"
 #include "game/planners/planner.h"
 #include "game/scenario/scenario.h"
@@ -143,7 +144,7 @@ TEST(Navigation, SomethingThatComesToStandOnThePathIsPlannedRoundAtTheNextCheck)
 
 TEST(Navigation, TheUTrapIsCrossedWithTheLayerByEveryPlannerThatSeesWallsOrFollowsAPath) {
   game::Scenario scenario =
-      game::LoadScenario(std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/u_trap.yaml");
+      game::LoadScenario(std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/navigation/u_trap.yaml");
   // social-force, which sees no walls and turns late, hits them with the layer too
   // (docs/planners.md); Theta* is shown by one planner, to keep the test short.
   for (const std::string planner : {"bug0+", "bug0-", "dbug0", "dwa", "orca", "mppi", "sarl"}) {
@@ -192,6 +193,40 @@ TEST(Navigation, ARecordingCarriesTheSubGoalAndThePlansAndReplaysBitForBit) {
   ASSERT_FALSE(game::AssignSetting("planner.navigation.global_planner", "none", none.planner));
   for (const engine::Field& field : game::RecordingFields(game::PlannerOf("orca"), none)) {
     EXPECT_NE(field.name, "plans");
+  }
+}
+
+TEST(NavigationMetrics, TheGeodesicGoesRoundAWallAndSplAndThePathRatioAreMeasuredAgainstIt) {
+  // A wall [1.95, 2.05] x [-1, 1] between (0, 0) and (5, 0), robot radius 0.075: the geodesic is
+  // tangent to the disc of 0.075 about the wall's corner (1.95, 1), 2.19017 m (|PC| = 2.19146),
+  // an arc of 0.50806 rad (27.149 degrees to the corner and asin(0.075 / 2.19146) = 1.961
+  // beyond) of 0.03810 m, 0.1 m along the top, an arc of 0.35092 rad (18.726 + 1.380 degrees)
+  // of 0.02632 m about (2.05, 1) and its tangent to (5, 0), 3.11398 m (|PC| = 3.11488): 5.46857
+  // m, less the goal's tolerance 0.1. The grid's way keeps half a cell's diagonal more clearance
+  // and turns at cell centres: a few cm longer at most.
+  const game::Scenario scenario =
+      Open("  - {shape: wall, from: [2.0, -1.0], to: [2.0, 1.0], thickness: 0.1}\n");
+  const auto metric = [&](const std::string& key) {
+    for (const auto& spec : game::AddedEpisodeMetrics()) {
+      if (spec.key == key) return spec.make(scenario);
+    }
+    ADD_FAILURE() << key;
+    return std::unique_ptr<game::EpisodeMeasure>{};
+  };
+  game::RunMetrics success;
+  success.reached = true;
+  success.pathLength = 10.0;
+  const double geodesic = 10.0 * *metric("spl_geodesic")->Value(success);
+  EXPECT_GT(geodesic, 5.46857 - 0.1);
+  EXPECT_LT(geodesic, 5.46857 - 0.1 + 0.05);
+  EXPECT_DOUBLE_EQ(*metric("path_length_ratio")->Value(success), 10.0 / geodesic);
+  // A failure scores 0 and has no ratio; a scene with nothing static has neither.
+  game::RunMetrics timeout;
+  EXPECT_EQ(*metric("spl_geodesic")->Value(timeout), 0.0);
+  EXPECT_FALSE(metric("path_length_ratio")->Value(timeout));
+  const game::Scenario open = Open("");
+  for (const auto& spec : game::AddedEpisodeMetrics()) {
+    if (spec.key == "spl_geodesic") EXPECT_FALSE(spec.make(open)->Value(success));
   }
 }
 

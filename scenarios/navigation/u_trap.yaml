@@ -1,6 +1,8 @@
 # A U-shaped wall between the robot and its goal, open toward the robot: the trap every planner
 # that steers for the goal falls into (issue 27). The straight line to the goal runs into the
-# U's bottom; the way round is 2 m up or down and back.
+# U's bottom; the way round is 2 m up or down and back. The goal's tolerance is more than the
+# robot's radius, within which CrowdNav's planners (SARL) stop short of a goal. Run it with
+# --global-planner astar (docs/scenes.md).
 name: u_trap
 dt: 0.03
 duration: 40.0
