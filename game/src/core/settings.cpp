@@ -405,8 +405,11 @@ const SettingValue& ParameterValues::Value(std::string_view key) const {
 std::string ParameterValues::Describe() const {
   std::string text;
   for (const SettingSpec& spec : *m_table) {
-    text += (text.empty() ? "" : " ") + spec.key + "=" +
-            FormatSetting(spec, m_values.find(spec.key)->second);
+    const SettingValue& value = m_values.find(spec.key)->second;
+    // One added later, at its default, is what ran before it existed: left out, so that the
+    // text (files' first lines, a suite's fingerprint) is what it was.
+    if (spec.addedLater && value == spec.defaultValue) continue;
+    text += (text.empty() ? "" : " ") + spec.key + "=" + FormatSetting(spec, value);
   }
   return text;
 }

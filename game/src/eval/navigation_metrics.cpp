@@ -36,12 +36,13 @@ std::optional<double> GeodesicLength(const Scenario& scenario) {
   config.marginCost = 0.0;
   for (config.resolution = kGeodesicCell;; config.resolution *= 2.0) {
     try {
-      Navigator navigator(scenario, config, scenario.robot.radius,
-                          scenario.robot.start.Position(), scenario.goal.position);
+      Navigator navigator(scenario, config, scenario.robot.radius, scenario.robot.start.Position(),
+                          scenario.goal.position);
       if (!navigator.Plan(scenario.robot.start.Position())) return std::nullopt;
       double length = 0.0;
       const auto& path = navigator.Path();
-      for (std::size_t k = 1; k < path.size(); ++k) length += engine::Distance(path[k - 1], path[k]);
+      for (std::size_t k = 1; k < path.size(); ++k)
+        length += engine::Distance(path[k - 1], path[k]);
       return std::max(0.0, length - scenario.goal.tolerance);
     } catch (const engine::InputError&) {
       // Too many cells at this resolution: a coarser one.
@@ -57,8 +58,8 @@ std::optional<double> SceneGeodesic(const Scenario& scenario) {
   static std::map<std::string, std::optional<double>> lengths;
   const engine::Vec2 start = scenario.robot.start.Position(), goal = scenario.goal.position;
   std::string key = scenario.sourceText;
-  for (const double v : {start.x, start.y, goal.x, goal.y, scenario.goal.tolerance,
-                         scenario.robot.radius}) {
+  for (const double v :
+       {start.x, start.y, goal.x, goal.y, scenario.goal.tolerance, scenario.robot.radius}) {
     key.append("\n").append(engine::ShortestDecimal(v));
   }
   {

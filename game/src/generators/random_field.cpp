@@ -2,7 +2,9 @@
 // fraction of it, some of them walking back and forth, between a start on its left and a goal
 // on its right that stay free and connected: a path exists inside the field on which the
 // robot keeps 5 cm from every standing obstacle (checked on a 5 cm grid, each standing
-// obstacle that would cut it drawn again).
+// obstacle that would cut it drawn again). With `detour_walls` the field is also a walled hall
+// crossed by that many walls, each with a gap at one end, so that the way to the goal winds
+// (issue 27: scenes that a planner steering for the goal cannot cross).
 #include <algorithm>
 #include <deque>
 #include <numbers>
@@ -22,6 +24,8 @@ constexpr double kClearance = 0.05;     // m kept from standing obstacles on the
 constexpr int kMaxDraws = 2000;         // obstacles drawn at most, kept or not
 constexpr int kMaxPlaced = 500;         // obstacles kept at most
 constexpr std::pair<int, int> kSteps[] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+constexpr double kDetourGap = 0.8;  // m, the gap a detour wall leaves at one end
+constexpr double kWallThickness = 0.1;
 
 // Which grid cells a standing robot overlaps shapes in (with the clearance), and whether the
 // start's cell still reaches the goal's through free cells.
@@ -116,6 +120,7 @@ struct RandomField {
   double moving = 0.5;               ///< chance that a circle or a box walks
   double speedMax = 0.8;             ///< m/s
   double duration = 30.0;            ///< s
+  int detourWalls = 0;               ///< walls across the hall, each with a gap at one end
 };
 
 using F = RandomField;
@@ -126,6 +131,12 @@ const ParameterTable<F> kParameters({
     bind::Real<F>("moving", &F::moving, 0.0, 1.0, "the chance that a circle or a box walks"),
     bind::Real<F>("speed_max", &F::speedMax, 0.2, 5.0, "the fastest walking speed, m/s"),
     bind::Real<F>("duration", &F::duration, 1.0, 300.0, "the scenario's duration, s"),
+    // Came after fields were first drawn: at its default a field's description is the old one.
+    bind::AddedLater(bind::Integer<F>(
+        "detour_walls", &F::detourWalls, 0, 20,
+        "walls across the field, evenly spaced between start and goal, each leaving a 0.8 m gap "
+        "at one end (which, drawn at random), the field walled along its long sides: the way "
+        "winds (0: none, the field open)")),
 });
 
 Scenario Make(const ParameterValues& parameters, Random& random, int index) {
@@ -137,6 +148,40 @@ Scenario Make(const ParameterValues& parameters, Random& random, int index) {
   Field field(width, height, start, goal);
   Scenario scene =
       LimitedRobotScene("random_field-" + std::to_string(index + 1), p.duration, start, goal);
+  // The hall and its detour walls first, so that what is scattered keeps them crossable. None
+  // are drawn without detour walls: the fields drawn before they existed are the same.
+  const auto wall = [&](engine::Vec2 from, engine::Vec2 to) {
+    ObstacleSpec obstacle =
+        ObstacleOf(WallSpec{from, to, kWallThickness}, Trajectory(engine::Pose2{}));
+    bool touches = false;
+    field.Block(obstacle.shape, {}, touches);
+    scene.obstacles.push_back(std::move(obstacle));
+  };
+  if (p.detourWalls > 0) {
+    // Evenly between the start and the goal, and far enough apart for the robot to go along
+    // between two of them (a way of 2 (radius + clearance) beside a wall's thickness, doubled).
+    const double spacing = (goal.x - start.x) / (p.detourWalls + 1);
+    const double least = 2.0 * (2.0 * (kRobotRadius + kClearance) + kWallThickness);
+    if (spacing < least) {
+      throw GeneratorError(std::to_string(p.detourWalls) + " detour walls in a field " +
+                           engine::ShortestDecimal(width) + " m wide are " +
+                           engine::ShortestDecimal(spacing) + " m apart; at least " +
+                           engine::ShortestDecimal(least) +
+                           " m are needed: fewer walls or a "
+                           "wider field");
+    }
+    if (height < 2.0 * kDetourGap) {
+      throw GeneratorError("detour walls need a field at least " +
+                           engine::ShortestDecimal(2.0 * kDetourGap) + " m high");
+    }
+    wall({0.0, 0.0}, {width, 0.0});
+    wall({0.0, height}, {width, height});
+    for (int k = 1; k <= p.detourWalls; ++k) {
+      const double x = start.x + spacing * k;
+      const bool gapBelow = random.Below(2) == 0;
+      wall({x, gapBelow ? kDetourGap : 0.0}, {x, gapBelow ? height : height - kDetourGap});
+    }
+  }
   double covered = 0.0;
   int placed = 0;
   for (int draw = 0; draw < kMaxDraws && placed < kMaxPlaced && covered < density * width * height;

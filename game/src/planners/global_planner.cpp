@@ -446,6 +446,8 @@ GridPlan SearchGrid(const NavigationGrid& grid, std::span<const PlacedShape> sha
     if (goalCentre != startCentre) path.push_back(goalCentre);
   }
   path.push_back(goal);
+  // An end on its cell's centre, or on the next turn, is one point, not a segment of no length.
+  path.erase(std::unique(path.begin(), path.end()), path.end());
   const std::size_t touching = FirstTouchingSegment(path, grid.Radius(), shapes);
   if (touching < path.size()) {
     plan.path.clear();

@@ -20,7 +20,7 @@ using C = NavigationConfig;
 // Every row added after recordings were first made, at a default that changes nothing (no
 // global planner), so that every earlier recording reads as it was made.
 std::vector<BoundSetting<C>> AddedLater(std::vector<BoundSetting<C>> rows) {
-  for (BoundSetting<C>& row : rows) row.spec.addedLater = true;
+  for (BoundSetting<C>& row : rows) row = bind::AddedLater(std::move(row));
   return rows;
 }
 
@@ -200,7 +200,7 @@ engine::Vec2 Navigator::Along(double distance) const {
   engine::Vec2 at = m_progress;
   for (std::size_t k = m_segment; k + 1 < m_path.size(); ++k) {
     const double length = engine::Distance(at, m_path[k + 1]);
-    if (length >= left) return at + (left / length) * (m_path[k + 1] - at);
+    if (length >= left) return length > 0.0 ? at + (left / length) * (m_path[k + 1] - at) : at;
     left -= length;
     at = m_path[k + 1];
   }

@@ -190,6 +190,37 @@ TEST(Generators, ARandomFieldsStartReachesItsGoalPastTheStandingObstacles) {
   EXPECT_GT(obstacles, 6 * 5);  // dense indeed
 }
 
+TEST(Generators, DetourWallsCrossTheWayEachWithAGapAndTheFieldStaysCrossable) {
+  // 8 x 6 m, start (0.5, 3), goal (7.5, 3): three walls 1.75 m apart at x = 2.25, 4, 5.75 from
+  // one long side to 0.8 m short of the other, and the two long sides walled.
+  for (int i = 0; i < 4; ++i) {
+    const game::Scenario scenario = game::ParseScenario(
+        Scene("random_field", 1, i, {{"detour_walls", "3"}, {"moving", "0"}}), "detour.yaml");
+    ASSERT_GE(scenario.obstacles.size(), 5u);
+    for (std::size_t k = 2; k < 5; ++k) {
+      const auto& wall = std::get<game::WallSpec>(scenario.obstacles[k].description);
+      EXPECT_DOUBLE_EQ(wall.from.x, 0.5 + 1.75 * static_cast<double>(k - 1));
+      EXPECT_DOUBLE_EQ(std::abs(wall.to.y - wall.from.y), 6.0 - 0.8);
+    }
+    EXPECT_TRUE(Connected(scenario, 8.0, 6.0)) << "scene " << i;
+  }
+  // Too many for the field: said so, naming the spacing.
+  const game::GeneratorDescriptor& generator = game::GeneratorOf("random_field");
+  game::ParameterValues parameters(generator.parameters);
+  EXPECT_FALSE(parameters.Set("detour_walls", "20"));
+  game::Random random(1);
+  try {
+    generator.make(parameters, random, 0);
+    FAIL() << "no error";
+  } catch (const game::GeneratorError& error) {
+    EXPECT_NE(std::string(error.what()).find("0.7 m are needed"), std::string::npos)
+        << error.what();
+  }
+  // At its default the description is what it was before it existed.
+  EXPECT_EQ(game::ParameterValues(generator.parameters).Describe().find("detour"),
+            std::string::npos);
+}
+
 TEST(Generators, ADenseLargeFieldStaysWithinWhatAScenarioMayHold) {
   const game::Scenario scenario = game::ParseScenario(
       Scene("random_field", 1, 0,

@@ -163,7 +163,8 @@ class ParameterValues {
   std::optional<std::string> Set(std::string_view key, std::string_view text);
   /// Sets a value of a key the table has, or returns its problem (CheckSetting).
   std::optional<std::string> SetValue(std::string_view key, const SettingValue& value);
-  /// KEY=VALUE for every parameter, in the table's order (for the files' first line).
+  /// KEY=VALUE for every parameter, in the table's order (for the files' first line), but one
+  /// added later that is at its default.
   std::string Describe() const;
 
   friend bool operator==(const ParameterValues&, const ParameterValues&) = default;

@@ -112,6 +112,14 @@ BoundSetting<S> ByKey(SettingSpec spec) {
   return {std::move(spec), {}};
 }
 
+/// The row of a setting added after recordings or files were first made (SettingSpec::addedLater),
+/// whose default keeps what ran before it.
+template <class S>
+BoundSetting<S> AddedLater(BoundSetting<S> row) {
+  row.spec.addedLater = true;
+  return row;
+}
+
 }  // namespace bind
 
 /// A block of settings bound to the members of S. Made at static initialisation, next to the
