@@ -28,3 +28,8 @@ build/dbugsim replay out/figures/dbug0_corridor_crowd.rec \
 build/dbugsim run scenarios/two_robots.yaml --planner dbug0 --seed 1 --record out/figures/dbug0_two_robots.rec
 build/dbugsim replay out/figures/dbug0_two_robots.rec --verify
 build/dbugsim replay out/figures/dbug0_two_robots.rec --sheet assets/figures/dbug0_two_robots.png --every 1.5
+build/dbugsim run scenarios/navigation/u_trap.yaml --planner orca --global-planner theta_star \
+  --record out/figures/orca_u_trap.rec
+build/dbugsim replay out/figures/orca_u_trap.rec --verify
+build/dbugsim replay out/figures/orca_u_trap.rec --sheet assets/figures/orca_u_trap.png --every 5.4 \
+  --view=-0.5,-2,6.5,2.5

@@ -117,7 +117,10 @@ std::vector<std::vector<engine::Vec2>> Playback::AgentTrails() const {
 }
 
 std::vector<engine::Vec2> Playback::GlobalPath() const {
-  if (m_recording) return {};
+  if (m_recording) {
+    const auto path = m_recordedRun->StateAt(m_recordingTime).globalPath;
+    return {path.begin(), path.end()};
+  }
   const game::Navigator* navigator = m_simulation->NavigatorOf(m_robot);
   return navigator ? navigator->Path() : std::vector<engine::Vec2>{};
 }

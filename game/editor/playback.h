@@ -53,8 +53,7 @@ class Playback {
   std::vector<bool> ObstaclesPresent() const;
   /// Where each agent walked lately, in a recording played back (SceneState::trails).
   std::vector<std::vector<engine::Vec2>> AgentTrails() const;
-  /// The global planner's path now (the live run's; a recording keeps only the sub-goals) and
-  /// the sub-goal (SceneState::globalPath, subGoal).
+  /// The global planner's path now and the sub-goal (SceneState::globalPath, subGoal).
   std::vector<engine::Vec2> GlobalPath() const;
   std::optional<engine::Vec2> SubGoal() const;
   /// The other robots' poses and paths so far in the state shown (scenario.otherRobots order).

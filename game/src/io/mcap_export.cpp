@@ -246,6 +246,17 @@ void WriteMcap(const std::filesystem::path& out, const engine::Recording& record
                scenario.obstacles[k].agent ? palette::kAgent : palette::kObstacle);
     }
     update["entities"].push_back(std::move(obstacles));
+    // The global path in effect and the sub-goal on it (planner.navigation).
+    if (!state.globalPath.empty()) {
+      Json global = Entity("global_path", ns);
+      global["lines"].push_back(
+          Line({state.globalPath.begin(), state.globalPath.end()}, 0.03, palette::kGlobalPath));
+      if (state.subGoal) {
+        global["cylinders"].push_back(
+            Disc(state.subGoal->x, state.subGoal->y, 0.04, 0.05, palette::kGlobalPath));
+      }
+      update["entities"].push_back(std::move(global));
+    }
     update["entities"].push_back(
         RobotEntity("robot", ns, state.robot, scenario.robot.radius, palette::kRobot));
     for (std::size_t k = 0; k < state.others.size(); ++k) {

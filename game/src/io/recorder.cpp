@@ -33,6 +33,47 @@ std::string OtherRobotPrefix(std::size_t k) { return "robot" + std::to_string(k 
 
 std::string PresenceField(std::size_t k) { return "obstacle" + std::to_string(k + 1) + "_present"; }
 
+std::string PlanKey(std::size_t k) { return "plan" + std::to_string(k + 1); }
+
+std::string FormatPlan(const PlannedPath& plan) {
+  std::string text = std::to_string(plan.tick);
+  for (const engine::Vec2 p : plan.path) {
+    text.append(" ").append(engine::ShortestDecimal(p.x));
+    text.append(" ").append(engine::ShortestDecimal(p.y));
+  }
+  return text;
+}
+
+std::optional<PlannedPath> ParsePlan(std::string_view text) {
+  std::vector<double> numbers;
+  PlannedPath plan;
+  std::size_t at = 0;
+  bool first = true;
+  while (at < text.size()) {
+    const std::size_t end = std::min(text.find(' ', at), text.size());
+    const std::string_view word = text.substr(at, end - at);
+    if (first) {
+      if (std::from_chars(word.data(), word.data() + word.size(), plan.tick).ec != std::errc()) {
+        return std::nullopt;
+      }
+      first = false;
+    } else {
+      double value = 0.0;
+      const auto parsed = std::from_chars(word.data(), word.data() + word.size(), value);
+      if (parsed.ec != std::errc() || parsed.ptr != word.data() + word.size() ||
+          !std::isfinite(value)) {
+        return std::nullopt;
+      }
+      numbers.push_back(value);
+    }
+    at = end + 1;
+  }
+  if (first || numbers.size() % 2 != 0 || numbers.size() < 4) return std::nullopt;
+  for (std::size_t k = 0; k < numbers.size(); k += 2)
+    plan.path.push_back({numbers[k], numbers[k + 1]});
+  return plan;
+}
+
 std::vector<engine::Field> RecordingFields(const PlannerDescriptor& planner,
                                            const Scenario& scenario) {
   const std::size_t obstacles = scenario.obstacles.size();
@@ -234,6 +275,9 @@ engine::Metadata SummaryOf(const RunResult& result) {
     for (auto& [key, value] : MetricsSummary(result.others[k])) {
       summary.push_back({prefix + key, std::move(value)});
     }
+  }
+  for (std::size_t k = 0; k < result.plans.size(); ++k) {
+    summary.push_back({PlanKey(k), FormatPlan(result.plans[k])});
   }
   return summary;
 }

@@ -230,6 +230,16 @@ RecordedRun::RecordedRun(const engine::Recording& recording, const Scenario& sce
   const auto subGoalX = static_cast<std::size_t>(named("subgoal_x_m"));
   const auto subGoalY = static_cast<std::size_t>(named("subgoal_y_m"));
   const bool subGoals = subGoalX < fields.size() && subGoalY < fields.size();
+  if (recording.summary) {
+    for (std::size_t k = 0;; ++k) {
+      const auto text = engine::Lookup(*recording.summary, PlanKey(k));
+      if (!text) break;
+      auto plan = ParsePlan(*text);
+      if (!plan)
+        throw engine::InputError(file, 0, 0, "summary entry " + PlanKey(k) + " is not a path");
+      m_plans.push_back(std::move(*plan));
+    }
+  }
   for (std::size_t row = 0; row < recording.RowCount(); ++row) {
     const auto values = recording.Row(row);
     if (subGoals) m_subGoals.push_back({values[subGoalX].AsF64(), values[subGoalY].AsF64()});
@@ -263,6 +273,9 @@ SceneState RecordedRun::StateAt(double t) const {
   state.path = std::span(m_path).first(row + 1);
   state.robot = m_poses[row];
   if (!m_subGoals.empty()) state.subGoal = m_subGoals[row];
+  for (const PlannedPath& plan : m_plans) {
+    if (plan.tick <= row) state.globalPath = plan.path;
+  }
   if (const auto& lidar = scenario.robot.lidar) {
     const auto beams = static_cast<std::size_t>(lidar->beams);
     state.scan = std::span(m_scans).subspan(row * beams, beams);

@@ -136,7 +136,7 @@ Navigator::Navigator(const Scenario& scenario, const NavigationConfig& config, d
       m_grid(GridOver(scenario, config, radius, m_static, start, goal)),
       m_progress(start) {}
 
-bool Navigator::Plan(engine::Vec2 from, std::span<const PlacedShape> standing) {
+bool Navigator::Plan(engine::Vec2 from, std::span<const PlacedShape> standing, std::uint64_t tick) {
   const auto began = std::chrono::steady_clock::now();
   GridPlan plan;
   SearchOptions search;
@@ -162,7 +162,7 @@ bool Navigator::Plan(engine::Vec2 from, std::span<const PlacedShape> standing) {
   m_path = std::move(plan.path);
   m_segment = 0;
   m_progress = m_path.front();
-  ++m_plans;
+  m_history.push_back({tick, m_path});
   return true;
 }
 

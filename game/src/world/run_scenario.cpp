@@ -49,6 +49,7 @@ RunResult RunRobots(const Scenario& scenario, std::vector<RobotSetup> robots,
   if (const Navigator* navigator = simulation.NavigatorOf(robot)) {
     if (result.metrics.noPath) result.noPath = navigator->Problem();
     result.planningTimes = navigator->PlanningTimes();
+    result.plans = navigator->History();
   }
   result.execTime = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;

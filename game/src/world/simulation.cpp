@@ -324,13 +324,13 @@ void Simulation::Navigate(engine::Entity entity, RobotState& robot, NavigationSl
   const bool strayed = navigator.Deviation(position) > m_navigation.strayDistance;
   if (strayed || check) {
     const std::vector<PlacedShape> standing = Standing(entity);
-    if (strayed || navigator.Blocked(standing)) navigator.Plan(position, standing);
+    if (strayed || navigator.Blocked(standing)) navigator.Plan(position, standing, tick + 1);
   }
   std::optional<engine::Vec2> subGoal = navigator.SubGoal(position);
   if (!subGoal && tick >= slot.retryAt) {
     // No point of its path in sight (it was pushed or drove where the path does not go): a path
     // from here, tried again after a replanning period (at least a second) if there is none.
-    if (navigator.Plan(position, Standing(entity))) {
+    if (navigator.Plan(position, Standing(entity), tick + 1)) {
       subGoal = navigator.SubGoal(position);
     } else {
       slot.retryAt =

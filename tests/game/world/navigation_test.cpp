@@ -15,6 +15,7 @@
 #include "game/eval/episode.h"
 #include "game/io/recorder.h"
 #include "game/planners/planner.h"
+#include "game/render/scene_figures.h"
 #include "game/scenario/scenario.h"
 #include "game/world/simulation.h"
 
@@ -188,6 +189,24 @@ TEST(Navigation, ARecordingCarriesTheSubGoalAndThePlansAndReplaysBitForBit) {
   EXPECT_EQ(read.recording.Row(100)[plans].AsI64(), 2);
   const auto source = game::ReplaySourceOf(read.recording, path.string());
   EXPECT_FALSE(game::FirstMismatch(read.recording, source, game::Resimulate(source)));
+  // The summary holds both paths, the second followed from state 100 on; a picture or the
+  // editor watching the recording shows each where it was followed.
+  const auto first = game::ParsePlan(*engine::Lookup(*read.recording.summary, "plan1"));
+  const auto second = game::ParsePlan(*engine::Lookup(*read.recording.summary, "plan2"));
+  ASSERT_TRUE(first && second);
+  EXPECT_EQ(first->tick, 0u);
+  EXPECT_EQ(second->tick, 100u);
+  EXPECT_FALSE(engine::Lookup(*read.recording.summary, "plan3"));
+  const game::RecordedRun run(read.recording, scenario, path.string());
+  const auto shown = [&](double t) {
+    const auto state = run.StateAt(t);
+    return std::vector<engine::Vec2>(state.globalPath.begin(), state.globalPath.end());
+  };
+  EXPECT_EQ(shown(99 * 0.03), first->path);
+  EXPECT_EQ(shown(100 * 0.03), second->path);
+  EXPECT_EQ(game::ParsePlan(game::FormatPlan(*second))->path, second->path);
+  EXPECT_FALSE(game::ParsePlan("12 1 2 3"));  // an odd number of coordinates
+  EXPECT_FALSE(game::ParsePlan("x 1 2 3 4"));
   // Without the layer the columns are not there: recordings keep their layout.
   game::Scenario none = scenario;
   ASSERT_FALSE(game::AssignSetting("planner.navigation.global_planner", "none", none.planner));

@@ -40,6 +40,14 @@ CommandColumns CommandColumnsOf(RobotModel model);
 /// person), after its pose.
 std::string PresenceField(std::size_t k);
 
+/// A global path in a recording's summary (planner.navigation): entry PlanKey(k) ("plan1", ...)
+/// for the robot's k-th path (from 0), "ROW X0 Y0 X1 Y1 ..." (the first state that follows it,
+/// PlannedPath::tick, then its points, exactly); ParsePlan reads it back, or gives none for text
+/// that is not one.
+std::string PlanKey(std::size_t k);
+std::string FormatPlan(const PlannedPath& plan);
+std::optional<PlannedPath> ParsePlan(std::string_view text);
+
 /// The prefix of the columns and summary keys of the scenario's other robot k (from 1): robot
 /// k + 1 of the run, "robot2_" for the first of them.
 std::string OtherRobotPrefix(std::size_t k);

@@ -10,6 +10,7 @@
 #include "engine/recording.h"
 #include "game/render/scene_drawing.h"
 #include "game/scenario/scenario.h"
+#include "game/world/navigation.h"
 
 namespace game {
 
@@ -74,6 +75,7 @@ class RecordedRun {
   std::vector<engine::Pose2> m_others;                  // per row, otherRobots.size() each
   std::vector<std::vector<engine::Vec2>> m_otherPaths;  // per other robot, per row
   std::vector<engine::Vec2> m_subGoals;  // per row, if it was recorded (planner.navigation)
+  std::vector<PlannedPath> m_plans;      // the global paths of its summary, in order
 };
 
 /// Sizes of one panel: the plot of box in the middle, room for tick labels and the caption.

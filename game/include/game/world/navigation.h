@@ -55,6 +55,13 @@ inline constexpr double kStandingSpeed = 0.05;
 /// At most this many cells in a planning grid (16 bytes each while searching).
 inline constexpr std::size_t kMaxNavigationCells = std::size_t{1} << 22;
 
+/// A path a plan found and the first state whose sub-goal is on it (0: planned on the start;
+/// k + 1: planned on state k, during tick k + 1).
+struct PlannedPath {
+  std::uint64_t tick = 0;
+  std::vector<engine::Vec2> path;
+};
+
 /// One robot's global path and where along it the robot has got to.
 class Navigator {
  public:
@@ -70,9 +77,11 @@ class Navigator {
   Navigator& operator=(Navigator&&) = default;
 
   /// Plans from `from` to the goal around the static shapes and the extra ones given (what
-  /// stands on the path now). On success the path is replaced and progress starts at its
-  /// beginning; otherwise the old path is kept and Problem() says why.
-  bool Plan(engine::Vec2 from, std::span<const PlacedShape> standing = {});
+  /// stands on the path now); `from` is the first state it is followed in (PlannedPath::tick).
+  /// On success the path is replaced (and
+  /// kept in History()) and progress starts at its beginning; otherwise the old path is kept
+  /// and Problem() says why.
+  bool Plan(engine::Vec2 from, std::span<const PlacedShape> standing = {}, std::uint64_t tick = 0);
 
   /// The sub-goal of a robot at position: the point `lookahead` along the path beyond the point
   /// of it nearest the robot (searched no farther than that ahead of the last, so that progress
@@ -95,7 +104,9 @@ class Navigator {
   const std::vector<engine::Vec2>& Path() const { return m_path; }
   const NavigationGrid& Grid() const { return m_grid; }
   /// Plans that found a path, the first included.
-  std::uint64_t Plans() const { return m_plans; }
+  std::uint64_t Plans() const { return m_history.size(); }
+  /// Every path found, in order.
+  const std::vector<PlannedPath>& History() const { return m_history; }
   /// Wall-clock time of every plan, found or not, s (not deterministic: never recorded).
   const std::vector<double>& PlanningTimes() const { return m_times; }
   /// Why the last plan found no path; empty if it did.
@@ -114,7 +125,7 @@ class Navigator {
   std::vector<engine::Vec2> m_path;
   std::size_t m_segment = 0;  // the segment the robot's progress point is on
   engine::Vec2 m_progress;    // that point
-  std::uint64_t m_plans = 0;
+  std::vector<PlannedPath> m_history;
   std::vector<double> m_times;
   std::string m_problem;
 };

@@ -237,6 +237,8 @@ struct RunResult {
   std::string noPath;
   /// The wall clock of each of the first robot's global plans, s (planner.navigation).
   std::vector<double> planningTimes;
+  /// The first robot's global paths, each with the tick it was planned on.
+  std::vector<PlannedPath> plans;
 };
 
 /// Called with the simulation and its robot on the initial state and after every tick.
