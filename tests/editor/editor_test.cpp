@@ -47,6 +47,23 @@ class EditorTest : public ::testing::Test {
     return game::LoadScenario(m_saved.string());
   }
   // Ctrl+click on the time slider turns it into a text field; type a time there.
+  // Opens the editor anew on a scene file (one window at a time), which is then removed.
+  void Reopen(const fs::path& scene) {
+    editor::EditorOptions options;
+    options.scenarioPath = scene.string();
+    options.frameSeconds = 1.0 / 60.0;
+    m_editor.reset();
+    m_editor = std::make_unique<editor::Editor>(options);
+    m_editor->Frame();
+    m_editor->Frame();
+    fs::remove(scene);
+  }
+  // True if the window shows the colour at a point of the world.
+  bool Shows(engine::Vec2 at, engine::Colour colour) {
+    const engine::Vec2 pixel = Screen(at);
+    return m_editor->Window().Screenshot().At(static_cast<int>(pixel.x),
+                                              static_cast<int>(pixel.y)) == colour;
+  }
   void ScrubTo(const std::string& seconds) {
     Play("keydown Left Ctrl\nclick_widget time\nkeyup Left Ctrl\nkey ctrl+A\ntype " + seconds +
          "\nkey Return\nframes 2\n");
@@ -483,19 +500,8 @@ TEST_F(EditorTest, ScrubbingShowsARecordedPersonOnlyWhileTheyAreThere) {
   std::ofstream(scene) << "name: replay\nduration: 8\nrobot: {start: {x: 0, y: 0, theta: 0}}\n"
                           "goal: {x: 4, y: 0}\nobstacles: []\nagents:\n"
                           "  - {behaviour: replay, track: [[2, 1, 1], [6, 3, 1]]}\n";
-  editor::EditorOptions options;
-  options.scenarioPath = scene.string();
-  options.frameSeconds = 1.0 / 60.0;
-  m_editor.reset();  // one window at a time
-  m_editor = std::make_unique<editor::Editor>(options);
-  m_editor->Frame();
-  fs::remove(scene);
-  const engine::Colour agent{255, 127, 14, 255};
-  const auto shown = [&](engine::Vec2 at) {
-    const engine::Vec2 pixel = Screen(at);
-    return m_editor->Window().Screenshot().At(static_cast<int>(pixel.x),
-                                              static_cast<int>(pixel.y)) == agent;
-  };
+  Reopen(scene);
+  const auto shown = [&](engine::Vec2 at) { return Shows(at, {255, 127, 14, 255}); };
   ScrubTo("1");
   EXPECT_FALSE(shown({1, 1}));  // not there yet
   ScrubTo("4");
@@ -512,14 +518,7 @@ TEST_F(EditorTest, TheGlobalPathAndTheSubGoalAreDrawnLive) {
   const fs::path scene =
       fs::temp_directory_path() / ("dbugsim_editor_nav_" + std::to_string(::getpid()) + ".yaml");
   game::SaveScenario(scenario, scene.string());
-  editor::EditorOptions options;
-  options.scenarioPath = scene.string();
-  options.frameSeconds = 1.0 / 60.0;
-  m_editor.reset();  // one window at a time
-  m_editor = std::make_unique<editor::Editor>(options);
-  m_editor->Frame();
-  m_editor->Frame();
-  fs::remove(scene);
+  Reopen(scene);
   // The path the run starts with, as the layer plans it headless.
   game::Navigator navigator(scenario, game::NavigationConfigFrom(scenario.planner),
                             scenario.robot.radius, scenario.robot.start.Position(),
@@ -533,12 +532,7 @@ TEST_F(EditorTest, TheGlobalPathAndTheSubGoalAreDrawnLive) {
       longest = k;
     }
   }
-  const engine::Colour colour = game::palette::kGlobalPath;
-  const auto drawn = [&](engine::Vec2 at) {
-    const engine::Vec2 pixel = Screen(at);
-    return m_editor->Window().Screenshot().At(static_cast<int>(pixel.x),
-                                              static_cast<int>(pixel.y)) == colour;
-  };
+  const auto drawn = [&](engine::Vec2 at) { return Shows(at, game::palette::kGlobalPath); };
   EXPECT_TRUE(drawn(0.5 * (points[longest - 1] + points[longest])));
   const auto subGoal = navigator.SubGoal(scenario.robot.start.Position());
   ASSERT_TRUE(subGoal);
