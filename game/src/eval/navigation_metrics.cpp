@@ -34,20 +34,16 @@ std::optional<double> GeodesicLength(const Scenario& scenario) {
   config.planner = NavigationConfig::Planner::ThetaStar;
   config.inflation = 0.0;
   config.marginCost = 0.0;
-  for (config.resolution = kGeodesicCell;; config.resolution *= 2.0) {
-    try {
-      Navigator navigator(scenario, config, scenario.robot.radius, scenario.robot.start.Position(),
-                          scenario.goal.position);
-      if (!navigator.Plan(scenario.robot.start.Position())) return std::nullopt;
-      double length = 0.0;
-      const auto& path = navigator.Path();
-      for (std::size_t k = 1; k < path.size(); ++k)
-        length += engine::Distance(path[k - 1], path[k]);
-      return std::max(0.0, length - scenario.goal.tolerance);
-    } catch (const engine::InputError&) {
-      // Too many cells at this resolution: a coarser one.
-    }
-  }
+  const engine::Vec2 start = scenario.robot.start.Position(), goal = scenario.goal.position;
+  const double radius = scenario.robot.radius;
+  // A coarser grid where the finest would have too many cells.
+  config.resolution = kGeodesicCell;
+  while (NavigationCells(scenario, config, radius, start, goal) >
+         static_cast<double>(kMaxNavigationCells))
+    config.resolution *= 2.0;
+  Navigator navigator(scenario, config, radius, start, goal);
+  if (!navigator.Plan(start)) return std::nullopt;
+  return std::max(0.0, PolylineLength(navigator.Path()) - scenario.goal.tolerance);
 }
 
 // GeodesicLength, measured once per scene for all its episodes and both metrics: the scene is

@@ -145,9 +145,10 @@ void NavigationGrid::Stamp(const engine::Shape& shape, const engine::Pose2& pose
   }
 }
 
-double GridPlan::Length() const {
+double PolylineLength(std::span<const engine::Vec2> points) {
   double length = 0.0;
-  for (std::size_t k = 1; k < path.size(); ++k) length += engine::Distance(path[k - 1], path[k]);
+  for (std::size_t k = 1; k < points.size(); ++k)
+    length += engine::Distance(points[k - 1], points[k]);
   return length;
 }
 

@@ -412,7 +412,7 @@ Scenario ParseScenario(const std::string& text, const std::string& path,
     };
     for (std::size_t k = 0; k < scenario.obstacles.size(); ++k) {
       const ObstacleSpec& obstacle = scenario.obstacles[k];
-      if (obstacle.motion.Moves() || obstacle.agent) continue;
+      if (!obstacle.Stands()) continue;
       if (engine::ShapesOverlap(disc, robot.start.Position(), obstacle.shape,
                                 obstacle.motion.Fixed())) {
         throw InputError(

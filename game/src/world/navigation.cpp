@@ -77,11 +77,15 @@ void GrowBox(const engine::Shape& shape, const engine::Pose2& pose, engine::Vec2
   }
 }
 
-// The grid over everything static and the two ends, with room to go round what is at its edge:
-// 1 m and two robot widths with their inflation.
-NavigationGrid GridOver(const Scenario& scenario, const NavigationConfig& config, double radius,
-                        std::span<const PlacedShape> shapes, engine::Vec2 start,
-                        engine::Vec2 goal) {
+// The box of the grid over everything static and the two ends, with room to go round what is at
+// its edge: 1 m and two robot widths with their inflation.
+struct GridExtent {
+  engine::Vec2 lo;
+  double width = 0.0, height = 0.0;  // cells
+};
+
+GridExtent ExtentOver(const NavigationConfig& config, double radius,
+                      std::span<const PlacedShape> shapes, engine::Vec2 start, engine::Vec2 goal) {
   engine::Vec2 lo{std::min(start.x, goal.x), std::min(start.y, goal.y)};
   engine::Vec2 hi{std::max(start.x, goal.x), std::max(start.y, goal.y)};
   for (const PlacedShape& placed : shapes) GrowBox(*placed.shape, placed.pose, lo, hi);
@@ -89,17 +93,24 @@ NavigationGrid GridOver(const Scenario& scenario, const NavigationConfig& config
   lo = lo - engine::Vec2{pad, pad};
   hi = hi + engine::Vec2{pad, pad};
   const double h = config.resolution;
-  const double width = std::ceil((hi.x - lo.x) / h), height = std::ceil((hi.y - lo.y) / h);
-  if (width * height > static_cast<double>(kMaxNavigationCells)) {
+  return {lo, std::ceil((hi.x - lo.x) / h), std::ceil((hi.y - lo.y) / h)};
+}
+
+NavigationGrid GridOver(const Scenario& scenario, const NavigationConfig& config, double radius,
+                        std::span<const PlacedShape> shapes, engine::Vec2 start,
+                        engine::Vec2 goal) {
+  const GridExtent extent = ExtentOver(config, radius, shapes, start, goal);
+  const double h = config.resolution;
+  if (extent.width * extent.height > static_cast<double>(kMaxNavigationCells)) {
     throw engine::InputError(
         scenario.path, 0, 0,
-        "planner.navigation: a planning grid of " + engine::ShortestDecimal(width) + " x " +
-            engine::ShortestDecimal(height) + " cells of " + engine::ShortestDecimal(h) +
+        "planner.navigation: a planning grid of " + engine::ShortestDecimal(extent.width) + " x " +
+            engine::ShortestDecimal(extent.height) + " cells of " + engine::ShortestDecimal(h) +
             " m would cover the scene; at most " + std::to_string(kMaxNavigationCells) +
             " cells: raise planner.navigation.resolution");
   }
-  NavigationGrid grid(lo, static_cast<std::size_t>(width), static_cast<std::size_t>(height), h,
-                      radius, config.inflation);
+  NavigationGrid grid(extent.lo, static_cast<std::size_t>(extent.width),
+                      static_cast<std::size_t>(extent.height), h, radius, config.inflation);
   for (const PlacedShape& placed : shapes) grid.Stamp(*placed.shape, placed.pose);
   return grid;
 }
@@ -112,6 +123,13 @@ std::vector<PlacedShape> Placed(const std::vector<StaticShape>& shapes) {
 
 }  // namespace
 
+double NavigationCells(const Scenario& scenario, const NavigationConfig& config, double radius,
+                       engine::Vec2 start, engine::Vec2 goal) {
+  const std::vector<StaticShape> shapes = StaticShapes(scenario);
+  const GridExtent extent = ExtentOver(config, radius, Placed(shapes), start, goal);
+  return extent.width * extent.height;
+}
+
 NavigationConfig NavigationConfigFrom(const PlannerSettings& settings) {
   return kNavigationSettings.Read(settings);
 }
@@ -119,7 +137,7 @@ NavigationConfig NavigationConfigFrom(const PlannerSettings& settings) {
 std::vector<StaticShape> StaticShapes(const Scenario& scenario) {
   std::vector<StaticShape> shapes;
   for (const ObstacleSpec& obstacle : scenario.obstacles) {
-    if (obstacle.motion.Moves() || obstacle.agent) continue;
+    if (!obstacle.Stands()) continue;
     shapes.push_back({obstacle.shape, obstacle.motion.Fixed()});
   }
   if (scenario.map) shapes.push_back({MapShape(*scenario.map), scenario.map->loaded.origin});

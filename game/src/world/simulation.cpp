@@ -51,6 +51,7 @@ Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
     state.pose = state.motion.PoseAt(0.0);
     state.previous = state.pose;
     state.agent = spec.agent;
+    state.stands = spec.Stands();
     if (spec.Reacts()) {
       // One handed over later follows its script until then.
       state.handoverTo = HandoverBehaviour(*spec.agent);
@@ -65,7 +66,7 @@ Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
     state.poseTime = state.reacting ? NAN : 0.0;
     def.pose = state.pose;
     // What never moves is a static body: Box2D never revisits it.
-    if (!state.motion.Moves() && !state.agent) def.kind = engine::BodyKind::Static;
+    if (state.stands) def.kind = engine::BodyKind::Static;
     def.category = kObstacleCategory;
     def.mask = kRobotCategory;
     def.owner = entity;
@@ -88,6 +89,7 @@ Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
         entity, scenario.obstacles.size(), Trajectory(scenario.map->loaded.origin));
     state.pose = state.previous = scenario.map->loaded.origin;
     state.map = true;
+    state.stands = true;
     m_hasMap = true;
     engine::BodyDef def = engine::DefaultBodyDef();
     def.kind = engine::BodyKind::Static;
@@ -306,7 +308,7 @@ std::vector<PlacedShape> Simulation::Standing(engine::Entity robot) {
     if (i < m_obstacles.size()) {
       const ObstacleState& obstacle = m_registry.Get<ObstacleState>(m_obstacles[i]);
       // What never moves is in the grid already.
-      if (obstacle.map || (!obstacle.motion.Moves() && !obstacle.agent)) continue;
+      if (obstacle.stands) continue;
     }
     if (!view.Present(i) || engine::Length(view.ObservedVelocity(i)) >= kStandingSpeed) continue;
     standing.push_back({&view.ShapeOf(i), view.ObservedPose(i)});

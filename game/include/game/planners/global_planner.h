@@ -77,13 +77,16 @@ class NavigationGrid {
   std::vector<std::uint8_t> m_levels;
 };
 
+/// The length of the polyline through points in order, m.
+double PolylineLength(std::span<const engine::Vec2> points);
+
 /// The outcome of a search: the path from start to goal (both exact, cell centres between, every
 /// point where it turns), or why there is none.
 struct GridPlan {
   std::vector<engine::Vec2> path;  ///< empty if there is no path
   std::string problem;             ///< why not, for the user
   std::size_t expanded = 0;        ///< cells taken off the open list
-  double Length() const;
+  double Length() const { return PolylineLength(path); }
 };
 
 /// Reusable memory of searches on grids of one size, so that replanning allocates nothing.

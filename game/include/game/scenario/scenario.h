@@ -85,6 +85,10 @@ struct ObstacleSpec {
 
   /// True for an agent that decides its own velocity: no script says where it will be.
   bool Reacts() const { return agent && AgentReacts(*agent); }
+  /// True for what never moves: no script moves it and it is no agent (one that stands still
+  /// may still be handed a behaviour). It is a static body, in the global planner's grid, and
+  /// the scenario refuses a start or a goal inside it.
+  bool Stands() const { return !motion.Moves() && !agent; }
 };
 
 /// The obstacle an agent is (agent.start, its goals, radius and behaviour): a circle, with the

@@ -55,6 +55,11 @@ inline constexpr double kStandingSpeed = 0.05;
 /// At most this many cells in a planning grid (16 bytes each while searching).
 inline constexpr std::size_t kMaxNavigationCells = std::size_t{1} << 22;
 
+/// How many cells the grid of a Navigator built with these arguments would have (it refuses
+/// more than kMaxNavigationCells).
+double NavigationCells(const Scenario& scenario, const NavigationConfig& config, double radius,
+                       engine::Vec2 start, engine::Vec2 goal);
+
 /// A path a plan found and the first state whose sub-goal is on it (0: planned on the start;
 /// k + 1: planned on state k, during tick k + 1).
 struct PlannedPath {

@@ -73,6 +73,8 @@ struct ObstacleState {
   bool present = true;
   bool presentBefore = true;
   bool map = false;  ///< the scenario's map (after its obstacles, index obstacles.size())
+  /// Never moves (ObstacleSpec::Stands, or the map): a static body, in the global planner's grid.
+  bool stands = false;
   /// An agent: what it is; if it reacts, its behaviour (nullptr otherwise), the goal it walks
   /// to now (an index into its goals, then its start when it loops) and the velocity it decided
   /// for the coming tick.
