@@ -13,6 +13,7 @@ import subprocess
 import numpy as np
 import pytest
 import yaml
+from places import same_places
 
 SOURCE = os.environ.get("DBUGSIM_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 BINARY = os.environ.get("DBUGSIM_BINARY", os.path.join(SOURCE, "build", "dbugsim"))
@@ -84,7 +85,7 @@ def test_every_test_case_has_crowdnavs_humans(tmp_path):
     scenes = generated(tmp_path, 500)
     assert len(scenes) == 500
     for case, humans in enumerate(scenes):
-        assert humans == circle_case(1000 + case), f"test case {case}"
+        assert same_places(humans, circle_case(1000 + case)), f"test case {case}"
 
 
 @pytest.mark.parametrize("settings, seed_of, draw", [
@@ -93,7 +94,7 @@ def test_every_test_case_has_crowdnavs_humans(tmp_path):
 ])
 def test_other_layouts_phases_and_first_cases(tmp_path, settings, seed_of, draw):
     for i, humans in enumerate(generated(tmp_path, 10, *settings)):
-        assert humans == draw(seed_of(i)), f"scene {i + 1}"
+        assert same_places(humans, draw(seed_of(i))), f"scene {i + 1}"
 
 
 def test_a_case_past_crowdnavs_thousand_is_refused(tmp_path):

@@ -12,6 +12,7 @@ import subprocess
 
 import numpy as np
 import yaml
+from places import same_places
 
 SOURCE = os.environ.get("DBUGSIM_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
 BINARY = os.environ.get("DBUGSIM_BINARY", os.path.join(SOURCE, "build", "dbugsim"))
@@ -71,9 +72,10 @@ def test_every_test_case_has_crowdnav_plus_robot_humans_and_stream(tmp_path):
         scene = yaml.safe_load((out / name).read_text())
         placed, seed, draws = plus_case(case)
         robot = scene["robot"]["start"]
-        assert ((robot["x"], robot["y"]), (scene["goal"]["x"], scene["goal"]["y"])) == placed[0]
+        assert same_places([((robot["x"], robot["y"]), (scene["goal"]["x"], scene["goal"]["y"]))],
+                           [placed[0]])
         humans = [(tuple(a["start"]), tuple(a["goal"])) for a in scene["agents"]]
-        assert humans == placed[1:], f"case {case}"
+        assert same_places(humans, placed[1:]), f"case {case}"
         assert scene["respawn"] == {"rule": "crowdnav_plus", "seed": seed, "skip": draws}
 
 
