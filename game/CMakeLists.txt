@@ -145,6 +145,12 @@ target_link_libraries(game_all INTERFACE game "$<LINK_LIBRARY:WHOLE_ARCHIVE,game
                       "$<LINK_LIBRARY:WHOLE_ARCHIVE,game_agents>"
                       "$<LINK_LIBRARY:WHOLE_ARCHIVE,game_metrics>")
 
+# Navigation as a learning task (game/learning/nav_task.h), what the Python module's dbugsim.gym
+# steps: on every planner's library, for CrowdNav's action set (SARL's).
+add_library(game_learning STATIC src/learning/nav_task.cpp)
+target_link_libraries(game_learning PUBLIC game_all)
+target_compile_options(game_learning PRIVATE -fno-math-errno)
+
 # The headless command line: its commands as objects and main, so that a test can build the
 # same program with a planner of its own (tests/CMakeLists.txt).
 add_library(dbugsim_cli OBJECT

@@ -18,6 +18,7 @@ add_executable(dbugsim_tests
   game/agents/respawn_test.cpp
   game/agents/replay_test.cpp
   game/eval/benchmark_test.cpp
+  game/learning/nav_task_test.cpp
   game/eval/social_metrics_test.cpp
   game/eval/confidence_intervals_test.cpp
   game/eval/crowdnav_metrics_test.cpp
@@ -51,7 +52,7 @@ add_executable(dbugsim_tests
   game/world/waypoints_test.cpp
   planners/straight_planner.cpp
 )
-target_link_libraries(dbugsim_tests PRIVATE game_all GTest::gtest_main PkgConfig::STB ZLIB::ZLIB
+target_link_libraries(dbugsim_tests PRIVATE game_all game_learning GTest::gtest_main PkgConfig::STB ZLIB::ZLIB
                       muparser::muparser nlohmann_json::nlohmann_json)
 target_compile_definitions(dbugsim_tests PRIVATE
   DBUGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -5,3 +5,5 @@ foreach(name dbug0_benchmark baselines_benchmark map_benchmark navigation_benchm
   target_link_libraries(${name} PRIVATE game_all benchmark::benchmark)
   target_compile_definitions(${name} PRIVATE DBUGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+add_executable(learning_benchmark benchmarks/learning_benchmark.cpp)
+target_link_libraries(learning_benchmark PRIVATE game_learning benchmark::benchmark)

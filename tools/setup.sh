@@ -9,6 +9,7 @@ packages=(
   zlib1g-dev libsdl2-dev libsdl2-ttf-dev libimgui-dev libstb-dev libgif-dev libsleef-dev fonts-dejavu-core
   libgtest-dev libbenchmark-dev clang libclang-rt-14-dev parallel
   python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas python3-matplotlib python3-yaml
+  python3-cloudpickle python3-typing-extensions python3-torch
   slurm-wlm munge
 )
 

@@ -108,12 +108,14 @@ RunOutput Run(const game::Scenario& given, const std::string& planner,
 
 }  // namespace
 
-PYBIND11_MODULE(dbugsim, m) {
+PYBIND11_MODULE(_core, m) {
   m.doc() =
       "dbugsim: a 2D simulator of differential drive robots among moving obstacles, reference "
       "implementation of the D-Bug0 planner. Runs here are the CLI's runs: the same scenario, "
       "planner and seed give the same states bit for bit.";
   static py::exception<engine::InputError> inputError(m, "InputError", PyExc_ValueError);
+  // Shown as the package's: dbugsim.InputError (the package re-exports _core's names).
+  inputError.attr("__module__") = "dbugsim";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -317,4 +319,5 @@ PYBIND11_MODULE(dbugsim, m) {
       "benchmark in out with its report, as `dbugsim merge` does. Returns benchmark()'s dict.");
 
   AddEnv(m);
+  AddNavBatch(m);
 }

@@ -32,4 +32,7 @@ std::uint64_t SeedOr(const game::Scenario& scenario, const std::string& planner,
 /// Adds dbugsim.Env to the module.
 void AddEnv(py::module_& m);
 
+/// Adds _NavBatch, dbugsim.gym's core, to the module.
+void AddNavBatch(py::module_& m);
+
 }  // namespace dbugsim_python

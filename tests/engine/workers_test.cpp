@@ -1,4 +1,5 @@
-// The worker helpers: ForEachIndex's jobs and exceptions, and SpareThread's shared jobs.
+// The worker helpers: ForEachIndex's jobs and exceptions, SpareThread's shared jobs and
+// ThreadTeam's parts.
 #include "engine/workers.h"
 
 #include <gtest/gtest.h>
@@ -41,6 +42,34 @@ TEST(Workers, SpareThreadRunsEveryIndexOfEveryJobOnceBeforeShareReturns) {
   if (std::thread::hardware_concurrency() >= 2) {
     EXPECT_GT(byTheSpare.load(), 0);
   }
+}
+
+// Thousands of jobs back to back: each member's part of every job runs exactly once, before Run
+// returns, and always on the same thread (member 0 on the caller's). More members than cores
+// wait for each other's turns, so that case runs a few jobs only.
+void CheckTeam(std::size_t members, int jobs) {
+  engine::ThreadTeam team(members);
+  ASSERT_EQ(team.Size(), members);
+  std::vector<std::atomic<int>> runs(members);
+  std::vector<std::thread::id> where(members);
+  for (int job = 0; job < jobs; ++job) {
+    for (auto& count : runs) count = 0;
+    team.Run([&](std::size_t member) {
+      ++runs[member];
+      if (job == 0) where[member] = std::this_thread::get_id();
+      EXPECT_EQ(where[member], std::this_thread::get_id());
+    });
+    for (const auto& count : runs) ASSERT_EQ(count.load(), 1) << "job " << job;
+  }
+  EXPECT_EQ(where[0], std::this_thread::get_id());
+  for (std::size_t a = 0; a < members; ++a)
+    for (std::size_t b = a + 1; b < members; ++b) EXPECT_NE(where[a], where[b]);
+}
+
+TEST(Workers, AThreadTeamRunsEachMembersPartOfEveryJobOnceAlwaysOnItsThread) {
+  CheckTeam(1, 100);
+  CheckTeam(2, 20000);
+  CheckTeam(3, 200);
 }
 
 }  // namespace

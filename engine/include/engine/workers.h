@@ -54,6 +54,25 @@ void ForEachIndex(std::size_t count, int jobs, const Task& task) {
   ForEachIndex(count, jobs, task, [] { return false; });
 }
 
+namespace detail {
+
+// Until done(): about a millisecond of pauses (20,000), then block() each time round.
+template <class Done, class Block>
+void SpinThen(const Done& done, const Block& block) {
+  constexpr int kSpins = 20000;
+  for (int spins = 0; !done(); ++spins) {
+    if (spins < kSpins) {
+#if defined(__x86_64__) || defined(__i386__)
+      __builtin_ia32_pause();  // spins gently: yields the core's pipeline to its sibling
+#endif
+    } else {
+      block();
+    }
+  }
+}
+
+}  // namespace detail
+
 /// A second thread for jobs too short to wake a sleeping thread for (a D-Bug0 generation takes
 /// microseconds, a wake-up from sleep about as long): between jobs it spins for a while, then
 /// sleeps until the next. Share is called from one thread at a time; tasks must not throw.
@@ -84,27 +103,12 @@ class SpareThread {
     m_posted.notify_one();
     Work(job);
     // Once spinning is over, yield: the spare thread may be waiting for this core.
-    SpinThen([&] { return m_finished.load() == count; }, [] { std::this_thread::yield(); });
+    detail::SpinThen([&] { return m_finished.load() == count; }, [] { std::this_thread::yield(); });
   }
 
  private:
   static constexpr std::uint32_t kStop = UINT32_MAX;  // jobs are numbered 1 to kStop - 1
   static constexpr std::uint64_t kClosed = 0;         // job 0: none
-  static constexpr int kSpins = 20000;                // about a millisecond of pauses
-
-  // Until done(): kSpins pauses, then block() each time round.
-  template <class Done, class Block>
-  static void SpinThen(const Done& done, const Block& block) {
-    for (int spins = 0; !done(); ++spins) {
-      if (spins < kSpins) {
-#if defined(__x86_64__) || defined(__i386__)
-        __builtin_ia32_pause();  // spins gently: yields the core's pipeline to its sibling
-#endif
-      } else {
-        block();
-      }
-    }
-  }
 
   // Takes and runs indices of job until none is left. A claim is the job and the index in one
   // word, taken by compare-exchange. The task and count read before a claim that succeeds are
@@ -129,7 +133,8 @@ class SpareThread {
     std::uint32_t seen = 0;  // the last job looked at; 0 is what m_posted starts at
     for (;;) {
       std::uint32_t job = seen;
-      SpinThen([&] { return (job = m_posted.load()) != seen; }, [&] { m_posted.wait(seen); });
+      detail::SpinThen([&] { return (job = m_posted.load()) != seen; },
+                       [&] { m_posted.wait(seen); });
       if (job == kStop) return;
       seen = job;
       Work(job);
@@ -144,6 +149,63 @@ class SpareThread {
   std::atomic<std::uint32_t> m_finished{0};
   std::atomic<std::uint32_t> m_posted{0};
   std::jthread m_thread;  // last: it starts once the members it reads exist
+};
+
+/// A fixed team of threads, the caller's among them, for jobs that come often and split into one
+/// part per member: Run(task) calls task(member) once for each member 0 to Size() - 1, member 0 on
+/// the calling thread and every other always on the same thread of its own, so that what a member
+/// works on job after job stays in its core's cache (where SpareThread's tasks go to whichever
+/// thread is free). Between jobs the members spin for a while, then sleep. Run is called from one
+/// thread at a time; tasks must not throw.
+class ThreadTeam {
+ public:
+  explicit ThreadTeam(std::size_t size) {
+    for (std::size_t member = 1; member < std::max<std::size_t>(size, 1); ++member)
+      m_threads.emplace_back([this, member] { Serve(member); });
+  }
+  ~ThreadTeam() {
+    m_posted.store(kStop);
+    m_posted.notify_all();
+  }
+  ThreadTeam(const ThreadTeam&) = delete;
+  ThreadTeam& operator=(const ThreadTeam&) = delete;
+
+  std::size_t Size() const { return m_threads.size() + 1; }
+
+  void Run(const std::function<void(std::size_t)>& task) {
+    // Every member finished the last job before the last Run returned, so the task and the count
+    // may be set up anew before the job is posted (sequentially consistent, as SpareThread's).
+    m_task.store(&task);
+    m_finished.store(0);
+    m_job = m_job == kStop - 1 ? 1 : m_job + 1;
+    m_posted.store(m_job);
+    m_posted.notify_all();
+    task(0);
+    detail::SpinThen([&] { return m_finished.load() == m_threads.size(); },
+                     [] { std::this_thread::yield(); });
+  }
+
+ private:
+  static constexpr std::uint32_t kStop = UINT32_MAX;  // jobs are numbered 1 to kStop - 1
+
+  void Serve(std::size_t member) {
+    std::uint32_t seen = 0;
+    for (;;) {
+      std::uint32_t job = seen;
+      detail::SpinThen([&] { return (job = m_posted.load()) != seen; },
+                       [&] { m_posted.wait(seen); });
+      if (job == kStop) return;
+      seen = job;
+      (*m_task.load())(member);
+      m_finished.fetch_add(1);
+    }
+  }
+
+  std::atomic<const std::function<void(std::size_t)>*> m_task{nullptr};
+  std::atomic<std::size_t> m_finished{0};
+  std::uint32_t m_job = 0;  // Run's side: the last job posted
+  std::atomic<std::uint32_t> m_posted{0};
+  std::vector<std::jthread> m_threads;  // last: they start once the members they read exist
 };
 
 }  // namespace engine

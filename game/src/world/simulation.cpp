@@ -295,6 +295,10 @@ BrainInput Simulation::NextBrainInput(engine::Entity robot) {
   return input;
 }
 
+BrainInput Simulation::InputNow(engine::Entity robot) {
+  return InputFor(robot, m_registry.Get<RobotState>(robot));
+}
+
 void Simulation::Sense(const engine::TickInfo&) {
   m_registry.Each<RobotState>([&](engine::Entity, RobotState& robot) {
     if (!robot.finished) robot.nearest = Perceive(robot);

@@ -15,6 +15,9 @@ class Random {
  public:
   explicit Random(std::uint64_t seed) : m_engine(seed) {}
 
+  /// 64 random bits: one draw.
+  std::uint64_t Bits() { return m_engine(); }
+
   /// A double uniform in [0, 1), from the top 53 bits of one draw.
   double Uniform01() { return static_cast<double>(m_engine() >> 11) * 0x1.0p-53; }
 

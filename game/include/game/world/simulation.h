@@ -163,6 +163,9 @@ class Simulation {
 
   /// What the robot's brain will be given on the next tick: its state now and what it senses.
   BrainInput NextBrainInput(engine::Entity robot);
+  /// NextBrainInput without measuring the nearest obstacle anew (`nearest` is the last tick's):
+  /// for a reader of the view and the scan alone.
+  BrainInput InputNow(engine::Entity robot);
 
  private:
   Perception Perceive(const RobotState& robot) const;
