@@ -13,6 +13,7 @@
 
 #include "game/generators/generator.h"
 #include "game/learning/nav_task.h"
+#include "game/planners/planner.h"
 #include "game/robot/kinematics.h"
 #include "report.h"
 #include "support.h"
@@ -112,7 +113,8 @@ void AddNavBatch(py::module_& m) {
                        const py::dict& settings, std::optional<std::string> model,
                        bool endOnCollision, std::size_t neighbours, bool lidar,
                        const std::string& actions, const py::dict& reward, double speed,
-                       double omega, bool keepPath, std::size_t count, std::size_t threads) {
+                       double omega, bool keepPath, std::optional<std::string> expert,
+                       std::size_t count, std::size_t threads) {
              if (actions != "continuous" && actions != "discrete")
                throw py::value_error("actions: 'continuous' or 'discrete', got '" + actions + "'");
              if (neighbours > 1000) throw py::value_error("neighbours: at most 1000");
@@ -127,6 +129,8 @@ void AddNavBatch(py::module_& m) {
              config.speed = speed;
              config.omega = omega;
              config.keepPath = keepPath;
+             if (expert) game::PlannerOf(*expert);  // an unknown name fails here
+             config.expert = expert;
              return std::make_unique<game::NavBatch>(
                  SourceOf(scenes, generator, parameters, cases, settings, model, endOnCollision),
                  config, count, threads);
@@ -134,8 +138,8 @@ void AddNavBatch(py::module_& m) {
            py::arg("scenes"), py::arg("generator"), py::arg("parameters"), py::arg("cases"),
            py::arg("settings"), py::arg("model"), py::arg("end_on_collision"),
            py::arg("neighbours"), py::arg("lidar"), py::arg("actions"), py::arg("reward"),
-           py::arg("speed"), py::arg("omega"), py::arg("keep_path"), py::arg("num_envs"),
-           py::arg("threads"))
+           py::arg("speed"), py::arg("omega"), py::arg("keep_path"), py::arg("expert"),
+           py::arg("num_envs"), py::arg("threads"))
       .def_property_readonly("num_envs", &game::NavBatch::Count)
       .def_property_readonly("size", [](game::NavBatch& b) { return b.Layout().Size(); })
       .def_property_readonly("neighbours", [](game::NavBatch& b) { return b.Layout().neighbours; })
@@ -186,6 +190,13 @@ void AddNavBatch(py::module_& m) {
              const std::span<bool> trunc = Out(truncated, n, "truncated");
              py::gil_scoped_release release;
              b.Step(in, obs, r, term, trunc);
+           })
+      .def("expert_actions",
+           [](game::NavBatch& b, Array<float>& actions) {
+             const std::size_t width = b.Task(0).ActionCount() > 0 ? 1 : 2;
+             const std::span<float> out = Out(actions, b.Count() * width, "actions");
+             py::gil_scoped_release release;
+             b.ExpertActions(out);
            })
       .def(
           "episodes",

@@ -3,6 +3,7 @@ copy in tests/vendor, see its SOURCE.md), and without any gymnasium importable.
 
 Run by CTest with the rest of tests/python.
 """
+import json
 import os
 import subprocess
 import sys
@@ -162,6 +163,32 @@ def test_reset_mask_resets_only_those():
     again, _ = env.reset(options={"reset_mask": np.array([True, False, False, True])})
     assert np.array_equal(again[1:3], moved[1:3])
     assert not np.array_equal(again[0], moved[0])
+
+
+def test_an_expert_driving_the_env_runs_as_its_planner_runs_the_scene(tmp_path):
+    # CrowdNav's first 12 test cases with its ORCA robot: `dbugsim run` against NavEnv stepped
+    # with expert_action(), case by case: the same outcome after the same number of ticks.
+    binary = os.environ.get("DBUGSIM_BINARY", os.path.join(SOURCE, "build", "dbugsim"))
+    out = tmp_path / "cases"
+    subprocess.run([binary, "generate", "crowdnav", "--count", "12", "--out", str(out)],
+                   check=True, capture_output=True)
+    env = nav.NavEnv({"generator": "crowdnav", "cases": 12}, model="holonomic",
+                     expert="orca-crowdnav")
+    outcomes = set()
+    for case, name in enumerate(sorted(os.listdir(out))):
+        run = subprocess.run([binary, "run", str(out / name), "--planner",
+                              "orca-crowdnav:holonomic", "--json"], check=True,
+                             capture_output=True, text=True)
+        expected = json.loads(run.stdout)
+        env.reset(seed=0, options={"scene": case})
+        while True:
+            _, _, terminated, truncated, info = env.step(env.expert_action())
+            if terminated or truncated:
+                break
+        assert (info["outcome"], info["ticks"]) == (expected["outcome"], expected["ticks"]), case
+        assert info["path_length_m"] == pytest.approx(expected["path_length_m"], rel=1e-6)
+        outcomes.add(info["outcome"])
+    assert outcomes == {"success", "collision"}  # both kinds of end among them
 
 
 def test_bad_settings_and_actions_are_refused_with_what_is_wrong():

@@ -89,14 +89,14 @@ def _scene_arguments(scenes):
 
 
 def _batch(scenes, model, settings, neighbours, lidar, actions, reward, speed, omega,
-           end_on_collision, keep_path, num_envs, threads):
+           end_on_collision, keep_path, expert, num_envs, threads):
     scenarios, generator, parameters, cases, default_model = _scene_arguments(scenes)
     return _core._NavBatch(
         scenes=scenarios, generator=generator, parameters=parameters, cases=cases,
         settings=dict(settings or {}), model=model if model is not None else default_model,
         end_on_collision=end_on_collision, neighbours=neighbours, lidar=lidar,
         actions=actions, reward=dict(reward or {}), speed=speed, omega=omega,
-        keep_path=keep_path, num_envs=num_envs, threads=threads)
+        keep_path=keep_path, expert=expert, num_envs=num_envs, threads=threads)
 
 
 def _single_spaces(batch):
@@ -130,18 +130,20 @@ class NavEnv(_Env):
     reward: CrowdNav's terms to change (success, collision, timeout, discomfort_distance,
     discomfort_factor). speed, omega: what an action of 1 means where the robot has no limit.
     end_on_collision: a contact ends the episode (CrowdNav's rule; else it is penalised and goes
-    on). render_mode: None or "rgb_array".
+    on). expert: a planner (dbugsim.planners) whose action expert_action() gives, to imitate
+    (it also drives the scenes' other robots that have no planner of their own).
+    render_mode: None or "rgb_array".
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
 
     def __init__(self, scenes=None, *, model=None, settings=None, neighbours=5, lidar=False,
                  actions="continuous", reward=None, speed=1.0, omega=math.pi,
-                 end_on_collision=True, render_mode=None):
+                 end_on_collision=True, expert=None, render_mode=None):
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode: None or 'rgb_array', got {render_mode!r}")
         self._batch = _batch(scenes, model, settings, neighbours, lidar, actions, reward, speed,
-                             omega, end_on_collision, render_mode is not None, 1, 1)
+                             omega, end_on_collision, render_mode is not None, expert, 1, 1)
         self.render_mode = render_mode
         self.metadata = {"render_modes": ["rgb_array"], "render_fps": 1.0 / self._batch.dt}
         self.observation_space, self.action_space = _single_spaces(self._batch)
@@ -205,6 +207,13 @@ class NavEnv(_Env):
             info["episode_length"] = int(self._lengths[0])
         return self._obs[0].copy(), float(self._reward[0]), terminated, truncated, info
 
+    def expert_action(self):
+        """What the expert (expert=) would do now, as an action of action_space."""
+        self._batch.expert_actions(self._action)
+        if self._batch.action_count:
+            return np.int64(self._action[0, 0])
+        return self._action[0].copy()
+
     def render(self):
         """The scene now as an RGB image (numpy uint8, height x width x 3) with
         render_mode="rgb_array"; None without a render mode."""
@@ -233,14 +242,14 @@ class VectorNavEnv(_VectorEnv):
 
     def __init__(self, num_envs, scenes=None, *, threads=None, copy=True, model=None,
                  settings=None, neighbours=5, lidar=False, actions="continuous", reward=None,
-                 speed=1.0, omega=math.pi, end_on_collision=True):
+                 speed=1.0, omega=math.pi, end_on_collision=True, expert=None):
         num_envs = int(num_envs)
         if num_envs < 1:
             raise ValueError("num_envs: at least 1")
         if threads is None:
             threads = min(num_envs, os.cpu_count() or 1)
         self._batch = _batch(scenes, model, settings, neighbours, lidar, actions, reward, speed,
-                             omega, end_on_collision, False, num_envs, int(threads))
+                             omega, end_on_collision, False, expert, num_envs, int(threads))
         self.num_envs = num_envs
         self.threads = int(threads)
         self._copy = copy
@@ -332,6 +341,15 @@ class VectorNavEnv(_VectorEnv):
                     "_episode": ended}
         return (self._out(self._obs), self._out(self._rewards), self._out(self._terminated),
                 self._out(self._truncated), info)
+
+    def expert_actions(self):
+        """What the expert (expert=) would do now in each environment, as a batch of actions
+        (that of an environment the next step resets is its ended episode's: zero)."""
+        expert = np.zeros_like(self._actions)
+        self._batch.expert_actions(expert)
+        if self._batch.action_count:
+            return expert[:, 0].astype(np.int64)
+        return expert
 
     def close(self, **kwargs):
         pass

@@ -117,11 +117,8 @@ void SceneSource::Set(std::vector<std::string> assignments, std::optional<RobotM
 std::shared_ptr<const Scenario> SceneSource::Prepared(Scenario scene) const {
   if (m_model) scene = WithRobotModel(std::move(scene), *m_model);
   ApplyAssignments(m_assignments, scene.planner);
-  // The learner drives the first robot; only the others' planners read their settings.
-  if (!scene.otherRobots.empty()) {
-    if (const auto problem = OracleProblem(scene, scene.planner))
-      throw engine::InputError(scene.path, 0, 0, problem->message);
-  }
+  if (const auto problem = OracleProblem(scene, scene.planner))
+    throw engine::InputError(scene.path, 0, 0, problem->message);
   if (m_endOnCollision) scene.episode.onCollision = EpisodeSpec::OnCollision::End;
   return std::make_shared<const Scenario>(std::move(scene));
 }
@@ -140,7 +137,11 @@ std::shared_ptr<const Scenario> SceneSource::Draw(std::uint64_t key,
   }
   if (!m_family) return m_scenes[index ? *index : random.Below(m_scenes.size())];
   const int scene = m_cases > 0 ? static_cast<int>(index ? *index : random.Below(m_cases)) : 0;
-  return Prepared(m_family->make(m_parameters, random, scene));
+  Scenario made = m_family->make(m_parameters, random, scene);
+  // As the scene would load from the file `generate` writes of it (ParseScenario): where
+  // agents decide as they go, the planners (the expert's, other robots') extrapolate.
+  ObservedPredictionWhereUnscripted(made);
+  return Prepared(std::move(made));
 }
 
 const char* NavEndName(NavEnd end) {
@@ -174,6 +175,7 @@ NavTask::NavTask(std::shared_ptr<const SceneSource> source, const NavTaskConfig&
   }
   ObservationBounds(m_layout, example.robot.lidar ? example.robot.lidar->range : 0.0, m_low,
                     m_high);
+  if (config.expert) CheckPlannerDrives(example, *config.expert, 0);
   const RobotLimits& limits = example.robot.limits;
   m_topSpeed = std::isfinite(limits.vMax) ? limits.vMax : config.speed;
   m_topOmega = std::isfinite(limits.omegaMax) ? limits.omegaMax : config.omega;
@@ -217,7 +219,8 @@ void NavTask::Reset(std::span<float> observation, std::optional<std::size_t> ind
   }
   m_scene = std::move(scene);
   std::vector<RobotSetup> robots =
-      RobotsOf(*m_scene, PaperPlanners().front(), SceneSeed(key, 1), 1);
+      RobotsOf(*m_scene, m_config.expert.value_or(PaperPlanners().front()), SceneSeed(key, 1), 1);
+  if (m_config.expert) m_expert = std::move(robots.front().brain);
   auto brain = std::make_unique<Commanded>();
   m_brain = brain.get();
   robots.front().brain = std::move(brain);
@@ -314,6 +317,42 @@ NavStep NavTask::Step(std::span<const float> action, std::span<float> observatio
   m_return += step.reward;
   Observe(observation);
   return step;
+}
+
+void NavTask::ExpertAction(std::span<float> action) {
+  if (!m_expert) throw std::logic_error("no expert: give the planner to imitate (expert)");
+  const std::size_t width = m_actions.empty() ? 2 : 1;
+  std::fill(action.begin(), action.begin() + static_cast<std::ptrdiff_t>(width), 0.0f);
+  if (m_end != NavEnd::Running || !m_simulation) return;
+  Simulation& sim = *m_simulation;
+  const engine::Entity robot = sim.Robots().front();
+  const double theta = sim.Robot(robot).pose.theta;
+  const Twist twist = m_expert->Decide(sim.NextBrainInput(robot)).twist;
+  // Both numbers of the expert's command over what an action of 1 means.
+  double a0, a1;
+  if (m_model == RobotModel::Holonomic) {
+    const engine::Vec2 v = IntoFrame({twist.vx, twist.vy}, theta);
+    a0 = v.x / m_topSpeed, a1 = v.y / m_topSpeed;
+  } else {
+    a0 = twist.v / m_topSpeed, a1 = twist.omega / m_topOmega;
+  }
+  if (m_actions.empty()) {
+    action[0] = static_cast<float>(std::clamp(a0, -1.0, 1.0));
+    action[1] = static_cast<float>(std::clamp(a1, -1.0, 1.0));
+    return;
+  }
+  // The discrete action nearest: its velocity over the top speed, and its turn rate over the
+  // largest of the set (pi/4 a step).
+  const double turnScale = std::numbers::pi / 4 / Dt();
+  double best = INFINITY;
+  for (std::size_t k = 0; k < m_actions.size(); ++k) {
+    const Twist& t = m_actions[k];
+    const double b0 = m_model == RobotModel::Holonomic ? t.vx / m_topSpeed : t.v / m_topSpeed;
+    const double b1 = m_model == RobotModel::Holonomic ? t.vy / m_topSpeed : t.omega / turnScale;
+    const double c1 = m_model == RobotModel::Holonomic ? a1 : a1 * m_topOmega / turnScale;
+    const double d = (a0 - b0) * (a0 - b0) + (c1 - b1) * (c1 - b1);
+    if (d < best) best = d, action[0] = static_cast<float>(k);
+  }
 }
 
 double NavTask::Discomfort() {
@@ -505,6 +544,14 @@ void NavBatch::Step(std::span<const float> actions, std::span<float> observation
     truncated[i] = step.truncated;
     m_ended[i] = step.terminated || step.truncated;
   });
+}
+
+void NavBatch::ExpertActions(std::span<float> actions) {
+  const std::size_t width = m_tasks.front()->ActionCount() > 0 ? 1 : 2;
+  if (actions.size() != m_tasks.size() * width)
+    throw std::invalid_argument("actions: one row per environment");
+  Spread(m_team, m_tasks.size(),
+         [&](std::size_t i) { m_tasks[i]->ExpertAction(actions.subspan(i * width, width)); });
 }
 
 }  // namespace game

@@ -312,6 +312,39 @@ TEST(NavBatch, AnEnvironmentInTheBatchGoesAsItDoesAloneAndIsResetTheStepAfterItE
   EXPECT_GE(resets, 1);
 }
 
+// An expert (ORCA) with nothing in its way goes for the goal straight ahead at its top speed:
+// (1, 0) as a continuous action, and as a discrete one the fastest ahead, index 5.
+TEST(NavTask, TheExpertsActionIsWhatItsPlannerWouldCommandAsAnAction) {
+  const char* open = R"(
+name: open
+dt: 0.25
+duration: 10
+robot: {start: {x: 0, y: 0, theta: 0.5}, model: holonomic, radius: 0.3, limits: {v_max: 1}}
+goal: {x: 8.775825618903728, y: 4.79425538604203, tolerance: 0.3}
+obstacles: []
+planner: {orca: {preferred_speed: 1}}
+)";
+  NavTaskConfig config;
+  config.expert = "orca";
+  NavTask task(Source(open), config);
+  std::vector<float> obs(task.Layout().Size()), action(2);
+  task.Seed(1);
+  task.Reset(obs);
+  task.ExpertAction(action);
+  EXPECT_NEAR(action[0], 1.0, 1e-6);
+  EXPECT_NEAR(action[1], 0.0, 1e-6);
+  config.actions = NavActions::Discrete;
+  NavTask discrete(Source(open), config);
+  discrete.Seed(1);
+  discrete.Reset(obs);
+  discrete.ExpertAction(action);
+  EXPECT_EQ(action[0], 5.0f);
+  NavTask none(Source(open), {});
+  none.Seed(1);
+  none.Reset(obs);
+  EXPECT_THROW(none.ExpertAction(action), std::logic_error);
+}
+
 TEST(NavTask, RefusesWhatCannotBe) {
   NavTaskConfig config;
   config.lidar = true;

@@ -52,6 +52,9 @@ struct NavTaskConfig {
   double omega = std::numbers::pi;
   /// Keep the robot's path for Frame() (rendering).
   bool keepPath = false;
+  /// A planner (PlannerNames) whose action for the state now ExpertAction gives, to imitate; it
+  /// also drives the scene's other robots that have no planner of their own (D-Bug0 without).
+  std::optional<std::string> expert;
 };
 
 /// The layout of an observation (all in the robot's frame: x ahead, y to its left).
@@ -157,6 +160,12 @@ class NavTask {
   /// range or after the episode ended, std::logic_error before a Reset.
   NavStep Step(std::span<const float> action, std::span<float> observation);
 
+  /// What the expert (config.expert) would do now, as an action: two numbers in [-1, 1], or the
+  /// index of the discrete action nearest it (in (v, omega) over the top speed and the actions'
+  /// largest turn rate; in (vx, vy) for a holonomic robot). Zero once the episode has ended.
+  /// Throws std::logic_error without an expert.
+  void ExpertAction(std::span<float> action);
+
   /// The episode's end so far (Running while it goes on).
   NavEnd End() const { return m_end; }
   double Return() const { return m_return; }
@@ -185,6 +194,7 @@ class NavTask {
   std::optional<Simulation> m_simulation;
   class Commanded;
   Commanded* m_brain = nullptr;
+  std::unique_ptr<Brain> m_expert;
   NavEnd m_end = NavEnd::Running;
   double m_return = 0.0;
   std::uint64_t m_steps = 0;
@@ -222,6 +232,8 @@ class NavBatch {
   /// after every task has stepped.
   void Step(std::span<const float> actions, std::span<float> observations,
             std::span<double> rewards, std::span<bool> terminated, std::span<bool> truncated);
+  /// Every task's ExpertAction, into actions (as Step takes them).
+  void ExpertActions(std::span<float> actions);
 
  private:
   std::vector<std::unique_ptr<NavTask>> m_tasks;
