@@ -94,4 +94,9 @@ if(DBUGSIM_BUILD_PYTHON)
                                ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python PROPERTIES ENVIRONMENT
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python;DBUGSIM_BINARY=$<TARGET_FILE:dbugsim>;DBUGSIM_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # The example that learns (docs/python.md), a minute of PPO: it must beat random actions.
+  add_test(NAME learning_example COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/learning_example.py
+                                         --minutes 1 --check)
+  set_tests_properties(learning_example PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python"
+                       TIMEOUT 900)
 endif()

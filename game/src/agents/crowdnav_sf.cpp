@@ -23,17 +23,19 @@ engine::Vec2 Velocity(const AgentInput& input) {
   std::vector<PushingDisc> discs;
   for (const AgentNeighbour& other : input.neighbours)
     discs.push_back({other.position, other.radius});
-  return CrowdNavSocialForceVelocity(kParameters.Read(input.spec->parameters), input.position,
-                                     input.velocity, input.spec->radius, input.goal,
-                                     input.spec->preferredSpeed, discs, input.dt);
+  return CrowdNavSocialForceVelocity(ParametersOf<F>(input), input.position, input.velocity,
+                                     input.spec->radius, input.goal, input.spec->preferredSpeed,
+                                     discs, input.dt);
 }
 
 [[maybe_unused]] const bool kRegistered = RegisterAgentBehaviour({
-    "crowdnav_sf",
-    "CrowdNav++'s social force humans: pulled to the preferred velocity, pushed off the others "
-    "exponentially in their gap (crowd_nav/policy/social_force.py)",
-    kParameters.Specs(),
-    Velocity,
+    .name = "crowdnav_sf",
+    .summary =
+        "CrowdNav++'s social force humans: pulled to the preferred velocity, pushed off the others "
+        "exponentially in their gap (crowd_nav/policy/social_force.py)",
+    .parameters = kParameters.Specs(),
+    .velocity = Velocity,
+    .read = ReadOnce(kParameters),
 });
 
 }  // namespace

@@ -40,7 +40,7 @@ const ParameterTable<O> kParameters({
 });
 
 engine::Vec2 Velocity(const AgentInput& input) {
-  const OrcaAgent p = kParameters.Read(input.spec->parameters);
+  const OrcaAgent& p = ParametersOf<OrcaAgent>(input);
   const double horizon = p.timeHorizon;
   const double obstacleHorizon = p.timeHorizonObstacles;
   const double neighbourDistance = p.neighbourDistance;
@@ -88,10 +88,11 @@ engine::Vec2 Velocity(const AgentInput& input) {
 }
 
 [[maybe_unused]] const bool kRegistered = RegisterAgentBehaviour({
-    "orca",
-    "ORCA among agents, robots it sees and obstacles (CrowdNav's humans)",
-    kParameters.Specs(),
-    Velocity,
+    .name = "orca",
+    .summary = "ORCA among agents, robots it sees and obstacles (CrowdNav's humans)",
+    .parameters = kParameters.Specs(),
+    .velocity = Velocity,
+    .read = ReadOnce(kParameters),
 });
 
 }  // namespace

@@ -62,7 +62,7 @@ const ParameterTable<F> kParameters({
 });
 
 engine::Vec2 Velocity(const AgentInput& input) {
-  const SocialForce p = kParameters.Read(input.spec->parameters);
+  const SocialForce& p = ParametersOf<SocialForce>(input);
   const double tau = p.tau, v0 = p.v0, sigma = p.sigma;
   const double stepTime = p.stepTime, u0 = p.u0, range = p.r;
   const double cosPhi = std::cos(p.fieldOfView / 2.0);
@@ -102,10 +102,11 @@ engine::Vec2 Velocity(const AgentInput& input) {
 }
 
 [[maybe_unused]] const bool kRegistered = RegisterAgentBehaviour({
-    "social_force",
-    "Helbing and Molnar's social force model (1995), with the paper's parameters",
-    kParameters.Specs(),
-    Velocity,
+    .name = "social_force",
+    .summary = "Helbing and Molnar's social force model (1995), with the paper's parameters",
+    .parameters = kParameters.Specs(),
+    .velocity = Velocity,
+    .read = ReadOnce(kParameters),
 });
 
 }  // namespace

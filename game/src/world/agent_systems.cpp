@@ -68,6 +68,7 @@ void Simulation::DecideAgents(const engine::TickInfo& tick) {
     input.dt = tick.dt;
     input.neighbours = neighbours;
     input.obstacles = obstacles;
+    input.parameters = agent.parameters.get();
     agent.planned = agent.reacting->velocity(input);
   }
 }
@@ -94,6 +95,7 @@ void Simulation::HandOver() {
     spec.behaviour = obstacle.handoverTo->name;
     spec.parameters = ParameterValues(obstacle.handoverTo->parameters);
     obstacle.reacting = obstacle.handoverTo;
+    if (obstacle.reacting->read) obstacle.parameters = obstacle.reacting->read(spec.parameters);
     obstacle.handover = nullptr;
     obstacle.handoverTo = nullptr;
     --m_handovers;

@@ -60,6 +60,7 @@ Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
         ++m_handovers;
       } else {
         state.reacting = FindAgentBehaviour(spec.agent->behaviour);
+        if (state.reacting->read) state.parameters = state.reacting->read(state.agent->parameters);
       }
       m_agentsReact = true;
     }

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -60,6 +61,9 @@ struct AgentInput {
   double dt = 0.0;
   std::span<const AgentNeighbour> neighbours;
   std::span<const AgentObstacle> obstacles;
+  /// The agent's parameters as its behaviour's `read` made them when it was placed or handed
+  /// over (ParametersOf), so that a tick does not parse them again; null without `read`.
+  const void* parameters = nullptr;
 };
 
 /// Makes the agent a replayed person following track: it starts at its first point, its one goal
@@ -108,7 +112,24 @@ struct AgentBehaviourDescriptor {
   std::optional<AgentHandover> handover = {};
   /// Its agents follow a recorded track (`track`) instead of walking from start to goals.
   bool tracked = false;
+  /// Reads an agent's parameters once into what `velocity` finds as input.parameters
+  /// (ReadOnce(table)); empty: velocity reads input.spec->parameters itself.
+  std::function<std::shared_ptr<const void>(const ParameterValues&)> read = {};
 };
+
+/// A descriptor's `read` for parameters that are a table's struct (ParameterTable<S>::Read).
+template <class Table>
+std::function<std::shared_ptr<const void>(const ParameterValues&)> ReadOnce(const Table& table) {
+  return [&table](const ParameterValues& values) -> std::shared_ptr<const void> {
+    return std::make_shared<const decltype(table.Read(values))>(table.Read(values));
+  };
+}
+
+/// The struct S that `read` (ReadOnce of a table of S) made of the agent's parameters.
+template <class S>
+const S& ParametersOf(const AgentInput& input) {
+  return *static_cast<const S*>(input.parameters);
+}
 
 /// Adds a behaviour (at static initialisation, in its own file). Returns true so it can
 /// initialise a static. Two behaviours with one name are a programming error.

@@ -80,6 +80,8 @@ struct ObstacleState {
   /// for the coming tick.
   std::optional<AgentSpec> agent;
   const AgentBehaviourDescriptor* reacting = nullptr;
+  /// Its parameters as its reacting behaviour reads them (AgentBehaviourDescriptor::read).
+  std::shared_ptr<const void> parameters;
   /// A replayed person that may be handed over (AgentHandover) and has not been: their
   /// behaviour's rule for when, and the behaviour they go to.
   const AgentHandover* handover = nullptr;
