@@ -49,10 +49,13 @@ engine::Vec2 Velocity(const AgentInput& input) {
   const OrcaBody self{input.position, input.velocity,
                       input.spec->radius + p.safetySpace + p.radiusPadding};
 
-  std::vector<OrcaLine> lines;
+  // Kept from call to call on each thread: a tick of a crowd allocates none of them.
+  thread_local std::vector<OrcaLine> lines;
+  thread_local std::vector<OrcaPolygon> polygons;
+  thread_local std::vector<std::pair<double, std::size_t>> near;
+  lines.clear(), polygons.clear(), near.clear();
   // RVO2's range for obstacles: what the agent can reach within the obstacle horizon.
   const double reach = obstacleHorizon * maxSpeed + self.radius;
-  std::vector<OrcaPolygon> polygons;
   for (const AgentObstacle& obstacle : input.obstacles) {
     for (engine::ShapePiece& piece :
          engine::NearbyPieces(self.position, *obstacle.shape, obstacle.pose, reach)) {
@@ -71,7 +74,6 @@ engine::Vec2 Velocity(const AgentInput& input) {
   }
   // The nearest max_neighbours within neighbour_distance (centre to centre), as RVO2 keeps
   // them; ties by order, so the choice is deterministic.
-  std::vector<std::pair<double, std::size_t>> near;
   for (std::size_t k = 0; k < input.neighbours.size(); ++k) {
     const double distance = engine::Distance(self.position, input.neighbours[k].position);
     if (distance < neighbourDistance) near.emplace_back(distance, k);

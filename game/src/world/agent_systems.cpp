@@ -29,9 +29,12 @@ void Simulation::DecideAgents(const engine::TickInfo& tick) {
   if (!m_agentsReact) return;
   RespawnAgents();
   HandOver();
-  std::vector<AgentNeighbour> agents;    // every agent there, in scenario order
-  std::vector<AgentObstacle> obstacles;  // everything else there but the robots
-  std::vector<ObstacleState*> deciding;
+  // Kept from tick to tick (m_crowd), so that a tick allocates none of them.
+  std::vector<AgentNeighbour>& agents = m_crowd.agents;       // every agent there, in order
+  std::vector<AgentObstacle>& obstacles = m_crowd.obstacles;  // all else there but the robots
+  std::vector<ObstacleState*>& deciding = m_crowd.deciding;
+  std::vector<AgentNeighbour>& neighbours = m_crowd.neighbours;
+  agents.clear(), obstacles.clear(), deciding.clear();
   for (const engine::Entity entity : m_obstacles) {
     ObstacleState& obstacle = m_registry.Get<ObstacleState>(entity);
     if (!obstacle.present) continue;
@@ -48,7 +51,6 @@ void Simulation::DecideAgents(const engine::TickInfo& tick) {
     }
   }
   const std::vector<AgentNeighbour> robots = RobotNeighbours();
-  std::vector<AgentNeighbour> neighbours;
   for (std::size_t i = 0; i < deciding.size(); ++i) {
     if (deciding[i] == nullptr) continue;
     ObstacleState& agent = *deciding[i];

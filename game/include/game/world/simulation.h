@@ -231,7 +231,13 @@ class Simulation {
   const RespawnRuleDescriptor* m_respawnRule = nullptr;
   std::optional<NumpyLegacyRandom> m_respawnStream;
   std::vector<engine::Entity> m_robots;
-  std::vector<engine::Entity> m_obstacles;          // scenario order, then the map
+  std::vector<engine::Entity> m_obstacles;  // scenario order, then the map
+  // DecideAgents' lists of a tick.
+  struct Crowd {
+    std::vector<AgentNeighbour> agents, neighbours;
+    std::vector<AgentObstacle> obstacles;
+    std::vector<ObstacleState*> deciding;
+  } m_crowd;
   std::vector<std::unique_ptr<Obstacles>> m_views;  // per robot, in order
 };
 
