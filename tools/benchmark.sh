@@ -3,15 +3,18 @@
 # the previous one in the same run with their ratio (tools/benchmarks/compare.py: D-Bug0's paper
 # run and busiest tick, a headless process's start, the paper experiment), then one planning
 # tick of each baseline (DWA, ORCA, MPPI) at the paper scenario's busiest tick, the map
-# benchmark, reading the shipped pedestrian recordings, and the global planner's grid, plans and
-# tick with the navigation layer beside without.
+# benchmark, reading the shipped pedestrian recordings, the global planner's grid, plans and
+# tick with the navigation layer beside without, and dbugsim.gym's batch from C++ and from Python.
 #   bash tools/benchmark.sh [GOOGLE BENCHMARK OPTIONS for dbug0_benchmark]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/build.sh --target dbugsim --target dbug0_benchmark --target baselines_benchmark \
-  --target map_benchmark --target tracks_benchmark --target navigation_benchmark
+  --target map_benchmark --target tracks_benchmark --target navigation_benchmark \
+  --target learning_benchmark --target dbugsim_python
 /usr/bin/python3 tools/benchmarks/compare.py "$@"
 build/baselines_benchmark --benchmark_repetitions=3 --benchmark_report_aggregates_only=true
 build/map_benchmark
 build/tracks_benchmark
 build/navigation_benchmark
+build/learning_benchmark
+PYTHONPATH=build/python /usr/bin/python3 tools/benchmarks/gym_benchmark.py

@@ -71,6 +71,20 @@ void SpinThen(const Done& done, const Block& block) {
   }
 }
 
+// Until `posted` says stop: waits for it to post a job other than the last (spinning, then
+// sleeping on it), then run(job). Jobs start from 0, what `posted` holds before the first.
+template <class Run>
+void ServeJobs(std::atomic<std::uint32_t>& posted, std::uint32_t stop, const Run& run) {
+  std::uint32_t seen = 0;
+  for (;;) {
+    std::uint32_t job = seen;
+    SpinThen([&] { return (job = posted.load()) != seen; }, [&] { posted.wait(seen); });
+    if (job == stop) return;
+    seen = job;
+    run(job);
+  }
+}
+
 }  // namespace detail
 
 /// A second thread for jobs too short to wake a sleeping thread for (a D-Bug0 generation takes
@@ -130,15 +144,7 @@ class SpareThread {
   }
 
   void Serve() {
-    std::uint32_t seen = 0;  // the last job looked at; 0 is what m_posted starts at
-    for (;;) {
-      std::uint32_t job = seen;
-      detail::SpinThen([&] { return (job = m_posted.load()) != seen; },
-                       [&] { m_posted.wait(seen); });
-      if (job == kStop) return;
-      seen = job;
-      Work(job);
-    }
+    detail::ServeJobs(m_posted, kStop, [this](std::uint32_t job) { Work(job); });
   }
 
   // Set by Share before it posts a job, read by both threads while the job runs.
@@ -189,16 +195,10 @@ class ThreadTeam {
   static constexpr std::uint32_t kStop = UINT32_MAX;  // jobs are numbered 1 to kStop - 1
 
   void Serve(std::size_t member) {
-    std::uint32_t seen = 0;
-    for (;;) {
-      std::uint32_t job = seen;
-      detail::SpinThen([&] { return (job = m_posted.load()) != seen; },
-                       [&] { m_posted.wait(seen); });
-      if (job == kStop) return;
-      seen = job;
+    detail::ServeJobs(m_posted, kStop, [this, member](std::uint32_t) {
       (*m_task.load())(member);
       m_finished.fetch_add(1);
-    }
+    });
   }
 
   std::atomic<const std::function<void(std::size_t)>*> m_task{nullptr};

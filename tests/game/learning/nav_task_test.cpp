@@ -219,6 +219,18 @@ TEST(NavTask, TheGoalACollisionAndTheTimeLimitEndEpisodesWithCrowdNavsRewards) {
   EXPECT_EQ(step.reward, 0.0);
   EXPECT_EQ(task.End(), game::NavEnd::Timeout);
   EXPECT_EQ(task.Steps(), 2u);
+  // Where a contact does not end the episode, the step it begins on is penalised and the next,
+  // still touching, is not; the episode is a collision when time is up.
+  NavTask on(Source(kCorridor, false), {});
+  on.Seed(1);
+  on.Reset(obs);
+  step = on.Step(down, obs);
+  EXPECT_FALSE(step.terminated);
+  EXPECT_EQ(step.reward, -0.25);
+  step = on.Step(still, obs);
+  EXPECT_TRUE(step.truncated);
+  EXPECT_EQ(step.reward, 0.0);
+  EXPECT_EQ(on.End(), game::NavEnd::Collision);
 }
 
 // CrowdNav's circle crossing drawn anew at every reset, random actions from a seeded engine.
