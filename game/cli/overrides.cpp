@@ -8,6 +8,7 @@
 
 #include "engine/input_error.h"
 #include "game/planners/planner.h"
+#include "game/world/navigation.h"
 #include "game/world/work_budget.h"
 #include "usage_error.h"
 
@@ -57,6 +58,9 @@ game::Scenario WithOverrides(game::Scenario scenario, const SettingOverrides& ov
   ApplyOverrides(overrides, scenario.planner);
   if (const auto problem = game::OracleProblem(scenario, scenario.planner)) {
     throw UsageError("--set", problem->message);
+  }
+  if (const auto problem = game::NavigationProblem(scenario)) {
+    throw engine::InputError(scenario.path, 0, 0, *problem);
   }
   for (const auto& warning : scenario.warnings) std::cerr << warning << "\n";
   return scenario;

@@ -3,8 +3,10 @@
 
 #include <pybind11/stl.h>
 
+#include "engine/input_error.h"
 #include "game/core/request_error.h"
 #include "game/planners/planner.h"
+#include "game/world/navigation.h"
 
 namespace dbugsim_python {
 
@@ -48,6 +50,9 @@ game::Scenario WithSettings(game::Scenario scenario, const py::dict& settings) {
   game::ApplyAssignments(Assignments(settings), scenario.planner);
   if (const auto problem = game::OracleProblem(scenario, scenario.planner)) {
     throw game::RequestError("settings", problem->message);
+  }
+  if (const auto problem = game::NavigationProblem(scenario)) {
+    throw engine::InputError(scenario.path, 0, 0, *problem);
   }
   return scenario;
 }

@@ -113,6 +113,31 @@ TEST(Cli, UsageErrorsExitWithStatusTwo) {
   EXPECT_EQ(missing.err, "no/such.yaml: does not exist\n");
 }
 
+// A planning grid too fine for its scene is refused once the settings are known, before a run
+// or a benchmark starts: a benchmark leaves no folder behind. The U-trap's grid is 12.2 m by
+// 9.3 m (its start, goal and walls grown by 1 m and four times radius and margin, 0.525 m).
+TEST(Cli, APlanningGridAboveItsCapIsRefusedBeforeAnythingRuns) {
+  const std::string fine = " --global-planner astar --set planner.navigation.resolution=0.002";
+  const Outcome run = Dbugsim("run scenarios/navigation/u_trap.yaml --planner orca" + fine);
+  EXPECT_EQ(run.status, 2);
+  EXPECT_NE(run.err.find("scenarios/navigation/u_trap.yaml: planner.navigation: a planning grid "
+                         "of 6100 x 4650 cells of 0.002 m"),
+            std::string::npos)
+      << run.err;
+  EXPECT_EQ(run.out, "");
+  const std::filesystem::path out =
+      std::filesystem::temp_directory_path() / "dbugsim_grid_cap_benchmark";
+  std::filesystem::remove_all(out);
+  const Outcome benchmark = Dbugsim("benchmark scenarios/navigation/u_trap.yaml --planners orca" +
+                                    fine + " --out " + out.string());
+  EXPECT_EQ(benchmark.status, 2);
+  EXPECT_NE(benchmark.err.find("raise planner.navigation.resolution"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(
+      Dbugsim("run scenarios/navigation/u_trap.yaml --planner orca --global-planner astar").status,
+      0);
+}
+
 TEST(Cli, Dbug0RunsAddOptimisationsAndTheirSeedDecides) {
   const Outcome first = Dbugsim("run scenarios/paper.yaml --planner dbug0 --seed 5 --json");
   ASSERT_EQ(first.status, 0) << first.err;

@@ -202,6 +202,12 @@ def test_bad_settings_and_actions_are_refused_with_what_is_wrong():
         nav.NavEnv(os.path.join(SOURCE, "scenarios", "paper.yaml"), lidar=True)
     with pytest.raises(dbugsim.InputError):
         nav.NavEnv(os.path.join(SOURCE, "no_such_scene.yaml"))
+    u_trap = os.path.join(SOURCE, "scenarios", "navigation", "u_trap.yaml")
+    fine = {"planner.navigation.global_planner": "astar", "planner.navigation.resolution": 0.002}
+    with pytest.raises(dbugsim.InputError, match="planning grid of 6100 x 4650 cells"):
+        nav.NavEnv(u_trap, settings=fine)
+    with pytest.raises(dbugsim.InputError, match="raise planner.navigation.resolution"):
+        dbugsim.run(dbugsim.load_scenario(u_trap), "orca", settings=fine)
     env = nav.NavEnv()
     with pytest.raises(RuntimeError, match="reset"):
         env.step(np.zeros(2, dtype=np.float32))

@@ -12,6 +12,7 @@
 #include "game/core/request_error.h"
 #include "game/eval/benchmark.h"
 #include "game/planners/planner.h"
+#include "game/world/navigation.h"
 
 namespace game {
 
@@ -69,6 +70,8 @@ std::vector<Scenario> ParseScenes(const Suite& suite, const BenchmarkPlan& plan)
     if (const auto problem = OracleProblem(parsed, parsed.planner)) {
       throw RequestError("set", problem->message);
     }
+    if (const auto problem = NavigationProblem(parsed))
+      throw engine::InputError(parsed.path, 0, 0, *problem);
     // A planner that does not drive a scene's robot is refused before any episode runs.
     for (const std::string& name : plan.planners) {
       const auto entry = std::get<PlannerEntry>(ParsePlannerEntry(name));

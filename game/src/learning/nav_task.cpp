@@ -13,6 +13,7 @@
 #include "game/planners/sarl_network.h"
 #include "game/render/scene_figures.h"
 #include "game/robot/brain.h"
+#include "game/world/navigation.h"
 
 namespace game {
 
@@ -119,6 +120,8 @@ std::shared_ptr<const Scenario> SceneSource::Prepared(Scenario scene) const {
   ApplyAssignments(m_assignments, scene.planner);
   if (const auto problem = OracleProblem(scene, scene.planner))
     throw engine::InputError(scene.path, 0, 0, problem->message);
+  if (const auto problem = NavigationProblem(scene))
+    throw engine::InputError(scene.path, 0, 0, *problem);
   if (m_endOnCollision) scene.episode.onCollision = EpisodeSpec::OnCollision::End;
   return std::make_shared<const Scenario>(std::move(scene));
 }

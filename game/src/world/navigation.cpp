@@ -96,19 +96,22 @@ GridExtent ExtentOver(const NavigationConfig& config, double radius,
   return {lo, std::ceil((hi.x - lo.x) / h), std::ceil((hi.y - lo.y) / h)};
 }
 
+// The problem with a grid of that extent, if it has more than kMaxNavigationCells.
+std::optional<std::string> TooManyCells(const GridExtent& extent, double h) {
+  if (extent.width * extent.height <= static_cast<double>(kMaxNavigationCells)) return std::nullopt;
+  return "planner.navigation: a planning grid of " + engine::ShortestDecimal(extent.width) + " x " +
+         engine::ShortestDecimal(extent.height) + " cells of " + engine::ShortestDecimal(h) +
+         " m would cover the scene; at most " + std::to_string(kMaxNavigationCells) +
+         " cells: raise planner.navigation.resolution";
+}
+
 NavigationGrid GridOver(const Scenario& scenario, const NavigationConfig& config, double radius,
                         std::span<const PlacedShape> shapes, engine::Vec2 start,
                         engine::Vec2 goal) {
   const GridExtent extent = ExtentOver(config, radius, shapes, start, goal);
   const double h = config.resolution;
-  if (extent.width * extent.height > static_cast<double>(kMaxNavigationCells)) {
-    throw engine::InputError(
-        scenario.path, 0, 0,
-        "planner.navigation: a planning grid of " + engine::ShortestDecimal(extent.width) + " x " +
-            engine::ShortestDecimal(extent.height) + " cells of " + engine::ShortestDecimal(h) +
-            " m would cover the scene; at most " + std::to_string(kMaxNavigationCells) +
-            " cells: raise planner.navigation.resolution");
-  }
+  if (const auto problem = TooManyCells(extent, h))
+    throw engine::InputError(scenario.path, 0, 0, *problem);
   NavigationGrid grid(extent.lo, static_cast<std::size_t>(extent.width),
                       static_cast<std::size_t>(extent.height), h, radius, config.inflation);
   for (const PlacedShape& placed : shapes) grid.Stamp(*placed.shape, placed.pose);
@@ -128,6 +131,22 @@ double NavigationCells(const Scenario& scenario, const NavigationConfig& config,
   const std::vector<StaticShape> shapes = StaticShapes(scenario);
   const GridExtent extent = ExtentOver(config, radius, Placed(shapes), start, goal);
   return extent.width * extent.height;
+}
+
+std::optional<std::string> NavigationProblem(const Scenario& scenario) {
+  const NavigationConfig config = NavigationConfigFrom(scenario.planner);
+  if (!config.On()) return std::nullopt;
+  const std::vector<StaticShape> shapes = StaticShapes(scenario);
+  const std::vector<PlacedShape> placed = Placed(shapes);
+  const auto check = [&](const RobotSpec& robot, const GoalSpec& goal) {
+    return TooManyCells(
+        ExtentOver(config, robot.radius, placed, robot.start.Position(), goal.position),
+        config.resolution);
+  };
+  if (auto problem = check(scenario.robot, scenario.goal)) return problem;
+  for (const OtherRobot& other : scenario.otherRobots)
+    if (auto problem = check(other.robot, other.goal)) return problem;
+  return std::nullopt;
 }
 
 NavigationConfig NavigationConfigFrom(const PlannerSettings& settings) {

@@ -60,6 +60,11 @@ inline constexpr std::size_t kMaxNavigationCells = std::size_t{1} << 22;
 double NavigationCells(const Scenario& scenario, const NavigationConfig& config, double radius,
                        engine::Vec2 start, engine::Vec2 goal);
 
+/// What is wrong with the scenario's planner.navigation for any of its robots, or nullopt: a
+/// planning grid above kMaxNavigationCells, said as Navigator would say it, so that a run or a
+/// benchmark is refused before it starts.
+std::optional<std::string> NavigationProblem(const Scenario& scenario);
+
 /// A path a plan found and the first state whose sub-goal is on it (0: planned on the start;
 /// k + 1: planned on state k, during tick k + 1).
 struct PlannedPath {
