@@ -192,14 +192,11 @@ NavTask::NavTask(std::shared_ptr<const SceneSource> source, const NavTaskConfig&
       // The same for a robot that turns: rotations = np.linspace(-pi/4, pi/4, 16), each with
       // the 5 speeds (itertools.product(rotations, speeds)); ActionRot(v, r) turns by r over
       // the step, here at omega = r / dt.
-      constexpr int kSpeeds = 5, kRotations = 16;  // policy.config, [action_space]
-      for (int k = 0; k < kRotations; ++k) {
-        const double r = -std::numbers::pi / 4 + k * (std::numbers::pi / 2) / (kRotations - 1);
-        for (int i = 0; i < kSpeeds; ++i) {
-          const double speed =
-              (std::exp((i + 1.0) / kSpeeds) - 1.0) / (std::numbers::e - 1.0) * m_topSpeed;
-          m_actions.push_back({speed, r / example.dt, 0.0, 0.0});
-        }
+      const std::vector<double> speeds = sarl::ActionSpeeds(m_topSpeed);
+      for (int k = 0; k < sarl::kActionRotations; ++k) {
+        const double r =
+            -std::numbers::pi / 4 + k * (std::numbers::pi / 2) / (sarl::kActionRotations - 1);
+        for (const double speed : speeds) m_actions.push_back({speed, r / example.dt, 0.0, 0.0});
       }
     }
   }

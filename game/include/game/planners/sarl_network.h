@@ -44,6 +44,12 @@ struct Velocity {
 };
 std::vector<Velocity> HolonomicActions(double vPref);
 
+/// The speeds of CrowdNav's discrete actions (cadrl.py, build_action_space; policy.config's
+/// speed_samples, 5): (e^((i + 1) / 5) - 1) / (e - 1) v_pref, i = 0 to 4.
+std::vector<double> ActionSpeeds(double vPref);
+/// How many directions (or turns) CrowdNav's action set has each speed at: rotation_samples.
+inline constexpr int kActionRotations = 16;
+
 /// What SARL decides in a state (multi_human_rl.py, predict, with query_env false): the index of
 /// the action in HolonomicActions, and the value of each (the reward of the state one step ahead,
 /// every human moved by its current velocity, plus gamma^(dt v_pref) times the network's value

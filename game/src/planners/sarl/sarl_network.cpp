@@ -166,16 +166,22 @@ double Value(std::span<const Features> humans) {
   return Values(rows, rows.rows())(0);
 }
 
+std::vector<double> ActionSpeeds(double vPref) {
+  constexpr int kSpeeds = 5;  // policy.config, [action_space]
+  std::vector<double> speeds;
+  for (int i = 0; i < kSpeeds; ++i)
+    speeds.push_back((std::exp((i + 1.0) / kSpeeds) - 1.0) / (std::numbers::e - 1.0) * vPref);
+  return speeds;
+}
+
 std::vector<Velocity> HolonomicActions(double vPref) {
-  constexpr int kSpeeds = 5, kRotations = 16;  // policy.config, [action_space]
+  const std::vector<double> speeds = ActionSpeeds(vPref);
   std::vector<Velocity> actions{{0.0, 0.0}};
-  for (int k = 0; k < kRotations; ++k) {
+  for (int k = 0; k < kActionRotations; ++k) {
     // np.linspace(0, 2 pi, 16, endpoint=False): k times the step 2 pi / 16.
-    const double rotation = k * (2.0 * std::numbers::pi / kRotations);
-    for (int i = 0; i < kSpeeds; ++i) {
-      const double speed = (std::exp((i + 1.0) / kSpeeds) - 1.0) / (std::numbers::e - 1.0) * vPref;
+    const double rotation = k * (2.0 * std::numbers::pi / kActionRotations);
+    for (const double speed : speeds)
       actions.push_back({speed * std::cos(rotation), speed * std::sin(rotation)});
-    }
   }
   return actions;
 }
