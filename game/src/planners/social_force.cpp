@@ -2,7 +2,7 @@
 // (game/agents/crowdnav_social_force.h). It is not Helbing and Molnar's model of the
 // `social_force` agents (game/src/agents/social_force.cpp): no anisotropy, no look-ahead, a
 // velocity rule rather than an acceleration's integral. It sees what SARL does (the discs about
-// it; other shapes are blind spots), and a differential drive robot tracks its velocity.
+// it; other shapes are blind spots), and a robot that turns tracks its velocity.
 #include <vector>
 
 #include "game/agents/crowdnav_social_force.h"
@@ -51,9 +51,16 @@ class SocialForceBrain final : public Brain {
     DiscsInSight(input, m_seen);
     m_discs.clear();
     for (const SeenDisc& disc : m_seen) m_discs.push_back({disc.position, disc.radius});
+    // The velocity the rule relaxes from. CrowdNav++'s robot is holonomic and its velocity is
+    // the action it took (agent.py, step), so for a holonomic robot it is the measured one. A
+    // robot that turns only tracks the chosen velocity, its heading behind it: relaxing from
+    // the measured velocity along that heading pulled the rule back to the heading every tick,
+    // so that it turned at a fraction of its rate and circled goals to its side. The rule keeps
+    // its own velocity instead, the last one chosen (zero at the start, as the robot's).
+    const engine::Vec2 from =
+        input.model == RobotModel::Holonomic ? input.velocity.Velocity(input.pose.theta) : m_chosen;
     const engine::Vec2 chosen = CrowdNavSocialForceVelocity(
-        p.force, at, input.velocity.Velocity(input.pose.theta), input.robotRadius, input.goal,
-        p.preferredSpeed, m_discs, input.dt);
+        p.force, at, from, input.robotRadius, input.goal, p.preferredSpeed, m_discs, input.dt);
     m_chosen = chosen;
     BrainDecision decision;
     decision.twist = DriveVelocity(input, chosen, p.headingGain, limits.omegaMax);

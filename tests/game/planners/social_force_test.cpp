@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <numbers>
 
 #include "game/planners/orca.h"
@@ -73,14 +74,25 @@ TEST(SocialForce, AVelocityPastThePreferredSpeedIsCutToItInNorm) {
   EXPECT_DOUBLE_EQ(twist.vy, y / norm);
 }
 
-TEST(SocialForce, ADifferentialDriveRobotTracksTheVelocity) {
+TEST(SocialForce, ARobotThatTurnsTracksTheRulesOwnVelocityNotItsHeadings) {
+  // Heading +y at 0.4 m/s, the goal along +x. The rule relaxes from its own last velocity, not
+  // from the measured one along the heading: from rest, change = KI ((1, 0) - 0), chosen
+  // 0.25 (1, 0) = (0.25, 0); next tick change = (1, 0) - (0.25, 0), chosen (0.4375, 0). From the
+  // measured (0, 0.4) it would have been (0.25, 0.3), pulled back to the heading.
   Given none;
   game::BrainInput input = Holonomic({0, 0}, {0, 0}, {3, 0}, none);
   input.model = game::RobotModel::DifferentialDrive;
-  input.velocity = {0.4, 0.0};  // 0.4 m/s along its heading, +y
-  // v = (0, 0.4); change = (1, 0) - (0, 0.4) = (1, -0.4); chosen (0.25, 0.3).
-  const game::Twist twist = Decide(input);
-  EXPECT_EQ(twist, game::TrackVelocity(input.pose, {0.25, 0.4 - 0.1}, 4.0, 3.0));
+  input.velocity = {0.4, 0.0};
+  const std::unique_ptr<game::Brain> brain =
+      game::MakeBrain("social-force", game::PlannerSettings(), 1);
+  EXPECT_EQ(brain->Decide(input).twist, game::TrackVelocity(input.pose, {0.25, 0.0}, 4.0, 3.0));
+  EXPECT_EQ(brain->Decide(input).twist, game::TrackVelocity(input.pose, {0.4375, 0.0}, 4.0, 3.0));
+  // A holonomic robot's velocity is the action it took (CrowdNav++'s agent.py): measured.
+  input.model = game::RobotModel::Holonomic;
+  input.velocity = {0.0, 0.0, 0.0, 0.4};
+  const game::Twist holonomic = brain->Decide(input).twist;
+  EXPECT_DOUBLE_EQ(holonomic.vx, 0.25);
+  EXPECT_DOUBLE_EQ(holonomic.vy, 0.3);
 }
 
 }  // namespace

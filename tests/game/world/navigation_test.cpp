@@ -143,12 +143,12 @@ TEST(Navigation, SomethingThatComesToStandOnThePathIsPlannedRoundAtTheNextCheck)
   EXPECT_EQ(never.NavigatorOf(never.Robots().front())->Plans(), 1u);
 }
 
-TEST(Navigation, TheUTrapIsCrossedWithTheLayerByEveryPlannerThatSeesWallsOrFollowsAPath) {
+TEST(Navigation, TheUTrapIsCrossedWithTheLayerByEveryPlanner) {
   game::Scenario scenario =
       game::LoadScenario(std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/navigation/u_trap.yaml");
-  // social-force, which sees no walls and turns late, hits them with the layer too
-  // (docs/planners.md); Theta* is shown by one planner, to keep the test short.
-  for (const std::string planner : {"bug0+", "bug0-", "dbug0", "dwa", "orca", "mppi", "sarl"}) {
+  // Theta* is shown by one planner, to keep the test short.
+  for (const std::string planner :
+       {"bug0+", "bug0-", "dbug0", "dwa", "orca", "mppi", "sarl", "social-force"}) {
     for (const std::string search : {"none", planner == "orca" ? "theta_star" : "astar"}) {
       ASSERT_FALSE(
           game::AssignSetting("planner.navigation.global_planner", search, scenario.planner));
@@ -245,7 +245,9 @@ TEST(NavigationMetrics, TheGeodesicGoesRoundAWallAndSplAndThePathRatioAreMeasure
   EXPECT_FALSE(metric("path_length_ratio")->Value(timeout));
   const game::Scenario open = Open("");
   for (const auto& spec : game::AddedEpisodeMetrics()) {
-    if (spec.key == "spl_geodesic") EXPECT_FALSE(spec.make(open)->Value(success));
+    if (spec.key == "spl_geodesic") {
+      EXPECT_FALSE(spec.make(open)->Value(success));
+    }
   }
 }
 
