@@ -8,7 +8,7 @@
 
 #include "engine/input_error.h"
 #include "game/planners/planner.h"
-#include "game/world/navigation.h"
+#include "game/world/simulation.h"
 #include "game/world/work_budget.h"
 #include "usage_error.h"
 
@@ -56,12 +56,7 @@ namespace {
 
 game::Scenario WithOverrides(game::Scenario scenario, const SettingOverrides& overrides) {
   ApplyOverrides(overrides, scenario.planner);
-  if (const auto problem = game::OracleProblem(scenario, scenario.planner)) {
-    throw UsageError("--set", problem->message);
-  }
-  if (const auto problem = game::NavigationProblem(scenario)) {
-    throw engine::InputError(scenario.path, 0, 0, *problem);
-  }
+  game::CheckSettings(scenario);
   for (const auto& warning : scenario.warnings) std::cerr << warning << "\n";
   return scenario;
 }

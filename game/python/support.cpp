@@ -6,7 +6,7 @@
 #include "engine/input_error.h"
 #include "game/core/request_error.h"
 #include "game/planners/planner.h"
-#include "game/world/navigation.h"
+#include "game/world/simulation.h"
 
 namespace dbugsim_python {
 
@@ -48,12 +48,7 @@ std::vector<std::string> Assignments(const py::dict& settings) {
 
 game::Scenario WithSettings(game::Scenario scenario, const py::dict& settings) {
   game::ApplyAssignments(Assignments(settings), scenario.planner);
-  if (const auto problem = game::OracleProblem(scenario, scenario.planner)) {
-    throw game::RequestError("settings", problem->message);
-  }
-  if (const auto problem = game::NavigationProblem(scenario)) {
-    throw engine::InputError(scenario.path, 0, 0, *problem);
-  }
+  game::CheckSettings(scenario);
   return scenario;
 }
 

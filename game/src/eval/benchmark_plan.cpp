@@ -12,7 +12,7 @@
 #include "game/core/request_error.h"
 #include "game/eval/benchmark.h"
 #include "game/planners/planner.h"
-#include "game/world/navigation.h"
+#include "game/world/simulation.h"
 
 namespace game {
 
@@ -67,11 +67,7 @@ std::vector<Scenario> ParseScenes(const Suite& suite, const BenchmarkPlan& plan)
   for (const SuiteScene& scene : suite.scenes) {
     Scenario parsed = ParseScenario(scene.text, scene.path, load);
     ApplyAssignments(plan.settings, parsed.planner);
-    if (const auto problem = OracleProblem(parsed, parsed.planner)) {
-      throw RequestError("set", problem->message);
-    }
-    if (const auto problem = NavigationProblem(parsed))
-      throw engine::InputError(parsed.path, 0, 0, *problem);
+    CheckSettings(parsed);
     // A planner that does not drive a scene's robot is refused before any episode runs.
     for (const std::string& name : plan.planners) {
       const auto entry = std::get<PlannerEntry>(ParsePlannerEntry(name));

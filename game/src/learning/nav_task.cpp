@@ -118,10 +118,7 @@ void SceneSource::Set(std::vector<std::string> assignments, std::optional<RobotM
 std::shared_ptr<const Scenario> SceneSource::Prepared(Scenario scene) const {
   if (m_model) scene = WithRobotModel(std::move(scene), *m_model);
   ApplyAssignments(m_assignments, scene.planner);
-  if (const auto problem = OracleProblem(scene, scene.planner))
-    throw engine::InputError(scene.path, 0, 0, problem->message);
-  if (const auto problem = NavigationProblem(scene))
-    throw engine::InputError(scene.path, 0, 0, *problem);
+  CheckSettings(scene);
   if (m_endOnCollision) scene.episode.onCollision = EpisodeSpec::OnCollision::End;
   return std::make_shared<const Scenario>(std::move(scene));
 }

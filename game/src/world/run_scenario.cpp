@@ -1,10 +1,21 @@
 // A whole run: a scenario's robots with their brains, ticked until the run is done.
 #include <chrono>
 
+#include "engine/input_error.h"
 #include "game/planners/planner.h"
+#include "game/world/navigation.h"
 #include "game/world/simulation.h"
 
 namespace game {
+
+void CheckSettings(const Scenario& scenario) {
+  if (const auto problem = OracleProblem(scenario, scenario.planner)) {
+    throw engine::InputError(scenario.path, 0, 0, problem->message);
+  }
+  if (const auto problem = NavigationProblem(scenario)) {
+    throw engine::InputError(scenario.path, 0, 0, *problem);
+  }
+}
 
 std::vector<RobotSetup> RobotsOf(const Scenario& scenario, const std::string& planner,
                                  std::uint64_t seed, std::size_t checkFrom) {

@@ -268,6 +268,13 @@ std::vector<RobotSetup> RobotsOf(const Scenario& scenario, const std::string& pl
 RunResult RunRobots(const Scenario& scenario, std::vector<RobotSetup> robots,
                     const StateObserver& observe = {});
 
+/// Refuses planner settings that cannot be run on the scenario, once every override is applied:
+/// an oracle for what no script foretells (OracleProblem), a planning grid above its cap
+/// (NavigationProblem). engine::InputError naming the scenario's file and the setting. The one
+/// list of such checks, made wherever settings change after loading (the CLI's --set, a
+/// benchmark's, Python's, dbugsim.gym's scenes), so that nothing starts that would fail.
+void CheckSettings(const Scenario& scenario);
+
 /// Runs the scenario's robot with the named planner (game/planners/planner.h) and seed until
 /// Done(), and its other robots each with its own planner or that one, and seed SeedOfRobot.
 /// observe is given the first robot.
