@@ -21,15 +21,16 @@ mkdir -p "$out/runs"
 scratch=$(mktemp -d)
 trap 'rm -rf "$scratch"' EXIT
 
-# Columns whose values are wall-clock or CPU times, dropped before comparing.
+# Columns whose values are wall-clock or CPU times, exec_time_s and all after it (runs.csv and
+# episodes.csv put them last), dropped before comparing.
 drop_timing() {
   python3 -c '
 import csv, sys
 rows = list(csv.reader(sys.stdin))
-keep = [i for i, name in enumerate(rows[0]) if not (name.startswith("exec_time") or "cpu" in name)]
+end = rows[0].index("exec_time_s")
 w = csv.writer(sys.stdout, lineterminator="\n")
 for row in rows:
-    w.writerow([row[i] for i in keep if i < len(row)])
+    w.writerow(row[:end])
 '
 }
 

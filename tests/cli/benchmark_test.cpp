@@ -22,17 +22,20 @@ using cli_test::Scratch;
 using cli_test::Slurp;
 namespace fs = std::filesystem;
 
-constexpr int kTimingColumns = 5;  // exec_time_s and the planner's CPU time, last
-
-// episodes.csv without its timing columns: what must be the same from run to run.
+// episodes.csv without the columns that depend on the machine, exec_time_s and all after it
+// (docs/benchmark.md): what must be the same from run to run.
 std::string WithoutTiming(const std::string& csv) {
   std::istringstream in(csv);
   std::string line, kept;
-  while (std::getline(in, line)) {
-    std::size_t cut = line.size();
-    for (int i = 0; i < kTimingColumns; ++i) cut = line.rfind(',', cut - 1);
+  std::getline(in, line);
+  const std::size_t at = line.find(",exec_time_s");
+  EXPECT_NE(at, std::string::npos) << line;
+  const auto fields = std::count(line.begin(), line.begin() + static_cast<std::ptrdiff_t>(at), ',');
+  do {
+    std::size_t cut = 0;
+    for (auto i = 0; i <= fields && cut != std::string::npos; ++i) cut = line.find(',', cut + 1);
     kept += line.substr(0, cut) + "\n";
-  }
+  } while (std::getline(in, line));
   return kept;
 }
 
@@ -58,17 +61,19 @@ TEST(Benchmark, WritesEpisodesSummaryReportAndPictures) {
   ASSERT_EQ(run.status, 0) << run.err;
   const std::string csv = Slurp(scratch / "out/episodes.csv");
   ASSERT_EQ(Lines(csv), 1u + 3 * 2 * 3);  // header, scenes x seeds x planners
-  EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "episode,scene,planner,seed,outcome,reached,time_to_goal_s,path_length_m,"
-            "straight_line_m,spl,min_clearance_m,min_clearance_swept_m,collision_ticks,"
-            "collision_events,swept_contact_events,discomfort_frequency,"
-            "angular_acceleration_radps2,jerk_mps3,jerk_peak_mps3,ticks,optimisations,"
-            "crowdnav_danger_distance_m,crowdnav_danger_frequency,crowdnav_danger_steps,"
-            "crowdnav_return,crowdnav_steps,path_length_ratio,social_intrusion_time_s,social_intrusions,"
-            "social_min_person_distance_m,social_min_time_to_collision_s,"
-            "social_path_irregularity_radpm,social_personal_space_compliance,"
-            "social_stalled_time_s,spl_geodesic,exec_time_s,"
-            "planner_cpu_mean_s,planner_cpu_p50_s,planner_cpu_p99_s,planner_cpu_max_s");
+  EXPECT_EQ(
+      csv.substr(0, csv.find('\n')),
+      "episode,scene,planner,seed,outcome,reached,time_to_goal_s,path_length_m,"
+      "straight_line_m,spl,min_clearance_m,min_clearance_swept_m,collision_ticks,"
+      "collision_events,swept_contact_events,discomfort_frequency,"
+      "angular_acceleration_radps2,jerk_mps3,jerk_peak_mps3,ticks,optimisations,"
+      "crowdnav_danger_distance_m,crowdnav_danger_frequency,crowdnav_danger_steps,"
+      "crowdnav_return,crowdnav_steps,path_length_ratio,social_intrusion_time_s,social_intrusions,"
+      "social_min_person_distance_m,social_min_time_to_collision_s,"
+      "social_path_irregularity_radpm,social_personal_space_compliance,"
+      "social_stalled_time_s,spl_geodesic,exec_time_s,"
+      "planner_cpu_mean_s,planner_cpu_p50_s,planner_cpu_p99_s,planner_cpu_max_s,"
+      "global_plan_mean_s,global_plan_max_s");
   // The summary counts what the rows say.
   const auto summary = nlohmann::json::parse(Slurp(scratch / "out/summary.json"));
   EXPECT_TRUE(summary["complete"].get<bool>());

@@ -139,10 +139,9 @@ def test_help_explains_itself():
 
 
 def untimed(csv_text):
-    """episodes.csv without the columns that depend on the machine (times and CPU)."""
+    """episodes.csv without the columns that depend on the machine: exec_time_s and all after it."""
     rows = [line.split(",") for line in csv_text.splitlines()]
-    keep = [i for i, name in enumerate(rows[0]) if not (name.startswith("exec_time") or "cpu" in name)]
-    return [[row[i] for i in keep] for row in rows]
+    return [row[: rows[0].index("exec_time_s")] for row in rows]
 
 
 def small_suite(tmp_path):

@@ -9,7 +9,7 @@
 #   2. a cancelled task ends the merge job (--kill-on-invalid-dep) instead of leaving it
 #      pending for ever, and the same command run again finishes the benchmark;
 #   3. that command run once more leaves the merge as it is.
-# The episodes are compared without their last five columns, the timings.
+# The episodes are compared without the timings: exec_time_s and every column after it.
 set -euo pipefail
 
 binary=$(realpath "${1:?usage: $0 BINARY}")
@@ -97,7 +97,7 @@ drain() {
   done
   fail "jobs still queued after 5 minutes: $(squeue)"
 }
-episodes() { cut -d, -f1-$(($(head -1 "$1" | tr , '\n' | wc -l) - 5)) "$1"; }
+episodes() { cut -d, -f1-$(($(head -1 "$1" | tr , '\n' | grep -n '^exec_time_s$' | cut -d: -f1) - 1)) "$1"; }
 
 # --- the benchmark -----------------------------------------------------------------------------
 suite=$work/jobs/suite.yaml

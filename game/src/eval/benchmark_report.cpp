@@ -434,7 +434,8 @@ BenchmarkTexts WriteBenchmark(const fs::path& out, const BenchmarkPlan& plan, co
   md << ""
      << "![Time to goal](figures/time_to_goal.png) ![Path length](figures/path_length.png)\n\n";
 
-  md << "## Planner CPU time per tick (means over episodes, 95 % bootstrap intervals)\n\n";
+  md << "## Planner CPU time per tick and wall clock per global plan (means over episodes, 95 % "
+        "bootstrap intervals)\n\n";
   const auto execTime = std::find_if(summarised.begin(), summarised.end(), [](const auto* column) {
     return column->metric == Metric::ExecTime;
   });

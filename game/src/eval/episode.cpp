@@ -121,6 +121,12 @@ const std::vector<MetricColumn>& MetricColumns() {
           "CPU/tick p99 (µs)", 1, 1e6),
       own(Metric::PlannerCpuMax, "planner_cpu_max_s", K::Real, true, S::Max, T::Cost, "max (µs)", 1,
           1e6),
+      // Wall clock per global plan (planner.navigation; issue 27's planning time per plan),
+      // empty without the layer.
+      own(Metric::GlobalPlanMean, "global_plan_mean_s", K::Real, true, S::Mean, T::Cost,
+          "Global plan mean (ms)", 2, 1e3),
+      own(Metric::GlobalPlanMax, "global_plan_max_s", K::Real, true, S::Max, T::Cost,
+          "Global plan max (ms)", 2, 1e3),
   };
   static const std::vector<MetricColumn> columns = [] {
     std::vector<MetricColumn> all;
@@ -172,7 +178,8 @@ void EpisodeMeter::Observe(const std::vector<engine::Pose2>& obstacles,
   if (nearest < m_options.discomfortDistance) ++m_uncomfortable;
 }
 
-EpisodeRecord EpisodeMeter::Finish(const RunMetrics& m, double execTime) {
+EpisodeRecord EpisodeMeter::Finish(const RunMetrics& m, double execTime,
+                                   std::span<const double> planningTimes) {
   EpisodeRecord record;
   const auto set = [&](Metric metric, std::optional<double> value) {
     if (value && !std::isfinite(*value)) value.reset();
@@ -230,6 +237,12 @@ EpisodeRecord EpisodeMeter::Finish(const RunMetrics& m, double execTime) {
     set(Metric::PlannerCpuP50, NearestRank(m_cpu, 0.50));
     set(Metric::PlannerCpuP99, NearestRank(m_cpu, 0.99));
     set(Metric::PlannerCpuMax, *std::max_element(m_cpu.begin(), m_cpu.end()));
+  }
+  if (!planningTimes.empty()) {
+    double sum = 0.0;
+    for (const double t : planningTimes) sum += t;
+    set(Metric::GlobalPlanMean, sum / static_cast<double>(planningTimes.size()));
+    set(Metric::GlobalPlanMax, *std::max_element(planningTimes.begin(), planningTimes.end()));
   }
   return record;
 }
@@ -302,7 +315,8 @@ MeasuredEpisode MeasureEpisode(const Scenario& given, const std::string& planner
       });
   measured.record =
       meter.Finish(measured.run.metrics,
-                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+                   measured.run.planningTimes);
   measured.record.planner = planner;
   measured.record.seed = seed;
   return measured;

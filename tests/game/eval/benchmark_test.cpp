@@ -12,6 +12,7 @@
 
 #include "engine/input_error.h"
 #include "game/core/request_error.h"
+#include "game/core/settings.h"
 #include "game/generators/generator.h"
 #include "game/world/simulation.h"
 
@@ -157,6 +158,25 @@ TEST(Benchmark, DiscomfortIsTheShareOfTicksNearAnAgent) {
   meter.Observe(agent, {}, {2.0, 0.4, 0.0}, true, {}, 0.5);
   const EpisodeRecord record = meter.Finish({}, 0.0);
   EXPECT_DOUBLE_EQ(*record[Metric::Discomfort], 0.5);
+}
+
+TEST(Benchmark, GlobalPlansAreTimedPerPlanAndAbsentWithoutThem) {
+  const game::Scenario open = game::LoadScenario(DBUGSIM_SOURCE_DIR "/scenarios/paper.yaml");
+  game::EpisodeMeter meter(open, {});
+  // Three plans of 2, 4 and 9 ms: mean 5 ms, max 9 ms.
+  const std::vector<double> plans = {0.002, 0.004, 0.009};
+  const EpisodeRecord planned = meter.Finish({}, 0.0, plans);
+  EXPECT_DOUBLE_EQ(*planned[Metric::GlobalPlanMean], 0.005);
+  EXPECT_EQ(*planned[Metric::GlobalPlanMax], 0.009);
+  EXPECT_FALSE(meter.Finish({}, 0.0)[Metric::GlobalPlanMean]);
+  // A run with the layer times each of its plans; one without has none.
+  game::Scenario trap = game::LoadScenario(DBUGSIM_SOURCE_DIR "/scenarios/navigation/u_trap.yaml");
+  EXPECT_FALSE(game::RunEpisode(trap, "orca", 1)[Metric::GlobalPlanMax]);
+  ASSERT_FALSE(game::AssignSetting("planner.navigation.global_planner", "astar", trap.planner));
+  const EpisodeRecord layered = game::RunEpisode(trap, "orca", 1);
+  ASSERT_TRUE(layered[Metric::GlobalPlanMax]);
+  EXPECT_GT(*layered[Metric::GlobalPlanMean], 0.0);
+  EXPECT_LE(*layered[Metric::GlobalPlanMean], *layered[Metric::GlobalPlanMax]);
 }
 
 TEST(Benchmark, AnEpisodeMeasuresWhatTheRunDoesAndDoesNotChangeIt) {

@@ -6,6 +6,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -40,8 +41,10 @@ enum class Metric {
   PlannerCpuP50,
   PlannerCpuP99,
   PlannerCpuMax,
+  GlobalPlanMean,
+  GlobalPlanMax,
 };
-inline constexpr std::size_t kMetricCount = static_cast<std::size_t>(Metric::PlannerCpuMax) + 1;
+inline constexpr std::size_t kMetricCount = static_cast<std::size_t>(Metric::GlobalPlanMax) + 1;
 
 /// How the report sums a metric up over a planner's episodes (and summary.json holds it).
 enum class Summary {
@@ -171,8 +174,10 @@ class EpisodeMeter {
   void ObserveAdded(const EpisodeTick& tick);
   /// Counts one decision's CPU time, s.
   void CountDecision(double seconds) { m_cpu.push_back(seconds); }
-  /// The record of the run that ended with metrics, execTime s of wall clock.
-  EpisodeRecord Finish(const RunMetrics& metrics, double execTime);
+  /// The record of the run that ended with metrics, execTime s of wall clock, the robot's global
+  /// plans taking planningTimes s each (RunResult::planningTimes).
+  EpisodeRecord Finish(const RunMetrics& metrics, double execTime,
+                       std::span<const double> planningTimes = {});
 
  private:
   const Scenario* m_scenario;
