@@ -2,7 +2,8 @@
 # Set up, build and run the benchmarks: the performance targets, each by the current path and
 # the previous one in the same run with their ratio (tools/benchmarks/compare.py: D-Bug0's paper
 # run and busiest tick, a headless process's start, the paper experiment), then one planning
-# tick of each baseline (DWA, ORCA, MPPI) at the paper scenario's busiest tick, the map
+# tick of each baseline (DWA, ORCA, MPPI) at the paper scenario's busiest tick and a whole DWA
+# and MPPI run on the corridor map by both paths, the map
 # benchmark, reading the shipped pedestrian recordings, the global planner's grid, plans and
 # tick with the navigation layer beside without, and dbugsim.gym's batch from C++ and from Python.
 #   bash tools/benchmark.sh [GOOGLE BENCHMARK OPTIONS for dbug0_benchmark]

@@ -251,9 +251,9 @@ double SignedDistance(Vec2 local, const PolygonShape& polygon, Vec2* closest) {
   return Inside(local, outline) ? -best : best;
 }
 
-double OutlineDistance(Vec2 local, const Shape& shape, Vec2* closest) {
+double OutlineDistance(Vec2 local, const Shape& shape, Vec2* closest, double below) {
   if (const auto* grid = std::get_if<GridShape>(&shape)) {
-    return grid->grid->SignedDistance(local, closest);
+    return grid->grid->SignedDistance(local, closest, below);
   }
   return SignedDistance(local, std::get<PolygonShape>(shape), closest);
 }

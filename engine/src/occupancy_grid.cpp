@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <utility>
 
 #include "engine/assert.h"
@@ -189,8 +190,8 @@ std::uint32_t RectTree::Build(std::uint32_t first, std::uint32_t count) {
 }
 
 template <class Distance>
-double RectTree::Search(const Distance& distance, std::uint32_t* best) const {
-  double least = INFINITY;
+double RectTree::Search(const Distance& distance, std::uint32_t* best, double below) const {
+  double least = below;
   if (m_nodes.empty()) return least;
   std::uint32_t stack[128];
   int depth = 0;
@@ -222,10 +223,10 @@ double RectTree::Search(const Distance& distance, std::uint32_t* best) const {
   return least;
 }
 
-double RectTree::Nearest(Vec2 point, Vec2* closest) const {
+double RectTree::Nearest(Vec2 point, Vec2* closest, double below) const {
   std::uint32_t best = 0;
-  const double least = Search([&](const Rect& r) { return RectDistance(point, r); }, &best);
-  if (closest != nullptr && std::isfinite(least)) RectDistance(point, m_rects[best], closest);
+  const double least = Search([&](const Rect& r) { return RectDistance(point, r); }, &best, below);
+  if (closest != nullptr && least < below) RectDistance(point, m_rects[best], closest);
   return least;
 }
 
@@ -244,6 +245,17 @@ double RectTree::NearestToBoth(Vec2 a, Vec2 b) const {
   std::uint32_t best = 0;
   return Search([&](const Rect& r) { return std::max(RectDistance(a, r), RectDistance(b, r)); },
                 &best);
+}
+
+double RectTree::NearestToRect(const Rect& rect) const {
+  std::uint32_t best = 0;
+  return Search(
+      [&](const Rect& r) {
+        const double dx = std::max({0.0, r.minX - rect.maxX, rect.minX - r.maxX});
+        const double dy = std::max({0.0, r.minY - rect.maxY, rect.minY - r.maxY});
+        return std::hypot(dx, dy);
+      },
+      &best);
 }
 
 void RectTree::Within(Vec2 point, double radius, std::vector<Rect>& out) const {
@@ -274,11 +286,50 @@ OccupancyGrid::OccupancyGrid(std::size_t width, std::size_t height, double resol
       std::count_if(m_cells.begin(), m_cells.end(), [](std::uint8_t c) { return c != 0; }));
   m_occupied = RectTree(MergeCells(m_cells, width, height, resolution, 1));
   m_free = RectTree(MergeCells(m_cells, width, height, resolution, 0));
+  // Blocks of a power of two cells a side, at most 2^20 of them (4 MiB).
+  constexpr std::size_t kMaxBlocks = std::size_t{1} << 20;
+  while (((width + m_block - 1) / m_block) * ((height + m_block - 1) / m_block) > kMaxBlocks) {
+    m_block *= 2;
+  }
+  m_blocksX = (width + m_block - 1) / m_block;
+  m_blocksY = (height + m_block - 1) / m_block;
+  m_clearance.resize(m_blocksX * m_blocksY);
+  const double side = static_cast<double>(m_block) * resolution;
+  for (std::size_t bj = 0; bj < m_blocksY; ++bj) {
+    for (std::size_t bi = 0; bi < m_blocksX; ++bi) {
+      const Rect box{static_cast<double>(bi) * side, static_cast<double>(bj) * side,
+                     static_cast<double>(bi + 1) * side, static_cast<double>(bj + 1) * side};
+      double bound = m_occupied.NearestToRect(box);
+      // Less a nanometre, for a point that rounding places in a block it lies just outside.
+      bound = std::isfinite(bound) ? std::max(0.0, bound - 1e-9 * (1.0 + bound)) : bound;
+      float stored = static_cast<float>(bound);
+      if (static_cast<double>(stored) > bound) stored = std::nextafter(stored, 0.0F);
+      m_clearance[bj * m_blocksX + bi] = stored;
+    }
+  }
 }
 
-double OccupancyGrid::SignedDistance(Vec2 local, Vec2* closest) const {
+double OccupancyGrid::SignedDistance(Vec2 local, Vec2* closest, double below) const {
   Vec2 nearest;
-  const double outside = m_occupied.Nearest(local, &nearest);
+  // A bound at or below 0 may need a depth, which only a point found inside gives.
+  const double bound = below > 0.0 ? below : INFINITY;
+  // A bounded search starts from the least of the bound and what the point's block gives: its
+  // lower bound plus its diagonal is more than the distance from any of its points (the
+  // distance changes by no more than the point moves), with room for rounding. Either leaves
+  // out what is farther; closer, the search is exact. (An unbounded one is as it always was.)
+  double start = bound;
+  if (std::isfinite(bound) && local.x >= 0.0 && local.y >= 0.0) {
+    const double side = static_cast<double>(m_block) * m_resolution;
+    const auto bi = static_cast<std::size_t>(local.x / side);
+    const auto bj = static_cast<std::size_t>(local.y / side);
+    if (bi < m_blocksX && bj < m_blocksY) {
+      const double lower = m_clearance[bj * m_blocksX + bi];
+      if (lower >= bound) return lower;
+      start = std::min(bound, (lower + std::numbers::sqrt2 * side) * (1.0 + 1e-6) + 1e-6);
+    }
+  }
+  const double outside = m_occupied.Nearest(local, &nearest, start);
+  if (std::isfinite(start) && outside >= start) return outside;
   if (outside > 0.0 || !std::isfinite(outside)) {
     if (closest != nullptr) *closest = nearest;
     return outside;

@@ -1,12 +1,16 @@
 // One planning tick of each baseline (DWA, ORCA, MPPI) at the paper scenario's busiest tick:
 // the tick of a seed-1 D-Bug0 run whose robot has the most obstacles within 0.5 m while it
 // optimises (the same tick as dbug0_benchmark's). per_step is the time per simulated step of
-// one sample: an arc step for DWA, a rollout step for MPPI; ORCA has no samples.
+// one sample: an arc step for DWA, a rollout step for MPPI; ORCA has no samples. Then a whole
+// run of DWA and of MPPI on the corridor map (scenarios/corridor.yaml, seed 1), by the current
+// path (a map's distances searched only below what the planner needs) and by the previous one
+// (every distance exact: game::UsePreviousImplementation), the same runs to the bit.
 #include <benchmark/benchmark.h>
 
 #include <memory>
 #include <string>
 
+#include "game/core/previous_implementation.h"
 #include "game/planners/planner.h"
 #include "game/scenario/scenario.h"
 #include "game/world/simulation.h"
@@ -84,6 +88,22 @@ BENCHMARK_CAPTURE(PlanningTick, dwa, "dwa", "planner.dwa.v_samples", "planner.dw
 BENCHMARK_CAPTURE(PlanningTick, orca, "orca", nullptr, nullptr)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(PlanningTick, mppi, "mppi", "planner.mppi.samples", "planner.mppi.horizon")
     ->Unit(benchmark::kMicrosecond);
+
+void MapRun(benchmark::State& state, const char* planner, bool previous) {
+  const game::Scenario scenario =
+      game::LoadScenario(std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/corridor.yaml");
+  game::UsePreviousImplementation(previous);
+  std::size_t ticks = 0;
+  for (auto _ : state) ticks = game::RunScenario(scenario, planner, 1).metrics.ticks;
+  game::UsePreviousImplementation(false);
+  state.counters["ticks"] = static_cast<double>(ticks);
+}
+BENCHMARK_CAPTURE(MapRun, dwa, "dwa", false)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(MapRun, dwa_previous, "dwa", true)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(MapRun, mppi, "mppi", false)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(MapRun, mppi_previous, "mppi", true)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 

@@ -89,14 +89,19 @@ inline Vec2 ToWorld(Vec2 local, const Pose2& pose) {
 /// Signed distance from a point (in the polygon's frame) to a polygon's outline: negative inside.
 double SignedDistance(Vec2 local, const PolygonShape& polygon, Vec2* closest = nullptr);
 /// Signed distance from a point in the shape's frame to a polygon or a grid (not a circle);
-/// closest receives the nearest point of its boundary.
-double OutlineDistance(Vec2 local, const Shape& shape, Vec2* closest = nullptr);
+/// closest receives the nearest point of its boundary. Exact where less than below; beyond
+/// it, a value not less than below (and closest perhaps untouched): a grid's search then
+/// leaves out what is farther, a polygon's is exact anyway.
+double OutlineDistance(Vec2 local, const Shape& shape, Vec2* closest = nullptr,
+                       double below = INFINITY);
 
 /// Distance from a point to a shape's core at pose: a circle's centre distance, a polygon's
-/// or a grid's signed distance (negative inside).
-inline double CoreDistance(Vec2 point, const Shape& shape, const Pose2& pose) {
+/// or a grid's signed distance (negative inside); exact where less than below, otherwise a
+/// value not less than it (as OutlineDistance).
+inline double CoreDistance(Vec2 point, const Shape& shape, const Pose2& pose,
+                           double below = INFINITY) {
   if (std::holds_alternative<CircleShape>(shape)) return Distance(point, pose.Position());
-  return OutlineDistance(ToBody(point, pose), shape);
+  return OutlineDistance(ToBody(point, pose), shape, nullptr, below);
 }
 
 /// The distance by mode from a disc of pointRadius to a shape, given the core distance.
@@ -106,10 +111,15 @@ inline double ModeDistance(double coreDistance, double pointRadius, const Shape&
                                       : coreDistance - CoreRadius(shape) - pointRadius;
 }
 
-/// Distance from a point (or a disc of pointRadius) to a shape at pose, by mode.
+/// Distance from a point (or a disc of pointRadius) to a shape at pose, by mode; exact where
+/// less than below, otherwise a value not less than it (as OutlineDistance).
 inline double ShapeDistance(Vec2 point, double pointRadius, const Shape& shape, const Pose2& pose,
-                            DistanceMode mode) {
-  return ModeDistance(CoreDistance(point, shape, pose), pointRadius, shape, mode);
+                            DistanceMode mode, double below = INFINITY) {
+  double coreBelow = mode == DistanceMode::Centre ? below : below + CoreRadius(shape) + pointRadius;
+  // A little above, so that rounding in ModeDistance's subtraction cannot carry a core
+  // distance past the bound to a distance under it.
+  coreBelow += 1e-9 * (1.0 + std::abs(coreBelow));
+  return ModeDistance(CoreDistance(point, shape, pose, coreBelow), pointRadius, shape, mode);
 }
 
 /// True if a disc of discRadius whose centre is coreDistance from a shape's core overlaps it

@@ -37,8 +37,10 @@ class RectTree {
   explicit RectTree(std::vector<Rect> rects);
 
   /// The least distance from a point to a rectangle, and that rectangle's nearest point;
-  /// infinite if there are none. Exact: it is the least RectDistance over all of them.
-  double Nearest(Vec2 point, Vec2* closest = nullptr) const;
+  /// infinite if there are none. Exact (the least RectDistance over all of them) where it is
+  /// less than below; otherwise below itself and closest untouched: the search then skips
+  /// every subtree at least that far, which is what makes a bounded query cheap.
+  double Nearest(Vec2 point, Vec2* closest = nullptr, double below = INFINITY) const;
   /// The least distance from a segment to a rectangle (0 if it meets one); infinite if none.
   double NearestToSegment(Vec2 a, Vec2 b) const;
   /// How far along the ray origin + t direction, t in [0, range], it first meets a rectangle
@@ -47,6 +49,9 @@ class RectTree {
   /// The least over the rectangles of the larger of the distances from a and from b; infinite
   /// if there are none.
   double NearestToBoth(Vec2 a, Vec2 b) const;
+  /// The least distance from a rectangle to one of the tree's (0 if they meet); infinite if
+  /// there are none.
+  double NearestToRect(const Rect& rect) const;
   /// Every rectangle within distance radius of the point (appended to out, in tree order).
   void Within(Vec2 point, double radius, std::vector<Rect>& out) const;
   std::span<const Rect> Rects() const { return m_rects; }
@@ -59,7 +64,7 @@ class RectTree {
   };
   std::uint32_t Build(std::uint32_t first, std::uint32_t count);
   template <class Distance>
-  double Search(const Distance& distance, std::uint32_t* best) const;
+  double Search(const Distance& distance, std::uint32_t* best, double below = INFINITY) const;
 
   std::vector<Rect> m_rects;
   std::vector<Node> m_nodes;
@@ -90,8 +95,9 @@ class OccupancyGrid {
 
   /// Signed distance from a point in the grid's frame to the occupied region: the distance to
   /// the nearest occupied cell outside it, minus the distance to the nearest free point inside
-  /// it; closest receives the nearest point of the region's boundary.
-  double SignedDistance(Vec2 local, Vec2* closest = nullptr) const;
+  /// it; closest receives the nearest point of the region's boundary. Exact where less than
+  /// below; otherwise a value not less than it (closest then untouched), found faster.
+  double SignedDistance(Vec2 local, Vec2* closest = nullptr, double below = INFINITY) const;
   /// How far along a ray (direction a unit vector, both in the grid's frame) it first enters an
   /// occupied cell, if within range; 0 if it starts in one.
   std::optional<double> RayDistance(Vec2 origin, Vec2 direction, double range) const;
@@ -112,6 +118,11 @@ class OccupancyGrid {
   std::size_t m_occupiedCount = 0;
   RectTree m_occupied;  // the occupied cells
   RectTree m_free;      // the free cells, for the depth of points inside the occupied region
+  // A lower bound on the distance to the occupied cells from every point of each block of
+  // m_block x m_block cells (row by row from the bottom), rounded down: a bounded query whose
+  // bound is below it is answered without a search.
+  std::size_t m_block = 1, m_blocksX = 0, m_blocksY = 0;
+  std::vector<float> m_clearance;
 };
 
 }  // namespace engine

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "game/core/previous_implementation.h"
 #include "game/planners/planner.h"
 #include "game/planners/shared_settings.h"
 
@@ -100,7 +101,8 @@ DynamicWindow WindowOf(const Twist& current, const RobotLimits& limits, double d
 }
 
 DwaPlan PlanDwa(const BrainInput& input, const DwaSettings& settings,
-                const ObstacleForecast& forecast, bool keepPaths) {
+                const ObstacleForecast& forecast, bool keepPaths, DwaGaps gapsNeeded) {
+  const bool exact = gapsNeeded == DwaGaps::Exact;
   const RobotLimits limits = input.limits.Or(settings.fallback);
   const bool holonomic = input.model == RobotModel::Holonomic;
   const DynamicWindow window = WindowOf(input.velocity, limits, input.dt, input.model);
@@ -142,9 +144,13 @@ DwaPlan PlanDwa(const BrainInput& input, const DwaSettings& settings,
       engine::Vec2 p = input.pose.Position();
       double clearance = INFINITY;
       bool reachesGoal = false;
+      // What an arc makes of a gap is its least with the capped clearance (and whether it is
+      // negative), so a gap is needed exactly only below the cap and what the clearance so far
+      // is: a map's nearest-rectangle search then leaves out what lies farther.
       for (std::size_t o = 0; o < gaps.size(); ++o) {
         gaps[o] = engine::ShapeDistance(p, input.robotRadius, forecast.shapes[o],
-                                        forecast.Row(0)[o], engine::DistanceMode::Surface);
+                                        forecast.Row(0)[o], engine::DistanceMode::Surface,
+                                        exact ? INFINITY : settings.clearanceCap);
       }
       if (keepPaths) arc.path.push_back(p);
       double theta = input.pose.theta;
@@ -172,13 +178,15 @@ DwaPlan PlanDwa(const BrainInput& input, const DwaSettings& settings,
           // clearance so far (plus both radii) neither touches nor comes closer, and costs no
           // square root.
           const engine::Vec2 d = row[o].Position() - p;
-          const double reach = std::min(clearance, settings.clearanceCap) + reaches[o];
+          const double needed = std::min(clearance, settings.clearanceCap);
+          const double reach = needed + reaches[o];
           if (d.x * d.x + d.y * d.y >= reach * reach) {
             gaps[o] = INFINITY;
             continue;
           }
-          const double gap = engine::ShapeDistance(p, input.robotRadius, forecast.shapes[o], row[o],
-                                                   engine::DistanceMode::Surface);
+          const double gap =
+              engine::ShapeDistance(p, input.robotRadius, forecast.shapes[o], row[o],
+                                    engine::DistanceMode::Surface, exact ? INFINITY : needed);
           clearance = std::min(clearance, std::max(gap, 0.0));
           contact = contact || (gap < 0.0 && gap < gaps[o]);
           gaps[o] = gap;
@@ -300,11 +308,14 @@ ForecastRegion DwaForecastRegion(const BrainInput& input, const DwaSettings& set
           }};
 }
 
+DwaBrain::DwaBrain(const DwaSettings& settings)
+    : m_settings(settings), m_gaps(PreviousImplementation() ? DwaGaps::Exact : DwaGaps::Needed) {}
+
 BrainDecision DwaBrain::Decide(const BrainInput& input) {
   const ForecastRegion region = DwaForecastRegion(input, m_settings);
   Forecast(*input.obstacles, input.time, input.dt, m_settings.prediction,
            ArcSteps(m_settings.simTime, input.dt), m_forecast, &region);
-  DwaPlan plan = PlanDwa(input, m_settings, m_forecast, m_tracing);
+  DwaPlan plan = PlanDwa(input, m_settings, m_forecast, m_tracing, m_gaps);
   BrainDecision decision;
   decision.twist = plan.chosen;
   for (const double value : CommandPair(input.model, plan.chosen)) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "game/core/previous_implementation.h"
 #include "game/planners/planner.h"
 #include "game/planners/shared_settings.h"
 
@@ -109,7 +110,8 @@ MppiBrain::MppiBrain(const MppiSettings& settings, std::uint64_t seed)
       m_random(seed),
       m_plan(static_cast<std::size_t>(settings.horizon)),
       m_noise(static_cast<std::size_t>(settings.samples) * settings.horizon),
-      m_costs(static_cast<std::size_t>(settings.samples)) {}
+      m_costs(static_cast<std::size_t>(settings.samples)),
+      m_exactCores(PreviousImplementation()) {}
 
 BrainDecision MppiBrain::Decide(const BrainInput& input) {
   const int K = m_settings.samples;
@@ -174,7 +176,11 @@ BrainDecision MppiBrain::Decide(const BrainInput& input) {
         // Beyond the bounding circles there is no contact, and no square root to take.
         const engine::Vec2 d = row[o].Position() - pose.Position();
         if (d.x * d.x + d.y * d.y >= m_reaches[o] * m_reaches[o]) continue;
-        const double core = engine::CoreDistance(pose.Position(), m_forecast.shapes[o], row[o]);
+        // Only whether the core is nearer than the disc's reach counts, so a map's search
+        // leaves out what is farther.
+        const double reach = input.robotRadius + engine::CoreRadius(m_forecast.shapes[o]);
+        const double core = engine::CoreDistance(pose.Position(), m_forecast.shapes[o], row[o],
+                                                 m_exactCores ? INFINITY : reach);
         if (engine::DiscOverlaps(core, input.robotRadius, m_forecast.shapes[o])) {
           cost += m_settings.collisionCost;
         }

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 
 #include "brain_canvas.h"
 #include "engine/geometry.h"
@@ -256,6 +257,59 @@ TEST(Dwa, AHolonomicRobotSidestepsAnObstacleAheadWithoutTurning) {
     EXPECT_FALSE(arc.admissible) << arc.twist.vx << ", " << arc.twist.vy;
     EXPECT_TRUE(std::isfinite(arc.contactTime));
   }
+}
+
+}  // namespace
+
+namespace {
+
+// A map's gaps measured only as far as the score needs them (below the capped clearance so
+// far) give the plan that measuring every gap exactly gives, to the bit: on random maps with
+// the robot among their walls, some arcs touching them, and circles about.
+TEST(Dwa, GapsMeasuredOnlyAsFarAsTheScoreNeedsPlanAsExactOnes) {
+  game::Random random(17);
+  int touching = 0;
+  for (int problem = 0; problem < 40; ++problem) {
+    constexpr std::size_t kSide = 80;  // 4 m of 0.05 m cells
+    std::vector<std::uint8_t> cells(kSide * kSide, 0);
+    for (int wall = 0; wall < 12; ++wall) {
+      const std::size_t i = random.Below(kSide - 10), j = random.Below(kSide - 10);
+      const bool across = random.Below(2) == 0;
+      for (std::size_t k = 0; k < 10; ++k)
+        cells[(j + (across ? 0 : k)) * kSide + i + (across ? k : 0)] = 1;
+    }
+    const auto map = std::make_shared<const engine::OccupancyGrid>(kSide, kSide, 0.05, cells);
+    game::BrainInput input =
+        At({random.Uniform(0.5, 3.5), random.Uniform(0.5, 3.5), random.Uniform(-3, 3)},
+           {random.Uniform(0, 0.5), random.Uniform(-2, 2)},
+           {random.Uniform(0, 4), random.Uniform(0, 4)});
+    const game::DwaSettings settings = Settings();
+    const int steps = static_cast<int>(std::ceil(settings.simTime / input.dt - 1e-9));
+    game::ObstacleForecast forecast;
+    forecast.steps = steps;
+    forecast.shapes = {engine::GridShape{map}, engine::CircleShape{0.2}};
+    const engine::Vec2 disc{random.Uniform(0, 4), random.Uniform(0, 4)};
+    for (int l = 0; l <= steps; ++l) {
+      forecast.poses.push_back({});
+      forecast.poses.push_back({disc.x + 0.01 * l, disc.y, 0.0});
+    }
+    const game::DwaPlan needed = game::PlanDwa(input, settings, forecast, false);
+    const game::DwaPlan exact =
+        game::PlanDwa(input, settings, forecast, false, game::DwaGaps::Exact);
+    ASSERT_EQ(needed.chosen, exact.chosen) << "problem " << problem;
+    ASSERT_EQ(needed.bestScore, exact.bestScore) << "problem " << problem;
+    ASSERT_EQ(needed.admissible, exact.admissible);
+    ASSERT_EQ(needed.arcs.size(), exact.arcs.size());
+    bool touches = false;
+    for (std::size_t i = 0; i < needed.arcs.size(); ++i) {
+      ASSERT_EQ(needed.arcs[i].score, exact.arcs[i].score) << "problem " << problem << " arc " << i;
+      ASSERT_EQ(needed.arcs[i].clearance, exact.arcs[i].clearance);
+      ASSERT_EQ(needed.arcs[i].contactTime, exact.arcs[i].contactTime);
+      touches = touches || std::isfinite(exact.arcs[i].contactTime);
+    }
+    touching += touches;
+  }
+  EXPECT_GT(touching, 5);  // the test saw arcs that meet a wall
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "brain_canvas.h"
+#include "game/core/previous_implementation.h"
 #include "game/core/random.h"
 #include "game/planners/planner.h"
 #include "game/scenario/scenario.h"
@@ -135,6 +136,27 @@ TEST(Mppi, ItForecastsOnlyWhatASampleCanComeNearOf) {
       }
     }
   }
+}
+
+}  // namespace
+
+namespace {
+
+// A map's core distances taken only below the disc's reach (all a contact test needs) give the
+// run that exact ones give (the previous implementation), to the bit: the office's walls,
+// desks and people, for 4 s.
+TEST(Mppi, CoreDistancesBelowTheReachAloneRunAsExactOnes) {
+  game::Scenario scenario =
+      game::LoadScenario(std::string(DBUGSIM_SOURCE_DIR) + "/scenarios/office.yaml");
+  scenario.duration = 4.0;
+  const auto needed = game::RunScenario(scenario, "mppi", 3).metrics;
+  game::UsePreviousImplementation(true);
+  const auto exact = game::RunScenario(scenario, "mppi", 3).metrics;
+  game::UsePreviousImplementation(false);
+  EXPECT_EQ(needed.pathLength, exact.pathLength);
+  EXPECT_EQ(needed.minClearance, exact.minClearance);
+  EXPECT_EQ(needed.ticks, exact.ticks);
+  EXPECT_GT(needed.pathLength, 0.5);  // it went somewhere
 }
 
 }  // namespace

@@ -66,15 +66,22 @@ struct DwaPlan {
 /// DwaBrain forecasts only what can come within it (Forecast's region): the same plan to the bit.
 ForecastRegion DwaForecastRegion(const BrainInput& input, const DwaSettings& settings);
 
+/// How PlanDwa measures an arc's gaps: each only as exactly as its score needs (below the
+/// capped clearance so far, so that a map's search leaves out what is farther), or each
+/// exactly (the previous implementation). The plans are the same to the bit.
+enum class DwaGaps { Needed, Exact };
+
 /// Plans from the input's state against forecast (whose rows are ticks of input.dt and which
 /// must cover simTime); keepPaths keeps each arc's points.
 DwaPlan PlanDwa(const BrainInput& input, const DwaSettings& settings,
-                const ObstacleForecast& forecast, bool keepPaths);
+                const ObstacleForecast& forecast, bool keepPaths, DwaGaps gaps = DwaGaps::Needed);
 
 /// The DWA planner's brain.
 class DwaBrain final : public Brain {
  public:
-  explicit DwaBrain(const DwaSettings& settings) : m_settings(settings) {}
+  /// With the previous implementation (game/core/previous_implementation.h) set, every gap
+  /// is measured exactly.
+  explicit DwaBrain(const DwaSettings& settings);
   BrainDecision Decide(const BrainInput& input) override;
   void SetTracing(bool on) override { m_tracing = on; }
   /// The last step's arcs coloured by score (red low, green high), the chosen one bold.
@@ -82,6 +89,7 @@ class DwaBrain final : public Brain {
 
  private:
   DwaSettings m_settings;
+  DwaGaps m_gaps;
   ObstacleForecast m_forecast;
   bool m_tracing = false;
   std::optional<DwaPlan> m_last;

@@ -57,6 +57,9 @@ class MppiBrain final : public Brain {
   std::vector<double> m_costs;  // K
   ObstacleForecast m_forecast;
   std::vector<double> m_reaches;  // robot radius + each obstacle's bounding radius
+  // The previous implementation (game/core/previous_implementation.h): every core distance
+  // exact, not only below the disc's reach. The same costs to the bit.
+  bool m_exactCores;
   bool m_tracing = false;
   std::vector<std::vector<engine::Vec2>> m_shown;  // sampled rollouts kept for Draw
   std::vector<double> m_shownWeights;
