@@ -31,7 +31,7 @@ struct ContactTally {
 
 struct NavigationSlot {
   Navigator navigator;
-  std::uint64_t retryAt = 0;  // a plan from where the robot lost its path failed: not before this
+  std::uint64_t retryAt = 0;  // a plan found no path: none is tried before this tick
 };
 
 Simulation::Simulation(const Scenario& scenario, std::vector<RobotSetup> robots)
@@ -328,22 +328,26 @@ void Simulation::Navigate(engine::Entity entity, RobotState& robot, NavigationSl
   const engine::Vec2 position = robot.pose.Position();
   const std::uint64_t tick = m_loop.TickCount();
   const bool check = m_replanTicks > 0 && tick > 0 && tick % m_replanTicks == 0;
-  const bool strayed = navigator.Deviation(position) > m_navigation.strayDistance;
+  // A plan that found no path is tried again only after a replanning period (at least a
+  // second): from where there is none, a search is the whole reachable grid, every tick.
+  const bool due = tick >= slot.retryAt;
+  const auto plan = [&](std::span<const PlacedShape> standing) {
+    if (navigator.Plan(position, standing, tick + 1)) return true;
+    slot.retryAt =
+        tick + std::max<std::uint64_t>(m_replanTicks,
+                                       static_cast<std::uint64_t>(std::ceil(1.0 / m_loop.Dt())));
+    return false;
+  };
+  const bool strayed = due && navigator.Deviation(position) > m_navigation.strayDistance;
   if (strayed || check) {
     const std::vector<PlacedShape> standing = Standing(entity);
-    if (strayed || navigator.Blocked(standing)) navigator.Plan(position, standing, tick + 1);
+    if (strayed || navigator.Blocked(standing)) plan(standing);
   }
   std::optional<engine::Vec2> subGoal = navigator.SubGoal(position);
-  if (!subGoal && tick >= slot.retryAt) {
-    // No point of its path in sight (it was pushed or drove where the path does not go): a path
-    // from here, tried again after a replanning period (at least a second) if there is none.
-    if (navigator.Plan(position, Standing(entity), tick + 1)) {
-      subGoal = navigator.SubGoal(position);
-    } else {
-      slot.retryAt =
-          tick + std::max<std::uint64_t>(m_replanTicks,
-                                         static_cast<std::uint64_t>(std::ceil(1.0 / m_loop.Dt())));
-    }
+  // No point of its path in sight (it was pushed or drove where the path does not go): a path
+  // from here.
+  if (!subGoal && tick >= slot.retryAt && plan(Standing(entity))) {
+    subGoal = navigator.SubGoal(position);
   }
   robot.subGoal = subGoal.value_or(navigator.Progress());
 }

@@ -1,7 +1,8 @@
 // The navigation layer on cases worked out by hand: the sub-goal a lookahead along the path,
 // progress that never goes back, the deviation, a path blocked by what stands on it and the way
 // round it, no path as an outcome of its own, a replan when something comes to stand on the
-// path (and none with replanning off), the refusal of a grid too large, the U-trap that planners
+// path (and none with replanning off), no plan again for a period after one that found no way,
+// the refusal of a grid too large, the U-trap that planners
 // fall into without the layer and cross with it, and
 // recordings that carry the sub-goal and the plans and replay bit for bit.
 #include "game/world/navigation.h"
@@ -141,6 +142,37 @@ TEST(Navigation, SomethingThatComesToStandOnThePathIsPlannedRoundAtTheNextCheck)
   game::Simulation never(off, game::RobotsOf(off, "orca", 1));
   never.Run();
   EXPECT_EQ(never.NavigatorOf(never.Robots().front())->Plans(), 1u);
+}
+
+// The goal in a room whose door a post slides into at t = 2 s and stays in. With a stray
+// distance of 2 mm, Bug0+ following the walls is off its path from then on; no plan finds a
+// way, and each failure puts off the next plan for a replanning period (here a second, 33
+// ticks): not one search of all the robot can reach a tick (440 in 20 s before).
+TEST(Navigation, APlanThatFindsNoPathIsNotTriedAgainForAReplanningPeriod) {
+  const game::Scenario scenario = Open(
+      "  - {shape: wall, from: [4, -1], to: [6, -1], thickness: 0.1}\n"
+      "  - {shape: wall, from: [4, 1], to: [6, 1], thickness: 0.1}\n"
+      "  - {shape: wall, from: [6, -1], to: [6, 1], thickness: 0.1}\n"
+      "  - {shape: wall, from: [4, -1], to: [4, -0.35], thickness: 0.1}\n"
+      "  - {shape: wall, from: [4, 0.35], to: [4, 1], thickness: 0.1}\n"
+      "  - {shape: circle, radius: 0.45, motion: {x: \"3.8\", y: \"max(2 - t, 0)\"}}\n",
+      ", stray_distance: 0.002");
+  game::Simulation simulation(scenario, game::RobotsOf(scenario, "bug0+", 1));
+  const engine::Entity robot = simulation.Robots().front();
+  std::size_t triedByThree = 0;
+  while (!simulation.Done()) {
+    simulation.Tick();
+    if (simulation.TickCount() == 100) {
+      triedByThree = simulation.NavigatorOf(robot)->PlanningTimes().size();
+    }
+  }
+  const game::Navigator& navigator = *simulation.NavigatorOf(robot);
+  EXPECT_FALSE(simulation.Metrics(robot).reached);  // the door stayed shut
+  EXPECT_EQ(navigator.Plans(), 1u);                 // and no plan after the first found a way
+  EXPECT_GT(triedByThree, 1u);
+  // 17 s after t = 3: a plan a second at most, and one more for where the count began.
+  EXPECT_LE(navigator.PlanningTimes().size() - triedByThree, 18u);
+  EXPECT_GE(navigator.PlanningTimes().size() - triedByThree, 5u);  // it did keep trying
 }
 
 TEST(Navigation, TheUTrapIsCrossedWithTheLayerByEveryPlanner) {
