@@ -2,6 +2,7 @@
 #include "engine/occupancy_grid.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -13,6 +14,79 @@
 namespace engine {
 
 namespace {
+
+// Felzenszwalb and Huttenlocher, "Distance Transforms of Sampled Functions" (2012), §2: the
+// lower envelope of the parabolas (q - p)^2 + f(p), in one pass: d(q) = min over p of them.
+// Infinite f (no site) is left out; with none finite, every d is infinite.
+void SquaredDistanceTransform(std::span<const double> f, std::span<double> d,
+                              std::vector<std::size_t>& v, std::vector<double>& z) {
+  const std::size_t n = f.size();
+  v.resize(n);
+  z.resize(n + 1);
+  std::size_t k = 0;
+  bool any = false;
+  for (std::size_t p = 0; p < n; ++p) {
+    if (!std::isfinite(f[p])) continue;
+    if (!any) {
+      any = true;
+      v[0] = p;
+      z[0] = -INFINITY;
+      z[1] = INFINITY;
+      continue;
+    }
+    // Drop the parabolas the new one lies below from where they begin (z[0] ends the loop).
+    const auto q = static_cast<double>(p);
+    double cross = 0.0;
+    for (;; --k) {
+      const auto r = static_cast<double>(v[k]);
+      cross = ((f[p] + q * q) - (f[v[k]] + r * r)) / (2.0 * q - 2.0 * r);
+      if (cross > z[k]) break;
+    }
+    ++k;
+    v[k] = p;
+    z[k] = cross;
+    z[k + 1] = INFINITY;
+  }
+  if (!any) {
+    std::fill(d.begin(), d.end(), INFINITY);
+    return;
+  }
+  k = 0;
+  for (std::size_t q = 0; q < n; ++q) {
+    while (z[k + 1] < static_cast<double>(q)) ++k;
+    const double offset = static_cast<double>(q) - static_cast<double>(v[k]);
+    d[q] = offset * offset + f[v[k]];
+  }
+}
+
+// For each cell, the squared distance in cells from its centre to the nearest occupied cell's
+// (infinite if none is): along each column (two sweeps, row by row), then the transform along
+// each row (ibid., §2.2).
+std::vector<double> SquaredCellDistances(const std::vector<std::uint8_t>& cells, std::size_t width,
+                                         std::size_t height) {
+  std::vector<double> grid(width * height);
+  for (std::size_t j = 0; j < height; ++j) {
+    for (std::size_t i = 0; i < width; ++i) {
+      const double below = j > 0 ? grid[(j - 1) * width + i] + 1.0 : INFINITY;
+      grid[j * width + i] = cells[j * width + i] != 0 ? 0.0 : below;
+    }
+  }
+  for (std::size_t j = height - 1; j-- > 0;) {
+    for (std::size_t i = 0; i < width; ++i) {
+      grid[j * width + i] = std::min(grid[j * width + i], grid[(j + 1) * width + i] + 1.0);
+    }
+  }
+  for (double& d : grid) d *= d;
+  std::vector<double> in(width);
+  std::vector<std::size_t> v;
+  std::vector<double> z;
+  for (std::size_t j = 0; j < height; ++j) {
+    const std::span row(grid.data() + j * width, width);
+    std::copy(row.begin(), row.end(), in.begin());
+    SquaredDistanceTransform(in, row, v, z);
+  }
+  return grid;
+}
 
 Rect Union(const Rect& a, const Rect& b) {
   return {std::min(a.minX, b.minX), std::min(a.minY, b.minY), std::max(a.maxX, b.maxX),
@@ -247,17 +321,6 @@ double RectTree::NearestToBoth(Vec2 a, Vec2 b) const {
                 &best);
 }
 
-double RectTree::NearestToRect(const Rect& rect) const {
-  std::uint32_t best = 0;
-  return Search(
-      [&](const Rect& r) {
-        const double dx = std::max({0.0, r.minX - rect.maxX, rect.minX - r.maxX});
-        const double dy = std::max({0.0, r.minY - rect.maxY, rect.minY - r.maxY});
-        return std::hypot(dx, dy);
-      },
-      &best);
-}
-
 void RectTree::Within(Vec2 point, double radius, std::vector<Rect>& out) const {
   if (m_nodes.empty()) return;
   std::uint32_t stack[128];
@@ -286,26 +349,30 @@ OccupancyGrid::OccupancyGrid(std::size_t width, std::size_t height, double resol
       std::count_if(m_cells.begin(), m_cells.end(), [](std::uint8_t c) { return c != 0; }));
   m_occupied = RectTree(MergeCells(m_cells, width, height, resolution, 1));
   m_free = RectTree(MergeCells(m_cells, width, height, resolution, 0));
-  // Blocks of a power of two cells a side, at most 2^20 of them (4 MiB).
+  // Blocks of a power of two cells a side, at most 2^20 of them (4 MiB), each holding the least
+  // of its cells' centre distances to the nearest occupied cell's centre.
   constexpr std::size_t kMaxBlocks = std::size_t{1} << 20;
   while (((width + m_block - 1) / m_block) * ((height + m_block - 1) / m_block) > kMaxBlocks) {
     m_block *= 2;
   }
   m_blocksX = (width + m_block - 1) / m_block;
   m_blocksY = (height + m_block - 1) / m_block;
-  m_clearance.resize(m_blocksX * m_blocksY);
-  const double side = static_cast<double>(m_block) * resolution;
-  for (std::size_t bj = 0; bj < m_blocksY; ++bj) {
-    for (std::size_t bi = 0; bi < m_blocksX; ++bi) {
-      const Rect box{static_cast<double>(bi) * side, static_cast<double>(bj) * side,
-                     static_cast<double>(bi + 1) * side, static_cast<double>(bj + 1) * side};
-      double bound = m_occupied.NearestToRect(box);
-      // Less a nanometre, for a point that rounding places in a block it lies just outside.
-      bound = std::isfinite(bound) ? std::max(0.0, bound - 1e-9 * (1.0 + bound)) : bound;
-      float stored = static_cast<float>(bound);
-      if (static_cast<double>(stored) > bound) stored = std::nextafter(stored, 0.0F);
-      m_clearance[bj * m_blocksX + bi] = stored;
+  m_centres.assign(m_blocksX * m_blocksY, INFINITY);
+  std::vector<double> least = SquaredCellDistances(m_cells, width, height);
+  if (m_block > 1) {
+    // Each block's least of its cells'.
+    const auto shift = static_cast<unsigned>(std::countr_zero(m_block));
+    std::vector<double> blocks(m_blocksX * m_blocksY, INFINITY);
+    for (std::size_t j = 0; j < height; ++j) {
+      double* row = blocks.data() + (j >> shift) * m_blocksX;
+      for (std::size_t i = 0; i < width; ++i) {
+        row[i >> shift] = std::min(row[i >> shift], least[j * width + i]);
+      }
     }
+    least = std::move(blocks);
+  }
+  for (std::size_t k = 0; k < m_centres.size(); ++k) {
+    m_centres[k] = static_cast<float>(std::sqrt(least[k]) * resolution);
   }
 }
 
@@ -313,19 +380,24 @@ double OccupancyGrid::SignedDistance(Vec2 local, Vec2* closest, double below) co
   Vec2 nearest;
   // A bound at or below 0 may need a depth, which only a point found inside gives.
   const double bound = below > 0.0 ? below : INFINITY;
-  // A bounded search starts from the least of the bound and what the point's block gives: its
-  // lower bound plus its diagonal is more than the distance from any of its points (the
-  // distance changes by no more than the point moves), with room for rounding. Either leaves
-  // out what is farther; closer, the search is exact. (An unbounded one is as it always was.)
+  // A bounded search is answered by the point's block where it can be: a point of a cell whose
+  // centre is c from the nearest occupied cell's centre is within c + sqrt(2) h (each point of a
+  // cell lies within h / sqrt(2) of its centre) and at least c - sqrt(2) h from the occupied
+  // region; a point of a block of side s is within sqrt(2) s of any of its cells' centres. A
+  // millionth to spare covers the float. The search starts from the least of the bound and the
+  // upper bound, so it leaves out what is farther; closer, it is exact. (An unbounded search is
+  // as it always was.)
   double start = bound;
   if (std::isfinite(bound) && local.x >= 0.0 && local.y >= 0.0) {
     const double side = static_cast<double>(m_block) * m_resolution;
     const auto bi = static_cast<std::size_t>(local.x / side);
     const auto bj = static_cast<std::size_t>(local.y / side);
     if (bi < m_blocksX && bj < m_blocksY) {
-      const double lower = m_clearance[bj * m_blocksX + bi];
+      const double centre = m_centres[bj * m_blocksX + bi];
+      const double spare = 1e-6 * (1.0 + centre);
+      const double lower = centre - std::numbers::sqrt2 * m_resolution - spare;
       if (lower >= bound) return lower;
-      start = std::min(bound, (lower + std::numbers::sqrt2 * side) * (1.0 + 1e-6) + 1e-6);
+      start = std::min(bound, centre + std::numbers::sqrt2 * side + spare);
     }
   }
   const double outside = m_occupied.Nearest(local, &nearest, start);

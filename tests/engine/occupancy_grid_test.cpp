@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <tuple>
 
 namespace {
 
@@ -155,38 +156,41 @@ TEST(OccupancyGrid, SignedDistanceIsBruteForceOverEveryCell) {
 // a value no less than the bound, inside cells and out, beyond the grid, and for bounds at or
 // below 0 (which need the depth).
 TEST(OccupancyGrid, ABoundedDistanceIsExactBelowItsBoundAndNoLessAboveIt) {
-  const RandomGrid g = MakeRandomGrid(12, 60, 40);
-  const engine::OccupancyGrid grid(g.width, g.height, kH, g.cells);
-  std::mt19937_64 random(4);
-  std::uniform_real_distribution<double> x(-0.5, 3.5), y(-0.5, 2.5), bound(-0.2, 0.6);
-  int exact = 0, cut = 0;
-  for (int k = 0; k < 4000; ++k) {
-    const Vec2 p{x(random), y(random)};
-    const double below = bound(random);
-    Vec2 closest, bounded{-7.0, -7.0};
-    const double expected = grid.SignedDistance(p, &closest);
-    const double got = grid.SignedDistance(p, &bounded, below);
-    if (expected < below) {
-      ASSERT_EQ(got, expected) << p.x << ", " << p.y << " below " << below;
-      ASSERT_EQ(bounded, closest);
-      ++exact;
-    } else {
-      ASSERT_GE(got, below) << p.x << ", " << p.y << " below " << below;
-      ++cut;
+  // 60 x 40 cells, and 1,100 x 1,000, whose table holds blocks of 2 x 2 cells (over 2^20).
+  for (const auto& [width, height, most] : {std::tuple{60u, 40u, 0.6}, {1100u, 1000u, 6.0}}) {
+    const RandomGrid g = MakeRandomGrid(12, width, height);
+    const engine::OccupancyGrid grid(g.width, g.height, kH, g.cells);
+    std::mt19937_64 random(4);
+    std::uniform_real_distribution<double> x(-0.5, width * kH + 0.5), y(-0.5, height * kH + 0.5);
+    std::uniform_real_distribution<double> bound(-0.2, most);
+    int exact = 0, cut = 0;
+    for (int k = 0; k < 4000; ++k) {
+      const Vec2 p{x(random), y(random)};
+      const double below = bound(random);
+      Vec2 closest, bounded{-7.0, -7.0};
+      const double expected = grid.SignedDistance(p, &closest);
+      const double got = grid.SignedDistance(p, &bounded, below);
+      if (expected < below) {
+        ASSERT_EQ(got, expected) << p.x << ", " << p.y << " below " << below;
+        ASSERT_EQ(bounded, closest);
+        ++exact;
+      } else {
+        ASSERT_GE(got, below) << p.x << ", " << p.y << " below " << below;
+        ++cut;
+      }
     }
+    EXPECT_GT(exact, 400) << width;
+    EXPECT_GT(cut, 400) << width;
   }
-  EXPECT_GT(exact, 500);
-  EXPECT_GT(cut, 500);
-  // By hand: in a row of 4 cells of 0.05 m the last occupied, from x = 0.01 (its block is the
-  // first cell, [0, 0.05], 0.10 from the occupied cell) it is 0.14 m. Under a bound of 0.08 the
-  // first cell's lower bound answers (0.10 less a nanometre, in a float); under 0.12 it does
-  // not, and the search finds 0.14, which is not under 0.12 either, so 0.12 comes back;
-  // under 0.2, 0.14 exactly.
+  // By hand: in a row of 4 cells of 0.05 m the last occupied, from x = 0.01 (in the first
+  // cell, whose centre is 0.15 from the occupied one's) it is 0.14 m. The first cell's points are
+  // at least 0.15 - 0.05 sqrt(2) = 0.0793 from it (less a millionth): that answers a bound of
+  // 0.07; under 0.12 it does not, and the search finds 0.14, which is not under 0.12 either, so
+  // 0.12 comes back; under 0.2, 0.14 exactly.
   const engine::OccupancyGrid row(4, 1, kH, {0, 0, 0, 1});
-  const double lower = row.SignedDistance({0.01, 0.02}, nullptr, 0.08);
-  EXPECT_GE(lower, 0.08);
-  EXPECT_LT(lower, 3 * kH - 0.01);
-  EXPECT_NEAR(lower, 2 * kH, 1e-8);
+  const double lower = row.SignedDistance({0.01, 0.02}, nullptr, 0.07);
+  EXPECT_GE(lower, 0.07);
+  EXPECT_NEAR(lower, 3 * kH - std::sqrt(2.0) * kH, 1e-5);
   EXPECT_EQ(row.SignedDistance({0.01, 0.02}, nullptr, 0.12), 0.12);
   EXPECT_EQ(row.SignedDistance({0.01, 0.02}, nullptr, 0.2), row.SignedDistance({0.01, 0.02}));
   EXPECT_NEAR(row.SignedDistance({0.01, 0.02}), 3 * kH - 0.01, 1e-15);

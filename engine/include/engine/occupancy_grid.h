@@ -49,9 +49,6 @@ class RectTree {
   /// The least over the rectangles of the larger of the distances from a and from b; infinite
   /// if there are none.
   double NearestToBoth(Vec2 a, Vec2 b) const;
-  /// The least distance from a rectangle to one of the tree's (0 if they meet); infinite if
-  /// there are none.
-  double NearestToRect(const Rect& rect) const;
   /// Every rectangle within distance radius of the point (appended to out, in tree order).
   void Within(Vec2 point, double radius, std::vector<Rect>& out) const;
   std::span<const Rect> Rects() const { return m_rects; }
@@ -118,11 +115,11 @@ class OccupancyGrid {
   std::size_t m_occupiedCount = 0;
   RectTree m_occupied;  // the occupied cells
   RectTree m_free;      // the free cells, for the depth of points inside the occupied region
-  // A lower bound on the distance to the occupied cells from every point of each block of
-  // m_block x m_block cells (row by row from the bottom), rounded down: a bounded query whose
-  // bound is below it is answered without a search.
+  // For each block of m_block x m_block cells (row by row from the bottom), the least distance
+  // from one of its cells' centres to an occupied cell's: bounds on the distance from any of its
+  // points, which answer a bounded query without a search where they can.
   std::size_t m_block = 1, m_blocksX = 0, m_blocksY = 0;
-  std::vector<float> m_clearance;
+  std::vector<float> m_centres;
 };
 
 }  // namespace engine
