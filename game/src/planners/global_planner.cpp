@@ -203,9 +203,18 @@ class OpenList {
       const std::size_t first = 4 * at + 1;
       if (first >= n) break;
       std::size_t best = first;
-      const std::size_t end = std::min(first + 4, n);
-      for (std::size_t c = first + 1; c < end; ++c) {
-        best = m_entries[c] < m_entries[best] ? c : best;
+      if (first + 4 <= n) {
+        // Four children: a tournament of comparisons made into indices, not branches (which
+        // way each goes is a coin toss, and its mispredictions were a third of a search). The
+        // keys are distinct, so the least is the same whichever way it is found.
+        const Entry* c = m_entries.data() + first;
+        const std::size_t a = static_cast<std::size_t>(c[1] < c[0]);
+        const std::size_t b = 2 + static_cast<std::size_t>(c[3] < c[2]);
+        best += a ^ ((a ^ b) & (std::size_t{0} - static_cast<std::size_t>(c[b] < c[a])));
+      } else {
+        for (std::size_t c = first + 1; c < n; ++c) {
+          best = m_entries[c] < m_entries[best] ? c : best;
+        }
       }
       if (last <= m_entries[best]) break;
       m_entries[at] = m_entries[best];
