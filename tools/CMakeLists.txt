@@ -7,3 +7,9 @@ foreach(name dbug0_benchmark baselines_benchmark map_benchmark navigation_benchm
 endforeach()
 add_executable(learning_benchmark benchmarks/learning_benchmark.cpp)
 target_link_libraries(learning_benchmark PRIVATE game_learning benchmark::benchmark)
+# OMPL's sampling planners set against the global planner's Theta* (issue 27: whether they pay).
+find_package(ompl REQUIRED)
+add_executable(ompl_benchmark benchmarks/ompl_benchmark.cpp)
+target_include_directories(ompl_benchmark SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
+target_link_libraries(ompl_benchmark PRIVATE game_all benchmark::benchmark ${OMPL_LIBRARIES})
+target_compile_definitions(ompl_benchmark PRIVATE DBUGSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

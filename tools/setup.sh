@@ -11,6 +11,9 @@ packages=(
   python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas python3-matplotlib python3-yaml
   python3-cloudpickle python3-typing-extensions python3-torch
   slurm-wlm munge
+  # OMPL, for tools/benchmarks/ompl_benchmark; its CMake file links the three Boost libraries,
+  # which Debian's libompl-dev does not depend on.
+  libompl-dev libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
 )
 
 # Node.js and npm run the MCAP conformance test (tools/mcap); any installed Node.js 18 or later
