@@ -383,8 +383,10 @@ double OccupancyGrid::SignedDistance(Vec2 local, Vec2* closest, double below) co
   // A bounded search is answered by the point's block where it can be: a point of a cell whose
   // centre is c from the nearest occupied cell's centre is within c + sqrt(2) h (each point of a
   // cell lies within h / sqrt(2) of its centre) and at least c - sqrt(2) h from the occupied
-  // region; a point of a block of side s is within sqrt(2) s of any of its cells' centres. A
-  // millionth to spare covers the float. The search starts from the least of the bound and the
+  // region; a point of a block of side s is within sqrt(2) s of any of its cells' centres (one
+  // beyond the grid, in a block that sticks out of it, is no nearer the occupied cells than its
+  // projection on the grid, which is in one of the block's cells). A millionth to spare covers
+  // the float. The search starts from the least of the bound and the
   // upper bound, so it leaves out what is farther; closer, it is exact. (An unbounded search is
   // as it always was.)
   double start = bound;

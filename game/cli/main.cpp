@@ -87,8 +87,8 @@ int main(int argc, char** argv) {
   app.add_flag_callback(
       "--previous-implementation", [] { game::UsePreviousImplementation(true); },
       "Run the hot paths as they were before they were made fast (D-Bug0: one whole scalar "
-      "rollout per candidate, no SIMD lanes): the same results, slower; for measuring against "
-      "(before the command: "
+      "rollout per candidate, no SIMD lanes; DWA and MPPI: every distance to a map exact): the "
+      "same results, slower; for measuring against (before the command: "
       "dbugsim --previous-implementation run ...)");
   app.footer("Exit status: 0 on success, 2 for bad input or usage.\n");
 

@@ -156,8 +156,9 @@ TEST(OccupancyGrid, SignedDistanceIsBruteForceOverEveryCell) {
 // a value no less than the bound, inside cells and out, beyond the grid, and for bounds at or
 // below 0 (which need the depth).
 TEST(OccupancyGrid, ABoundedDistanceIsExactBelowItsBoundAndNoLessAboveIt) {
-  // 60 x 40 cells, and 1,100 x 1,000, whose table holds blocks of 2 x 2 cells (over 2^20).
-  for (const auto& [width, height, most] : {std::tuple{60u, 40u, 0.6}, {1100u, 1000u, 6.0}}) {
+  // 60 x 40 cells, and 1,101 x 1,001, whose table holds blocks of 2 x 2 cells (over 2^20), the
+  // last row and column of blocks half beyond the grid.
+  for (const auto& [width, height, most] : {std::tuple{60u, 40u, 0.6}, {1101u, 1001u, 6.0}}) {
     const RandomGrid g = MakeRandomGrid(12, width, height);
     const engine::OccupancyGrid grid(g.width, g.height, kH, g.cells);
     std::mt19937_64 random(4);

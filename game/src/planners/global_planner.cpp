@@ -205,8 +205,8 @@ class OpenList {
       std::size_t best = first;
       if (first + 4 <= n) {
         // Four children: a tournament of comparisons made into indices, not branches (which
-        // way each goes is a coin toss, and its mispredictions were a third of a search). The
-        // keys are distinct, so the least is the same whichever way it is found.
+        // way each goes is a coin toss for the branch predictor). The keys are distinct, so the
+        // least is the same whichever way it is found.
         const Entry* c = m_entries.data() + first;
         const std::size_t a = static_cast<std::size_t>(c[1] < c[0]);
         const std::size_t b = 2 + static_cast<std::size_t>(c[3] < c[2]);
