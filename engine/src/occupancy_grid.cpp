@@ -357,7 +357,7 @@ OccupancyGrid::OccupancyGrid(std::size_t width, std::size_t height, double resol
   }
   m_blocksX = (width + m_block - 1) / m_block;
   m_blocksY = (height + m_block - 1) / m_block;
-  m_centres.assign(m_blocksX * m_blocksY, INFINITY);
+  m_centres.resize(m_blocksX * m_blocksY);
   std::vector<double> least = SquaredCellDistances(m_cells, width, height);
   if (m_block > 1) {
     // Each block's least of its cells'.

@@ -14,7 +14,6 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
-#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -37,10 +36,9 @@ struct Problem {
   engine::Vec2 lo, hi, start, goal;
   double cell = 0.05;
   double reference = 0.0;  // Lazy Theta*'s path length, m
-  double referenceSeconds = 0.0;
 };
 
-double ThetaStarLength(Problem& problem) {
+double ThetaStarLength(const Problem& problem) {
   const auto width = static_cast<std::size_t>((problem.hi.x - problem.lo.x) / problem.cell);
   const auto height = static_cast<std::size_t>((problem.hi.y - problem.lo.y) / problem.cell);
   game::NavigationGrid grid(problem.lo, width, height, problem.cell, kRadius, 0.0);
@@ -50,12 +48,9 @@ double ThetaStarLength(Problem& problem) {
     placed.push_back({&s.shape, s.pose});
   }
   game::GridSearchSpace space;
-  const auto began = std::chrono::steady_clock::now();
-  const game::GridPlan plan = game::SearchGrid(grid, placed, problem.start, problem.goal,
-                                               {game::GridSearch::ThetaStar, 0.0}, space);
-  problem.referenceSeconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
-  return plan.Length();
+  return game::SearchGrid(grid, placed, problem.start, problem.goal,
+                          {game::GridSearch::ThetaStar, 0.0}, space)
+      .Length();
 }
 
 Problem UTrap() {
@@ -96,7 +91,7 @@ bool Free(const Problem& problem, engine::Vec2 p) {
 }
 
 void BM_ThetaStar(benchmark::State& state) {
-  Problem problem = Scene(static_cast<int>(state.range(0)));
+  const Problem& problem = Scene(static_cast<int>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(ThetaStarLength(problem));
   state.counters["length_m"] = problem.reference;
   state.SetLabel(kScenes[state.range(0)]);
